@@ -110,6 +110,7 @@ struct SeatWorkspace {
   Eigen::MatrixXd K;                       // (ndof × ndof) tangent
   Eigen::SparseMatrix<double> K_free;     // free–free block, pattern of the element connectivity
   TangentFactorisation factor;             // its LU (pattern analysed once)
+  std::vector<int> coupled_nodes;          // nodes a configuration load couples (in the pattern)
 };
 
 struct SeatState {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -77,6 +78,8 @@ void build_pattern(const SeatModel& m, SeatState& s) {
   for (int n = 0; n < m.nnode; ++n) couple(n, n);
   for (const auto& e : m.beam_node) couple(e[0], e[1]), couple(e[1], e[0]);
   for (const auto& e : m.absorber_node) couple(e[0], e[1]), couple(e[1], e[0]);
+  for (int a : s.ws.coupled_nodes)
+    for (int b : s.ws.coupled_nodes) couple(a, b);
   const int nf = static_cast<int>(m.free_dof.size());
   s.ws.K_free.resize(nf, nf);
   s.ws.K_free.setFromTriplets(entries.begin(), entries.end(), [](double a, double) { return a; });
@@ -107,26 +110,76 @@ double force_floor(const SeatModel& m) {
 }
 
 bool converged(const SeatModel& m, const Eigen::VectorXd& residual, const Eigen::VectorXd& f_ext,
-               const Eigen::VectorXd& f_int, const SolveOptions& o) {
+               const Eigen::VectorXd& f_int, const SolveOptions& o, double load_tolerance = 0.0) {
   const double scale = std::max(f_ext.norm(), f_int.norm());
-  return residual.norm() <= std::max(o.force_tolerance * scale, force_floor(m)) && residual.allFinite();
+  return residual.norm() <= std::max({o.force_tolerance * scale, force_floor(m), load_tolerance}) &&
+         residual.allFinite();
 }
 
-// Newton under fixed external load, with a backtracking line search on |r| (a plastic or
+// The external load of a (sub)step, F^E(u) = fixed + factor·L(u), and its stiffness −factor·∂L/∂u.
+struct StepLoad {
+  Eigen::VectorXd fixed;
+  double factor = 1.0;
+  const ConfigurationLoad* load = nullptr;
+  Eigen::MatrixXd* stiffness = nullptr;  // −∂L/∂u (ndof × ndof), empty for a constant load
+};
+
+// Internal force into state.ws (and the tangent K_T − factor·∂L/∂u when want_tangent); returns F^E.
+Eigen::VectorXd assemble_step(const SeatModel& m, SeatState& s, const StepLoad& load, bool want_tangent) {
+  assemble(m, s, want_tangent);
+  if (want_tangent && load.stiffness->size() > 0) s.ws.K += load.factor * *load.stiffness;
+  return load.fixed + load.factor * load.load->evaluate(s);
+}
+
+// −∂L/∂u by forward differences over the load's DoFs at the state's configuration (empty if the
+// load depends on none). The step is small against the seat (m) and large against round-off.
+Eigen::MatrixXd load_stiffness(const SeatModel& m, SeatState& s, const ConfigurationLoad& load) {
+  if (load.dofs.empty()) return {};
+  constexpr double kStep = 1e-7;  // m or rad
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(m.ndof(), m.ndof());
+  const Eigen::VectorXd L0 = load.evaluate(s);
+  const Snapshot snap = save(s);
+  for (int d : load.dofs) {
+    Eigen::VectorXd du = Eigen::VectorXd::Zero(m.ndof());
+    du(d) = kStep;
+    apply_increment(m, s, du);
+    K.col(d) = -(load.evaluate(s) - L0) / kStep;
+    restore(snap, s);
+  }
+  return K;
+}
+
+// Nodes that a load stiffness couples (its DoFs' nodes and the nodes it loads), sorted.
+std::vector<int> coupled_nodes(const SeatModel& m, const ConfigurationLoad& load, const Eigen::MatrixXd& K) {
+  std::set<int> nodes;
+  for (int d : load.dofs) {
+    nodes.insert(d / 6);
+    for (int r = 0; r < m.ndof(); ++r)
+      if (K(r, d) != 0.0) nodes.insert(r / 6);
+  }
+  return {nodes.begin(), nodes.end()};
+}
+
+// Newton under the step's external load, with a backtracking line search on |r| (a plastic or
 // buckled point can make the full Newton step overshoot); false if not converged. Iterations are
-// added to *iterations.
-bool newton_load(const SeatModel& m, SeatState& s, const Eigen::VectorXd& f_ext, const SolveOptions& o,
-                 int* iterations) {
+// added to *iterations; *f_ext receives the load at the last configuration.
+bool newton_load(const SeatModel& m, SeatState& s, const StepLoad& load, const SolveOptions& o, int* iterations,
+                 Eigen::VectorXd* f_ext) {
   // K_T is formed with the internal force whenever the next iteration will factorise it, so that
   // an accepted full step costs one assembly.
   auto wants_tangent = [&](int iter) { return !o.reuse_tangent || !s.ws.factor.valid || iter >= 4; };
   bool have_tangent = wants_tangent(0);
-  assemble(m, s, have_tangent);
-  Eigen::VectorXd residual = gather_free(m, f_ext - s.ws.f_int);
+  *f_ext = assemble_step(m, s, load, have_tangent);
+  Eigen::VectorXd residual = gather_free(m, *f_ext - s.ws.f_int);
   for (int iter = 0; iter < o.max_iterations; ++iter) {
-    if (converged(m, residual, f_ext, s.ws.f_int, o)) return true;
+    if (converged(m, residual, *f_ext, s.ws.f_int, o, load.load->tolerance)) return true;
     if (wants_tangent(iter)) {
-      if (!have_tangent) assemble(m, s, true);
+      // Slow convergence: the load's stiffness may have changed too (a belt wraps, a contact closes).
+      if (iter >= 4 && load.stiffness->size() > 0) {
+        *load.stiffness = load_stiffness(m, s, *load.load);
+        have_tangent = false;
+      }
+      if (!have_tangent) assemble_step(m, s, load, true);
       factorise(m, s);
     }
     if (!s.ws.factor.valid) return false;  // singular tangent
@@ -138,8 +191,8 @@ bool newton_load(const SeatModel& m, SeatState& s, const Eigen::VectorXd& f_ext,
     for (int cut = 0;; ++cut) {
       apply_increment(m, s, scatter_free(m, step * delta));
       have_tangent = wants_tangent(iter + 1);
-      assemble(m, s, have_tangent);
-      residual = gather_free(m, f_ext - s.ws.f_int);
+      *f_ext = assemble_step(m, s, load, have_tangent);
+      residual = gather_free(m, *f_ext - s.ws.f_int);
       // Accept when |r| fell by step/2 (sufficient decrease; a zig-zag across plastic kinks fails it).
       if (residual.norm() <= (1.0 - 0.5 * step) * r0 || cut == 4 || !residual.allFinite()) break;
       restore(before, s);
@@ -192,8 +245,8 @@ namespace {
 // Linear predictor of a step: with K_T at the converged configuration, the free DoFs move by
 // K_ff⁻¹·(F^E − F^I − K_fp·ΔU_p) while the prescribed DoFs take their new values ΔU_p. This keeps a
 // large prescribed motion (the floor warp) from being imposed as a jump on the adjacent elements.
-void predict(const SeatModel& m, SeatState& s, const Eigen::VectorXd& f_ext, double time) {
-  assemble(m, s, true);
+void predict(const SeatModel& m, SeatState& s, const StepLoad& load, double time) {
+  const Eigen::VectorXd f_ext = assemble_step(m, s, load, true);
   Eigen::VectorXd du_p = Eigen::VectorXd::Zero(m.ndof());
   for (int d = 0; d < m.ndof(); ++d) {
     if (m.dof_code[d] != DofCode::Prescribed) continue;
@@ -213,22 +266,37 @@ void predict(const SeatModel& m, SeatState& s, const Eigen::VectorXd& f_ext, dou
 SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, const Eigen::VectorXd& load,
                               const SolveOptions& o) {
   check_load_size(m, load);
+  return solve_equilibrium(m, s, time, ConfigurationLoad{[&load](const SeatState&) { return load; }, {}}, o);
+}
+
+SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, const ConfigurationLoad& load,
+                              const SolveOptions& o) {
   SolveReport report;
   const double t0 = s.time;
   const Eigen::VectorXd load0 = s.user_load;
+  Eigen::MatrixXd stiffness = load_stiffness(m, s, load);
+  if (!load.dofs.empty()) {
+    std::vector<int> nodes = coupled_nodes(m, load, stiffness);
+    if (nodes != s.ws.coupled_nodes) {  // a new sparsity pattern
+      s.ws.coupled_nodes = std::move(nodes);
+      s.ws.factor.analysed = s.ws.factor.valid = false;
+    }
+  }
   double done = 0.0, step = 1.0;
   int bisections = 0;
   while (done < 1.0) {
     const double target = std::min(1.0, done + step);
     const double t = t0 + target * (time - t0);
-    const Eigen::VectorXd f_ext = load0 + target * (load - load0) + model_loads(m, t);
+    const Eigen::VectorXd f_model = model_loads(m, t);
+    StepLoad step_load{f_model + (1.0 - target) * load0, target, &load, &stiffness};
     const Snapshot snap = save(s);
     int iterations = 0;
     bool ok = false;
+    Eigen::VectorXd f_ext;
     try {
-      if (!o.reuse_tangent || !s.ws.factor.valid) predict(m, s, f_ext, t);
+      if (!o.reuse_tangent || !s.ws.factor.valid) predict(m, s, step_load, t);
       else impose_supports(m, s, t);
-      ok = newton_load(m, s, f_ext, o, &iterations);
+      ok = newton_load(m, s, step_load, o, &iterations, &f_ext);
     } catch (const std::domain_error&) {
       ok = false;
     }
@@ -236,7 +304,7 @@ SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, con
     if (ok) {
       finish(m, s, f_ext);
       s.time = t;
-      s.user_load = load0 + target * (load - load0);
+      s.user_load = f_ext - f_model;
       done = target;
       ++report.substeps;
       if (iterations <= 6) step *= 2.0;  // an easy step: try a longer one

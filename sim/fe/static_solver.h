@@ -1,6 +1,7 @@
 #pragma once
 // Quasi-static solution of the seat (SOM-TA eq. 60, K_T·ΔU = F^E − F^I, with Newton–Raphson
 // equilibrium iterations), under load control or displacement control (which passes limit points).
+#include <functional>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -30,6 +31,26 @@ struct SolveReport {
 // that does not converge is cut in halves (loads and prescribed motion interpolated linearly in between); throws
 // sim::DivergenceError after max_bisections. On return the state is committed at `time`.
 SolveReport solve_equilibrium(const SeatModel& model, SeatState& state, double time, const Eigen::VectorXd& load,
+                              const SolveOptions& options = {});
+
+// A load that depends on the seat's configuration: the occupants' cushions and belt anchors ride on
+// the seat, so what they push with depends on where the seat has gone. `evaluate` gives the load
+// (6·nnode, N and N·m in W) at a configuration; `dofs` (6·node + k) are the DoFs it depends on. The
+// solver differentiates it by forward differences over `dofs` once per solve and adds −∂L/∂u to
+// K_T, so that a soft seat (a stroking absorber) under stiff cushions and belts converges in a few
+// Newton iterations where alternating seat solves and load updates would diverge.
+struct ConfigurationLoad {
+  std::function<Eigen::VectorXd(const SeatState&)> evaluate;
+  std::vector<int> dofs;
+  // Residual (N, N·m) accepted as converged: the load's own resolution. A contact point crossing
+  // the edge of a finite cushion switches its force on or off, so L(u) may jump by that much.
+  double tolerance = 0.0;
+};
+
+// Equilibrium at `time` under a configuration-dependent load (and the model's nodal load tables).
+// A step that does not converge is cut in halves as above, the load blending linearly from the last
+// solve's user load to L(u).
+SolveReport solve_equilibrium(const SeatModel& model, SeatState& state, double time, const ConfigurationLoad& load,
                               const SolveOptions& options = {});
 
 // Adds a force and a moment (W) at a node to a load vector.

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "fe_test_util.h"
+#include "sim/core/error.h"
 #include "sim/core/units.h"
 #include "sim/fe/queries.h"
 #include "sim/fe/static_solver.h"
@@ -245,6 +246,62 @@ TEST(EulerBuckling, PinnedColumnWithImperfectionApproachesPcr) {
   EXPECT_NEAR(path.points.back().load_factor, southwell, 0.03 * Pcr);
   EXPECT_LT(path.limit_load_factor, 1.03 * Pcr);
   EXPECT_GT(path.limit_load_factor, 0.95 * Pcr);
+}
+
+// A configuration-dependent load (ConfigurationLoad): the tip of a cantilever pressed by a preloaded
+// spring that follows it, L(u) = (−F0 + k_s·w)·e_z with w the tip's downward deflection. Closed
+// form: w = F0 / (k_b + k_s), k_b = 3EI/L³. A spring 1000× stiffer than the beam (a belt on a
+// soft seat) diverges under alternating solves and load updates (gain k_s/k_b); the coupled
+// solve, with the finite-difference stiffness of L, converges in a few Newton iterations.
+TEST(ConfigurationLoad, FollowerSpringOnACantileverTipMatchesTheClosedForm) {
+  const double L = 1.0, EI = kSteel.E * kTube.Iy, k_b = 3 * EI / (L * L * L), F0 = 100.0;
+  const int nel = 4, tip_z = 6 * nel + 2;
+  for (double ratio : {0.0, 1.0, 1000.0}) {
+    const SeatModel m = build_seat_model(straight_beam({0, 0, 0}, {L, 0, 0}, nel, kTube, kSteel));
+    SeatState s = initial_state(m);
+    const double k_s = ratio * k_b;
+    ConfigurationLoad spring{[&](const SeatState& state) {
+                               Eigen::VectorXd f = zero_load(m);
+                               f(tip_z) = -F0 - k_s * state.node_u_W[nel].z();  // restoring: +k_s·w upward
+                               return f;
+                             },
+                             {tip_z}};
+    const SolveReport r = solve_equilibrium(m, s, 0.0, spring);
+    const double w = -s.node_u_W[nel].z(), exact = F0 / (k_b + k_s);
+    EXPECT_NEAR(w, exact, 1e-5 * exact) << "k_s/k_b = " << ratio;
+    EXPECT_LE(r.iterations, 4) << "k_s/k_b = " << ratio;
+    EXPECT_EQ(r.substeps, 1) << "k_s/k_b = " << ratio;
+  }
+}
+
+TEST(ConfigurationLoad, ToleranceAcceptsALoadThatJumps) {
+  // A load that switches on by 1 N when the tip passes w = 0.5·w_F0: no configuration satisfies
+  // equilibrium to 1e-8, and without a tolerance the solve fails; with tolerance 2 N it converges.
+  const double L = 1.0, EI = kSteel.E * kTube.Iy, k_b = 3 * EI / (L * L * L), F0 = 100.0;
+  const int nel = 2, tip_z = 6 * nel + 2;
+  const double w_switch = 0.5 * F0 / k_b;
+  const SeatModel m = build_seat_model(straight_beam({0, 0, 0}, {L, 0, 0}, nel, kTube, kSteel));
+  ConfigurationLoad jump{[&](const SeatState& state) {
+                           Eigen::VectorXd f = zero_load(m);
+                           f(tip_z) = -F0 + (-state.node_u_W[nel].z() > w_switch ? 1.0 : 0.0);
+                           return f;
+                         },
+                         {tip_z}};
+  SeatState strict = initial_state(m);
+  jump.tolerance = 0.0;
+  EXPECT_NO_THROW(solve_equilibrium(m, strict, 0.0, jump));  // the jump is passed before the end
+  jump.evaluate = [&](const SeatState& state) {
+    Eigen::VectorXd f = zero_load(m);
+    const double w = -state.node_u_W[nel].z();
+    f(tip_z) = -F0 + (w > (F0 - 0.5) / k_b ? 1.0 : 0.0);  // the jump straddles the equilibrium
+    return f;
+  };
+  SeatState none = initial_state(m);
+  EXPECT_THROW(solve_equilibrium(m, none, 0.0, jump), DivergenceError);
+  SeatState tolerant = initial_state(m);
+  jump.tolerance = 2.0;
+  EXPECT_NO_THROW(solve_equilibrium(m, tolerant, 0.0, jump));
+  EXPECT_NEAR(-tolerant.node_u_W[nel].z(), F0 / k_b, 1.5 / k_b);
 }
 
 }  // namespace
