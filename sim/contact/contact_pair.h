@@ -9,6 +9,8 @@
 //   after an accepted step of length dt: pair.commit(state, c, motion_A, motion_B, dt)
 // force() is pure (RK substeps may call it any number of times); commit() advances the history
 // (hysteresis, stick spring) and the energy accounts.
+#include <algorithm>
+
 #include "sim/contact/contact_point.h"
 #include "sim/contact/coulomb_friction.h"
 
@@ -30,6 +32,16 @@ class ContactPair {
     const ContactVelocity v = contact_velocity(c, a, b);
     const double fn = law_.force(s.normal, c.penetration, v.penetration_rate).total;
     return make_contact_force(c, fn, friction_.force(s.friction, v.v_t_W, fn));
+  }
+
+  // The deformation-dependent part of force(): the elastic normal force alone (≥ 0), without
+  // damping or friction. Continuous in the geometry, unlike force(), whose damping term jumps to
+  // C·δ̇ as a contact closes; the seat's equilibrium iterations follow this part.
+  ContactForce elastic_force(const State& s, const ContactPoint& c, const BodyMotion& a, const BodyMotion& b) const {
+    if (!c.touching()) return make_contact_force(c, 0.0, Eigen::Vector3d::Zero());
+    const ContactVelocity v = contact_velocity(c, a, b);
+    const double fn = std::max(0.0, law_.force(s.normal, c.penetration, v.penetration_rate).elastic);
+    return make_contact_force(c, fn, Eigen::Vector3d::Zero());
   }
 
   // Accepts a step of length dt (s) that ended in contact state c.

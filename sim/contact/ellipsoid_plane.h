@@ -7,7 +7,9 @@
 //   p_WA = p_WE − σ(n)                     deepest point of A (support point along −n)
 //   p_WB = p_WA + δ n                      its projection onto the plane
 //
-// in_range is false when p_WA does not project inside the (tolerance-grown) parallelogram.
+// in_range is false when p_WA does not project inside the (tolerance-grown) parallelogram, or
+// when the centre is behind the plane (d ≤ 0): such a body has gone round an edge of the finite
+// plane, and pushing it back out through the face (δ > h) would be an explosion, not a contact.
 // n_W of the result is the plane normal (force on A along +n).
 #include "sim/contact/contact_point.h"
 #include "sim/contact/ellipsoid.h"

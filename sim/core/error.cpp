@@ -39,6 +39,7 @@ DivergenceError::DivergenceError(double time, std::string body, std::string quan
     : std::runtime_error(format_divergence(time, body, quantity, value)),
       time_(time),
       body_(std::move(body)),
-      quantity_(std::move(quantity)) {}
+      quantity_(std::move(quantity)),
+      value_(value) {}
 
 }  // namespace sim

@@ -43,11 +43,13 @@ class DivergenceError : public std::runtime_error {
   double time() const { return time_; }
   const std::string& body() const { return body_; }
   const std::string& quantity() const { return quantity_; }
+  double value() const { return value_; }
 
  private:
   double time_;
   std::string body_;
   std::string quantity_;
+  double value_;
 };
 
 }  // namespace sim
