@@ -438,6 +438,8 @@ const Schema& element_schema() {
           integer("reference_node", "Node fixing the element y axis (figure 19).").req(),
           str("release_i", "Six release codes at end i, 1 = released (u v w θx θy θz), e.g. \"000011\".").def("000000"),
           str("release_j", "Six release codes at end j.").def("000000"),
+          boolean("elastic", "The element stays elastic, without yield or local buckling, whatever its "
+                  "material and section say (SOM-TA's element flag 1).").def("false"),
       }};
   return s;
 }
@@ -517,6 +519,8 @@ const Schema& surface_schema() {
           qty("mesh_scale", Q::Dimensionless, "Scale applied to the mesh coordinates.").def("1").gt0(),
           vec3("mesh_offset", Q::Length, "Translation of the mesh in S.").def("[0, 0, 0]"),
           qty("thickness", Q::Length, "Zero-load cushion thickness t0 (the surface is the rigid base).").def("0").ge0(),
+          qty("overhang", Q::Length, "How far the contact face reaches beyond the corners or seat nodes on every "
+              "side (a cushion overhanging its frame; MADYMO's FIN).").def("0").ge0(),
           str("attached_to", "sled (moves with the pulse) or ground.").def("sled"),
           list_of("seat_nodes", Kind::Integer, Q::Dimensionless, "Four FE seat nodes carrying the surface: its "
                   "corners P1..P4 are these nodes (they move with the deformed seat), and the surface's contact "

@@ -87,6 +87,7 @@ SurfaceSpec read_surface(const Value& v) {
   s.mesh_scale = v["mesh_scale"].quantity();
   s.mesh_offset = v["mesh_offset"].vec3();
   s.thickness = v["thickness"].quantity();
+  s.overhang = v["overhang"].quantity();
   s.attached_to = v["attached_to"].text();
   return s;
 }

@@ -121,6 +121,7 @@ SeatSpec read_seat(const Value& v) {
     el.release_j = e["release_j"].text();
     check_codes(e["release_i"], el.release_i);
     check_codes(e["release_j"], el.release_j);
+    el.elastic = e["elastic"].flag();
     seat.elements.push_back(el);
   }
   for (const Value& s : v["supports"].items()) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "sim/pulse/standard_pulse.h"
@@ -57,6 +58,7 @@ void add_surface(const SurfaceSpec& s, Model& m) {
   out.kind = kind_of(s.kind);
   out.attached.to = s.attached_to == "ground" ? Attachment::To::Ground : Attachment::To::Sled;
   out.thickness = s.thickness;
+  out.overhang = s.overhang;
   if (!s.seat_nodes.empty()) {
     // P1..P4 consecutive -> the bilinear quad (r0, r1, f0, f1) = (P1, P2, P4, P3).
     const fe::SeatModel& fe = m.seat->fe;
@@ -64,7 +66,8 @@ void add_surface(const SurfaceSpec& s, Model& m) {
                                   fe.node_index(s.seat_nodes[3]), fe.node_index(s.seat_nodes[2])};
     out.attached.to = Attachment::To::Sled;
   } else if (!s.corners.empty()) {
-    out.plane_F = cushion_face(contact::FinitePlane::from_corners(s.corners[0], s.corners[1], s.corners[2]), s.thickness);
+    out.plane_F = cushion_face(
+        contact::FinitePlane::from_corners(s.corners[0], s.corners[1], s.corners[2], s.overhang), s.thickness);
   } else {
     out.mesh = static_cast<int>(m.meshes.size());
     m.meshes.push_back(contact::load_triangle_mesh(s.mesh.string(), s.mesh_scale));
@@ -243,6 +246,25 @@ pulse::PulseStandard standard_of(const std::string& name) {
   throw std::invalid_argument("unknown standard pulse '" + name + "'");
 }
 
+// The seat DoFs the occupants' load depends on: the translations of the nodes carrying cushions
+// (their planes and load shares) and the translations and rotations of anchor nodes (an anchor
+// rides on its node's arm).
+std::vector<int> seat_load_dofs(const Model& m) {
+  std::set<int> dofs;
+  for (const SurfaceModel& f : m.surfaces)
+    if (f.quad)
+      for (int node : *f.quad)
+        for (int k = 0; k < 3; ++k) dofs.insert(6 * node + k);
+  for (const BeltModel& b : m.belts)
+    for (int node : b.anchor_node)
+      if (node >= 0)
+        for (int k = 0; k < 6; ++k) dofs.insert(6 * node + k);
+  std::vector<int> free;
+  for (int d : dofs)
+    if (m.seat->fe.dof_code[d] == fe::DofCode::Free) free.push_back(d);
+  return free;
+}
+
 }  // namespace
 
 pulse::CrashPulse build_pulse(const PulseSpec& p, std::map<std::string, std::string>* facts) {
@@ -316,6 +338,7 @@ Model build_model(const DeckSpec& deck) {
   for (const SurfaceSpec& s : deck.surfaces) add_surface(s, m);
   for (const ContactSpec& c : deck.contacts) add_contacts(c, m.deck_path, m);
   for (const BeltSpec& b : deck.belts) add_belt(b, m.deck_path, m);
+  if (m.seat) m.seat->load_dofs = seat_load_dofs(m);
   mb::VecX q, v;
   initial_configuration(m, q, v);
   add_joint_resistances(q, m);

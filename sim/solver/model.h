@@ -91,6 +91,7 @@ struct SurfaceModel {
   std::optional<std::array<int, 4>> quad;       // FE seat nodes (r0, r1, f0, f1 = P1, P2, P4, P3) carrying it
   Eigen::Vector3d p_FM = Eigen::Vector3d::Zero();  // mesh placement in the attachment frame
   double thickness = 0.0;                       // zero-load cushion thickness, m
+  double overhang = 0.0;                        // m, the face's reach beyond its corners
 };
 
 using ContactPairVariant =

@@ -206,6 +206,7 @@ struct ElementSpec {
   std::string section, material;
   int reference_node = 0;
   std::string release_i = "000000", release_j = "000000";
+  bool elastic = false;              // SOM-TA flag 1: no yield, no local buckling
 };
 
 struct SupportSpec {
@@ -253,6 +254,7 @@ struct SurfaceSpec {
   double mesh_scale = 1.0;
   Eigen::Vector3d mesh_offset{0, 0, 0};   // m
   double thickness = 0.0;                 // m
+  double overhang = 0.0;                  // m, beyond the corners on every side
   std::string attached_to = "sled";       // sled | ground
   std::vector<int> seat_nodes;            // 4 FE node ids carrying the surface (P1..P4), or empty
 };
