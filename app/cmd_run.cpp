@@ -35,7 +35,7 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   rec.facts.deck_path = deck.path.filename().string();  // not the absolute path: outputs do not depend on where the deck is
   rec.scene.subtitle = deck.seat.name.empty() ? deck.description : deck.seat.name;
   sim::solver::add_test_data(deck.test_data, deck.path.string(), rec);
-  if (model.regulation != "none")
+  if (model.regulation != "none" && rec.time.size() >= 2)  // none when the run diverged while seating
     sim::evaluate_criteria(rec, sim::solver::criteria_mapping(model), sim::find_regulation(model.regulation));
   progress.done(rec.facts.diverged ? "" : "simulated " + std::to_string(rec.facts.steps) + " steps to t = " +
                                                std::to_string(rec.facts.t_end) + " s");

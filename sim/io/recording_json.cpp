@@ -174,7 +174,8 @@ SceneInfo scene_from_json(const json& j) {
 json to_json(const RunFacts& f) {
   return {{"deck_path", f.deck_path}, {"deck_hash", f.deck_hash}, {"program_version", f.program_version},
           {"steps", f.steps}, {"rejected_steps", f.rejected_steps}, {"dt_min", f.dt_min}, {"dt_max", f.dt_max},
-          {"t_end", f.t_end}, {"energy_error", f.energy_error}, {"diverged", f.diverged},
+          {"t_end", f.t_end}, {"energy_error", f.energy_error}, {"seat_lagged_solves", f.seat_lagged_solves},
+          {"diverged", f.diverged},
           {"divergence_message", f.divergence_message}, {"pulse", f.pulse}, {"initial_loads", f.initial_loads},
           {"impacts", impacts_json(f.impacts)}};
 }
@@ -190,6 +191,7 @@ RunFacts facts_from_json(const json& j) {
   f.dt_max = j.at("dt_max");
   f.t_end = j.at("t_end");
   f.energy_error = j.at("energy_error");
+  f.seat_lagged_solves = j.value("seat_lagged_solves", 0L);
   f.diverged = j.at("diverged");
   f.divergence_message = j.at("divergence_message");
   f.pulse = j.at("pulse").get<std::map<std::string, std::string>>();

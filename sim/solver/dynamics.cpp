@@ -1,5 +1,7 @@
 #include "sim/solver/dynamics.h"
 
+#include <algorithm>
+
 #include "sim/contact/ellipsoid_ellipsoid.h"
 #include "sim/contact/ellipsoid_mesh.h"
 #include "sim/contact/ellipsoid_plane.h"
@@ -67,45 +69,66 @@ contact::FinitePlane seat_plane_S(const Model& m, const State& s, const SurfaceM
   const fe::SeatModel& fe = m.seat->fe;
   return cushion_face(contact::FinitePlane::from_corners(fe::node_position(fe, *s.seat, q[0]),
                                                         fe::node_position(fe, *s.seat, q[1]),
-                                                        fe::node_position(fe, *s.seat, q[3])),
+                                                        fe::node_position(fe, *s.seat, q[3]), f.overhang),
                       f.thickness);
 }
 
 // ---- stages -----------------------------------------------------------------------------------
 
+// Surface i in W: carried by its frame, or by the seat nodes under it.
+void place_surface(const Model& m, State& s, size_t i) {
+  const SurfaceModel& f = m.surfaces[i];
+  const FramePose X = attachment_pose(s, f.attached);
+  if (f.quad) s.plane_W[i] = seat_plane_S(m, s, f).transformed(X.R_WF, X.p_WF);
+  else if (f.plane_F) s.plane_W[i] = f.plane_F->transformed(X.R_WF, X.p_WF);
+}
+
+// Geometry of contact i: the nearest points of its ellipsoid and the other ellipsoid or surface.
+void locate_contact(const Model& m, State& s, size_t i) {
+  const ContactModel& c = m.contacts[i];
+  const contact::Ellipsoid& a = s.ellipsoid_W[c.ellipsoid];
+  ContactResult& r = s.contact_result[i];
+  r.a = body_motion(s, m.ellipsoids[c.ellipsoid].body);
+  if (c.other >= 0) {
+    r.point = contact::contact_ellipsoid_ellipsoid(a, s.ellipsoid_W[c.other]);
+    r.b = body_motion(s, m.ellipsoids[c.other].body);
+    return;
+  }
+  const SurfaceModel& f = m.surfaces[c.surface];
+  r.b = frame_motion(s, f.attached);
+  if (f.plane_F || f.quad) {
+    r.point = contact::contact_ellipsoid_plane(a, s.plane_W[c.surface]);
+  } else {
+    const FramePose X = attachment_pose(s, f.attached);
+    r.point = contact::contact_ellipsoid_mesh(a, m.meshes[f.mesh], X.R_WF, X.point_W(f.p_FM), &s.mesh_scratch);
+  }
+}
+
+// Force of contact i from its law and history.
+void contact_force(const Model& m, State& s, size_t i) {
+  ContactResult& r = s.contact_result[i];
+  r.force = std::visit(
+      [&](const auto& pair) {
+        using Pair = std::decay_t<decltype(pair)>;
+        return pair.force(std::get<typename Pair::State>(s.contact[i]), r.point, r.a, r.b);
+      },
+      m.contacts[i].pair);
+}
+
+void belt_force(const Model& m, State& s, size_t i) {
+  s.belt_result[i] = m.belts[i].restraint.evaluate(s.belt[i], belt_pose(m, s, m.belts[i]));
+}
+
 void fwd_position(const Model& m, State& s, double t, const mb::VecX& q, const mb::VecX& v, SledMode mode) {
   mb::forward_kinematics(m.tree, q, v, s.data);                    // poses and velocities of the bodies
   s.sled = sled_at(m, t, mode);                                    // the sled frame S in W
-  for (size_t i = 0; i < m.surfaces.size(); ++i) {                 // planes carried by their frame
-    const SurfaceModel& f = m.surfaces[i];
-    const FramePose X = attachment_pose(s, f.attached);
-    if (f.quad) s.plane_W[i] = seat_plane_S(m, s, f).transformed(X.R_WF, X.p_WF);
-    else if (f.plane_F) s.plane_W[i] = f.plane_F->transformed(X.R_WF, X.p_WF);
-  }
+  for (size_t i = 0; i < m.surfaces.size(); ++i) place_surface(m, s, i);
   for (size_t i = 0; i < m.ellipsoids.size(); ++i) {               // contact ellipsoids in W
     const EllipsoidModel& e = m.ellipsoids[i];
     const mb::Transform& X_WB = s.data.X_WB[e.body];
     s.ellipsoid_W[i] = {e.semi_axes, X_WB.R() * e.R_BE, X_WB.R() * e.p_BE + X_WB.p()};
   }
-  for (size_t i = 0; i < m.contacts.size(); ++i) {                 // contact geometry
-    const ContactModel& c = m.contacts[i];
-    const contact::Ellipsoid& a = s.ellipsoid_W[c.ellipsoid];
-    ContactResult& r = s.contact_result[i];
-    r.a = body_motion(s, m.ellipsoids[c.ellipsoid].body);
-    if (c.other >= 0) {
-      r.point = contact::contact_ellipsoid_ellipsoid(a, s.ellipsoid_W[c.other]);
-      r.b = body_motion(s, m.ellipsoids[c.other].body);
-    } else {
-      const SurfaceModel& f = m.surfaces[c.surface];
-      r.b = frame_motion(s, f.attached);
-      if (f.plane_F || f.quad) {
-        r.point = contact::contact_ellipsoid_plane(a, s.plane_W[c.surface]);
-      } else {
-        const FramePose X = attachment_pose(s, f.attached);
-        r.point = contact::contact_ellipsoid_mesh(a, m.meshes[f.mesh], X.R_WF, X.point_W(f.p_FM), &s.mesh_scratch);
-      }
-    }
-  }
+  for (size_t i = 0; i < m.contacts.size(); ++i) locate_contact(m, s, i);
 }
 
 void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
@@ -117,13 +140,8 @@ void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
   for (mb::Force& f : s.f_ext_W) f = mb::Force::Zero();
   for (size_t i = 0; i < m.contacts.size(); ++i) {                 // contact laws
     const ContactModel& c = m.contacts[i];
-    ContactResult& r = s.contact_result[i];
-    r.force = std::visit(
-        [&](const auto& pair) {
-          using Pair = std::decay_t<decltype(pair)>;
-          return pair.force(std::get<typename Pair::State>(s.contact[i]), r.point, r.a, r.b);
-        },
-        c.pair);
+    contact_force(m, s, i);
+    const ContactResult& r = s.contact_result[i];
     if (r.force.normal == 0.0 && r.force.f_A_W.isZero()) continue;
     const int a = m.ellipsoids[c.ellipsoid].body;
     mb::add_point_force_W(m.tree, s.f_ext_W, a, r.force.p_WC, r.force.f_A_W);
@@ -136,7 +154,7 @@ void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
   }
   for (size_t i = 0; i < m.belts.size() && s.belts_active; ++i) {  // belts
     const BeltModel& b = m.belts[i];
-    s.belt_result[i] = b.restraint.evaluate(s.belt[i], belt_pose(m, s, b));
+    belt_force(m, s, i);
     const restraint::SomtaRestraintOutput& out = s.belt_result[i];
     const auto apply = [&](int ellipsoid, const restraint::SegmentResultant& f) {
       if (ellipsoid < 0 || f.f_W.isZero()) return;
@@ -153,19 +171,32 @@ void fwd_acceleration(const Model& m, State& s, const mb::VecX& q, const mb::Vec
   s.qdd = mb::aba(m.tree, q, v, s.qfrc_joint, s.f_ext_W, s.data);  // Featherstone ABA
 }
 
+// Which part of the cushion reactions a seat load holds: all of it, or the elastic part alone.
+enum class CushionPart { Total, Elastic };
+
+contact::ContactForce elastic_contact_force(const Model& m, const State& s, size_t i) {
+  const ContactResult& r = s.contact_result[i];
+  return std::visit(
+      [&](const auto& pair) {
+        using Pair = std::decay_t<decltype(pair)>;
+        return pair.elastic_force(std::get<typename Pair::State>(s.contact[i]), r.point, r.a, r.b);
+      },
+      m.contacts[i].pair);
+}
+
 // The seat's share of the occupant loads now: cushion reactions on the seat_nodes surfaces and
 // the belt pulls on seat-node anchors, as nodal loads in S.
-Eigen::VectorXd seat_load(const Model& m, const State& s) {
+Eigen::VectorXd seat_load(const Model& m, const State& s, CushionPart part = CushionPart::Total) {
   const fe::SeatModel& fe = m.seat->fe;
   Eigen::VectorXd load = fe::zero_load(fe);
   const Eigen::Matrix3d R_SW = s.sled.R_WS.transpose();
   for (size_t i = 0; i < m.contacts.size(); ++i) {
     const ContactModel& c = m.contacts[i];
     if (c.surface < 0 || !m.surfaces[c.surface].quad) continue;
-    const ContactResult& r = s.contact_result[i];
-    if (r.force.f_A_W.isZero()) continue;
-    fe::add_force_on_quad(fe, *s.seat, *m.surfaces[c.surface].quad, R_SW * (r.force.p_WC - s.sled.p_WSo_W),
-                          -(R_SW * r.force.f_A_W), load);
+    const contact::ContactForce f = part == CushionPart::Total ? s.contact_result[i].force : elastic_contact_force(m, s, i);
+    if (f.f_A_W.isZero()) continue;
+    fe::add_force_on_quad(fe, *s.seat, *m.surfaces[c.surface].quad, R_SW * (f.p_WC - s.sled.p_WSo_W),
+                          -(R_SW * f.f_A_W), load);
   }
   for (size_t i = 0; i < m.belts.size() && s.belts_active; ++i) {
     const BeltModel& b = m.belts[i];
@@ -177,37 +208,70 @@ Eigen::VectorXd seat_load(const Model& m, const State& s) {
   return load;
 }
 
+bool rides_on_seat(const BeltModel& b) {
+  return std::any_of(b.anchor_node.begin(), b.anchor_node.end(), [](int node) { return node >= 0; });
+}
+
+// The elastic part of the occupants' load on the seat (nodal loads in S) with the occupants in
+// their current pose and the seat in its current configuration: only the seat-carried cushions
+// and belts are recomputed. Each contact keeps the in-range status it had at the start of the
+// solve (in_range0): a body at the edge of a finite cushion would otherwise switch its force on
+// and off as the seat moves under it.
+Eigen::VectorXd elastic_load_on_seat(const Model& m, State& s, const std::vector<char>& in_range0) {
+  for (size_t i = 0; i < m.surfaces.size(); ++i)
+    if (m.surfaces[i].quad) place_surface(m, s, i);
+  for (size_t i = 0; i < m.contacts.size(); ++i) {
+    const ContactModel& c = m.contacts[i];
+    if (c.surface < 0 || !m.surfaces[c.surface].quad) continue;
+    locate_contact(m, s, i);
+    s.contact_result[i].point.in_range = in_range0[i];
+  }
+  for (size_t i = 0; i < m.belts.size() && s.belts_active; ++i)
+    if (rides_on_seat(m.belts[i])) belt_force(m, s, i);
+  return seat_load(m, s, CushionPart::Elastic);
+}
+
 // The seat's equilibrium at seat time warp_time + t (SOM-TA eq. 60) under the loads of the
 // occupants in their accepted pose. The loads depend on the seat's own deflection (cushion planes
-// and anchors move with the nodes), an algebraic loop that a single staggered solve would iterate
-// by one step per occupant step — unstable when a stiff belt pulls on a soft seat (a stroking
-// absorber). So the loop is closed here: fixed-point iterations on the load, each solve starting
-// from the committed seat state, accelerated by Aitken's Δ² relaxation, to 0.1 % of the load.
+// and anchors move with the nodes), so they enter the equilibrium iterations as a
+// configuration-dependent load with its stiffness (fe::ConfigurationLoad): a stroking absorber
+// under stiff belts converges where alternating seat solves and load updates diverge. Only the
+// elastic part of the cushion reactions follows the deflection; the damping and friction parts are
+// held at their values at the start of the solve (they jump as a contact closes, which Newton
+// cannot resolve). The FE solver iterates on *s.seat itself, which the cushion planes and anchors
+// read.
+//
+// A belt can still make the load jump (its path over the pelvis snaps to another wrap). When the
+// coupled iterations fail, the step falls back to SOM-TA's scheme, the seat under the loads of the
+// step (counted in seat_lagged_solves); only when that fails too has the seat no equilibrium.
 void solve_seat(const Model& m, State& s, SledMode mode) {
   const fe::SeatModel& fe = m.seat->fe;
   const double t_seat = m.seat->warp_time + (mode == SledMode::Pulse ? s.mb.t : 0.0);
   fe::SolveOptions options;
   options.reuse_tangent = true;
+  const Eigen::VectorXd total = seat_load(m, s);
+  const Eigen::VectorXd rate_part = total - seat_load(m, s, CushionPart::Elastic);
+  std::vector<char> in_range0(m.contacts.size());
+  for (size_t i = 0; i < m.contacts.size(); ++i) in_range0[i] = s.contact_result[i].point.in_range;
+  fe::ConfigurationLoad occupants{
+      [&](const fe::SeatState&) { return rate_part + elastic_load_on_seat(m, s, in_range0); }, m.seat->load_dofs};
+  occupants.tolerance = std::max(1.0, 1e-6 * total.lpNorm<Eigen::Infinity>());  // ≥ 1 N: cushion edges
   const fe::SeatState committed = *s.seat;
-  Eigen::VectorXd applied = seat_load(m, s), r_prev;
-  double omega = 1.0;
-  constexpr int kMaxIterations = 25;
-  constexpr double kTolerance = 1e-3;  // of the largest nodal load (and at least 1 N)
-  for (int k = 0; k < kMaxIterations; ++k) {
+  try {
+    fe::SolveOptions coupled = options;
+    coupled.max_bisections = 3;  // a jump does not go away in smaller steps: fall back soon
+    fe::solve_equilibrium(fe, *s.seat, t_seat, occupants, coupled);
+  } catch (const DivergenceError&) {
     *s.seat = committed;
-    fe::solve_equilibrium(fe, *s.seat, t_seat, applied, options);
-    fwd_position(m, s, s.mb.t, s.mb.q, s.mb.v, mode);  // cushions and anchors where the seat now is
-    fwd_force(m, s, s.mb.q, s.mb.v);
-    const Eigen::VectorXd r = seat_load(m, s) - applied;
-    if (r.lpNorm<Eigen::Infinity>() <= kTolerance * std::max(1.0, applied.lpNorm<Eigen::Infinity>())) break;
-    if (k > 0) {
-      const Eigen::VectorXd dr = r - r_prev;
-      const double dr2 = dr.squaredNorm();
-      if (dr2 > 0.0) omega = std::clamp(-omega * r_prev.dot(dr) / dr2, 0.02, 1.0);
+    ++s.seat_lagged_solves;
+    try {
+      fe::solve_equilibrium(fe, *s.seat, t_seat, total, options);
+    } catch (const DivergenceError& e) {  // on the run's clock, not the seat's (which includes the warp)
+      throw DivergenceError(s.mb.t, e.body(), e.quantity(), e.value());
     }
-    applied += omega * r;
-    r_prev = r;
   }
+  fwd_position(m, s, s.mb.t, s.mb.q, s.mb.v, mode);  // everything where the seat now is
+  fwd_force(m, s, s.mb.q, s.mb.v);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "sim/solver/seat_coupling.h"
 
 #include <algorithm>
+#include <limits>
+#include <map>
 #include <set>
 
 #include "sim/core/error.h"
@@ -67,6 +69,19 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
   };
   std::set<int> absorber_elements;
   for (const AbsorberSpec& a : seat.absorbers) absorber_elements.insert(a.element);
+  // SOM-TA's elastic elements (flag 1) get elastic twins of their material and section, added on
+  // first use: the same E, G and density, no yield, no local buckling.
+  std::map<std::string, int> elastic_material, elastic_section;
+  auto elastic_twin = [](auto& list, std::map<std::string, int>& twins, const std::string& name, int original,
+                         auto make) {
+    if (auto it = twins.find(name); it != twins.end()) return it->second;
+    auto twin = list[original - 1];
+    make(twin);
+    twin.id = static_cast<int>(list.size()) + 1;
+    twin.name = name + " (elastic)";
+    list.push_back(twin);
+    return twins[name] = twin.id;
+  };
   for (const ElementSpec& e : seat.elements) {
     if (absorber_elements.count(e.id)) continue;
     fe::BeamSpec b;
@@ -75,6 +90,14 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
     b.node_j = e.node_j;
     b.section = index_of(seat.sections, e.section);
     b.material = index_of(seat.materials, e.material);
+    if (e.elastic) {
+      b.material = elastic_twin(spec.materials, elastic_material, e.material, b.material, [](fe::MaterialSpec& m) {
+        m.material.yield1 = m.material.yield2 = std::numeric_limits<double>::infinity();
+        m.material.tangent1 = m.material.tangent2 = 0.0;
+      });
+      b.section = elastic_twin(spec.sections, elastic_section, e.section, b.section,
+                               [](fe::SectionSpec& s) { s.section.buckling_diameter = 0.0; });
+    }
     b.reference_node = e.reference_node;
     b.release_i = releases(e.release_i);
     b.release_j = releases(e.release_j);

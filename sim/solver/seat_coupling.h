@@ -21,6 +21,7 @@ struct SeatCouplingModel {
   double warp_time = 0.0;            // s, seat time at which the pulse starts
   std::vector<int> support_node;     // (nsupport) node indices, for the reaction channels
   std::vector<int> support_id;       // (nsupport) node ids
+  std::vector<int> load_dofs;        // DoFs the occupants' load on the seat depends on (build_model)
 };
 
 // Deck seat (SI, sled frame) -> FE seat model. Throws InputError naming the element or node.

@@ -138,6 +138,7 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
   if (progress) progress(s.mb.t, m.solver.t_end);
   rec.facts.steps = stepper.steps();
   rec.facts.rejected_steps = stepper.rejected();
+  rec.facts.seat_lagged_solves = s.seat_lagged_solves;
   rec.facts.dt_min = stepper.dt_min() < 1e300 ? stepper.dt_min() : 0.0;
   rec.facts.dt_max = stepper.dt_max();
   rec.facts.t_end = s.mb.t;

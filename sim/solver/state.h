@@ -37,6 +37,7 @@ struct State {
   std::vector<restraint::SomtaRestraint::State> belt;  // (nbelt); also the belt paths' warm start
   contact::ImpactTracker impacts;                   // (ncontact × 1)
   std::optional<fe::SeatState> seat;                // the FE seat's displacements and history
+  long seat_lagged_solves = 0;                      // steps where the coupled seat solve fell back
   double work_external = 0.0;                       // J, ∫ power of contacts, belts, joints
   double power_prev = 0.0;                          // W, at the last accepted step
   double energy0 = 0.0;                             // J, kinetic + potential at t = 0

@@ -34,9 +34,4 @@ inline std::string sample_deck(const std::string& folder) {
 
 inline std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
-// The solver's refusal of FE seats until the coupling lands (sim/solver/build_model.cpp).
-inline bool fe_seat_not_coupled(const CommandResult& r) {
-  return r.output.find("the FE seat is not yet coupled to the solver") != std::string::npos;
-}
-
 }  // namespace fe_samples

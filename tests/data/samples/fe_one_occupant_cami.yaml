@@ -1,12 +1,11 @@
-# BUG (solver, staggered FE-seat coupling): the seat loads alternate between two states from one
-# accepted step to the next (absorber forces e.g. -1204 / -291 lbf, the lap-belt load 1000 lbf / 0
-# every other sample), the absorbers jump 1 in of stroke in one step, and the seat solve finally
-# fails: "diverged at t = 0.2032 s: seat FE: equilibrium residual after bisections = 11" (the
-# full three-occupant samples/cami-a83-085 deck). The quasi-static massless seat is solved once
-# per accepted occupant step with the geometry explicit; with a stiff webbing anchored to a
-# compliant seat node the fixed-point map seat -> anchor -> belt -> seat has a gain above 1.
-# One occupant, lap belt on nodes 3 and 7 of the CAMI seat, the A83-085 pulse.
-title: bug - staggered FE seat coupling oscillates (one occupant on the CAMI seat)
+# Regression deck (tests/samples/fe_cami_run_test.cpp): one occupant, lap belt on nodes 3 and 7 of
+# the CAMI seat, the A83-085 pulse. It once showed the staggered FE-seat coupling's defect: the
+# seat loads alternated between two states from one accepted step to the next (absorber forces
+# -1204 / -291 lbf, the lap-belt load 1000 lbf / 0 every other sample) until the seat solve
+# failed at t = 0.2032 s; with a stiff webbing anchored to a compliant seat node the fixed-point
+# map seat -> anchor -> belt -> seat has a gain above 1. The coupled seat solve
+# (fe::ConfigurationLoad, docs/seat-fe.md) removed it.
+title: one occupant on the CAMI seat (FE coupling regression)
 units: english
 occupants:
   - name: aisle
@@ -25,7 +24,7 @@ occupants:
         elbow_left: -30
         elbow_right: -30
     seating: {method: settle, duration: 0.5}
-seat: !include ../../../../samples/seats/cami-a83-085-seat.yaml
+seat: !include ../../../samples/seats/cami-a83-085-seat.yaml
 surfaces:
   - {name: pan_aisle, kind: cushion, seat_nodes: [7, 3, 1, 5], thickness: 2.40}
   - {name: back_aisle, kind: cushion, seat_nodes: [3, 7, 8, 4], thickness: 2.40}
