@@ -85,9 +85,9 @@ surfaces:
   # ordered P1..P4 so that (P2 - P1) x (P3 - P2) points toward the occupant). The surfaces are the
   # rigid bases; the cushions are their zero-load thickness t0 = 2.40 in (both Figure 43 cushion
   # cards read 2.40).
-  - {name: pan_aisle, kind: cushion, seat_nodes: [7, 3, 1, 5], thickness: 2.40}
-  - {name: pan_center, kind: cushion, seat_nodes: [16, 7, 5, 14], thickness: 2.40}
-  - {name: pan_window, kind: cushion, seat_nodes: [25, 16, 14, 23], thickness: 2.40}
+  - {name: pan_aisle, kind: cushion, overhang: 3.0, seat_nodes: [7, 3, 1, 5], thickness: 2.40}
+  - {name: pan_center, kind: cushion, overhang: 3.0, seat_nodes: [16, 7, 5, 14], thickness: 2.40}
+  - {name: pan_window, kind: cushion, overhang: 3.0, seat_nodes: [25, 16, 14, 23], thickness: 2.40}
   - {name: back_aisle, kind: cushion, seat_nodes: [3, 7, 8, 4], thickness: 2.40}
   - {name: back_center, kind: cushion, seat_nodes: [7, 16, 17, 8], thickness: 2.40}
   - {name: back_window, kind: cushion, seat_nodes: [16, 25, 26, 17], thickness: 2.40}

@@ -3,8 +3,8 @@
 # Field order of the listing ASSUMED (density, E, sigma_y1, E*1, ?, sigma_y2, nu, ?, E*2),
 # digest §7.4.1. Densities check: 0.283/386 = 7.33e-4 and 0.1/386 = 2.59e-4 lbf*s^2/in^4.
 # G = E/(2(1 + nu)) with nu = 0.3 (steel) and 0.33 (aluminium), as the builder.
-# The builder's default (Options::plastic = true) is trilinear; SOM-TA itself ran the flag-1
-# elements elastic.
+# The yield data are kept as listed; the elements (elements.yaml) carry SOM-TA's flag 1, elastic,
+# so they use only E, G and the density.
 - name: 4130 steel
   E: 30.0e6
   G: 11.538e6
