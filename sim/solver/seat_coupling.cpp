@@ -52,6 +52,10 @@ double axial_stiffness(const SeatSpec& seat, const ElementSpec& e) {
 }  // namespace
 
 SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& deck_file) {
+  if (seat.coupling != "quasi_static")  // the FE module has an explicit solver; the coupling does not yet
+    throw InputError({deck_file}, "seat.coupling",
+                     "the solver couples the FE seat quasi-statically only; '" + seat.coupling +
+                         "' is not available yet (use quasi_static)");
   fe::SeatSpec spec;
   for (const NodeSpec& n : seat.nodes) spec.nodes.push_back({n.id, n.p_SN});
   for (size_t i = 0; i < seat.sections.size(); ++i) {

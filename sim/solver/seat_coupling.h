@@ -1,10 +1,11 @@
 #pragma once
 // The finite-element seat coupled to the occupants (SOM-TA 3.1, 4.3): a massless seat in
-// quasi-static equilibrium in the sled frame S, solved once per accepted occupant step under the
-// loads of that step (staggered, explicit in the geometry):
+// quasi-static equilibrium in the sled frame S, solved at every accepted occupant step under the
+// occupants' loads, which follow the seat's deflection inside the equilibrium iterations
+// (solve_seat in dynamics.cpp; docs/seat-fe.md, "Coupling to the occupants"):
 //
 //   occupant step n  ── cushion forces on seat_nodes surfaces, belt-anchor forces ──▶ nodal loads
-//   seat solve at n  ── deformed node positions ──▶ cushion planes and anchors for step n+1
+//   seat solve at n  ── deformed node positions ──▶ cushion planes and anchors, loads again ──▶ …
 //
 // Before the pulse, the supports' prescribed motions (floor warping, 14 CFR 25.562 Test 2) are
 // applied over their warp_duration; seat time is t_seat = warp_time + t.
