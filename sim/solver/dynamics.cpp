@@ -254,7 +254,10 @@ void solve_seat(const Model& m, State& s, SledMode mode) {
   std::vector<char> in_range0(m.contacts.size());
   for (size_t i = 0; i < m.contacts.size(); ++i) in_range0[i] = s.contact_result[i].point.in_range;
   fe::ConfigurationLoad occupants{
-      [&](const fe::SeatState&) { return rate_part + elastic_load_on_seat(m, s, in_range0); }, m.seat->load_dofs};
+      // The explicit return type evaluates the sum here; a deduced one would be an Eigen
+      // expression holding the temporary load after it is destroyed.
+      [&](const fe::SeatState&) -> Eigen::VectorXd { return rate_part + elastic_load_on_seat(m, s, in_range0); },
+      m.seat->load_dofs};
   occupants.tolerance = std::max(1.0, 1e-6 * total.lpNorm<Eigen::Infinity>());  // ≥ 1 N: cushion edges
   const fe::SeatState committed = *s.seat;
   try {
