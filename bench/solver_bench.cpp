@@ -2,7 +2,8 @@
 // SOM-TA Part 572 50th and the 15-segment Hybrid III 50th, in free flight and seated under a
 // 16 g pulse with cushion, back and floor contacts (and once with a belt) (each step: 4 evaluations of kinematics,
 // contacts, belts, joint resistance and ABA, then the history commit of the accepted step); and
-// one whole simulate() of the seated SOM-TA occupant (initial seating, then 0.2 s at 1 g).
+// one whole simulate() of the seated SOM-TA occupant (initial seating, then 0.2 s at 1 g); the
+// whole CAMI A83-085 run.
 // Decks: tests/data/solver/*.yaml.
 #include <benchmark/benchmark.h>
 
@@ -68,12 +69,29 @@ void BM_Simulate_Somta12_Seated_0p2s(benchmark::State& st) {
   st.counters["steps"] = static_cast<double>(steps);
 }
 
+// The SOM-TA validation case, CAMI A83-085 (samples/cami-a83-085): three 12-segment occupants
+// settled for 0.5 s on the coupled FE seat, then the 0.3 s pulse (dopri5), channels every 0.1 ms.
+// The target is well under 1 s on one core.
+void BM_Simulate_CamiA83085(benchmark::State& st) {
+  const Model m = build_model(sim::load_deck(std::string(SEATSIM_SOURCE_DIR) + "/samples/cami-a83-085/deck.yaml"));
+  sim::RunFacts facts;
+  for (auto _ : st) {
+    const sim::Recording rec = simulate(m);
+    facts = rec.facts;
+    benchmark::DoNotOptimize(rec.time.data());
+  }
+  st.counters["steps"] = static_cast<double>(facts.steps);
+  st.counters["rejected"] = static_cast<double>(facts.rejected_steps);
+  st.counters["lagged_seat_solves"] = static_cast<double>(facts.seat_lagged_solves);
+}
+
 BENCHMARK(BM_Rk4_Somta12_FreeFlight);
 BENCHMARK(BM_Rk4_Somta12_PulseContacts);
 BENCHMARK(BM_Rk4_Somta12_PulseContactsBelt)->MinTime(2.0);
 BENCHMARK(BM_Rk4_Hybrid3_15_FreeFlight);
 BENCHMARK(BM_Rk4_Hybrid3_15_PulseContacts);
 BENCHMARK(BM_Simulate_Somta12_Seated_0p2s)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Simulate_CamiA83085)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -41,4 +41,24 @@ SeatState initial_state(const SeatModel& m) {
   return s;
 }
 
+SeatCheckpoint checkpoint(const SeatState& s) {
+  return {s.time,           s.node_u_W,       s.node_R_W,      s.prescribed_rotation, s.beam_history, s.absorber_stroke,
+          s.beam_result,    s.absorber_force, s.reaction,      s.external_load,       s.user_load};
+}
+
+void restore(const SeatCheckpoint& c, SeatState& s) {
+  s.time = c.time;
+  s.node_u_W = c.node_u_W;
+  s.node_R_W = c.node_R_W;
+  s.prescribed_rotation = c.prescribed_rotation;
+  s.beam_history = c.beam_history;
+  s.absorber_stroke = c.absorber_stroke;
+  s.beam_result = c.beam_result;
+  s.absorber_force = c.absorber_force;
+  s.reaction = c.reaction;
+  s.external_load = c.external_load;
+  s.user_load = c.user_load;
+  s.ws.factor.valid = false;
+}
+
 }  // namespace sim::fe

@@ -111,6 +111,7 @@ struct SeatWorkspace {
   Eigen::SparseMatrix<double> K_free;     // free–free block, pattern of the element connectivity
   TangentFactorisation factor;             // its LU (pattern analysed once)
   std::vector<int> coupled_nodes;          // nodes a configuration load couples (in the pattern)
+  Eigen::MatrixXd load_stiffness;          // −∂L/∂u of the last configuration load (reused like K_T)
 };
 
 struct SeatState {
@@ -138,5 +139,22 @@ struct SeatState {
 };
 
 SeatState initial_state(const SeatModel& model);
+
+// A converged state without its scratch (a copy of a SeatState also copies the dense tangent and
+// the solver workspace): what a caller keeps to undo a solve.
+struct SeatCheckpoint {
+  double time = 0.0;
+  std::vector<Eigen::Vector3d> node_u_W;
+  std::vector<Eigen::Matrix3d> node_R_W;
+  std::vector<double> prescribed_rotation;
+  std::vector<BeamHistory> beam_history;
+  std::vector<double> absorber_stroke;
+  std::vector<BeamResult> beam_result;
+  std::vector<double> absorber_force;
+  Eigen::VectorXd reaction, external_load, user_load;
+};
+SeatCheckpoint checkpoint(const SeatState& state);
+// Back to the checkpoint; the factorised tangent is dropped (it belonged to the undone solve).
+void restore(const SeatCheckpoint& checkpoint, SeatState& state);
 
 }  // namespace sim::fe

@@ -274,8 +274,12 @@ SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, con
   SolveReport report;
   const double t0 = s.time;
   const Eigen::VectorXd load0 = s.user_load;
-  Eigen::MatrixXd stiffness = load_stiffness(m, s, load);
+  // The load's stiffness: none for a constant load; else differentiated now, or, with
+  // reuse_tangent, the last solve's estimate (Newton re-differentiates when convergence is slow).
+  Eigen::MatrixXd constant_load;
+  Eigen::MatrixXd& stiffness = load.dofs.empty() ? constant_load : s.ws.load_stiffness;
   if (!load.dofs.empty()) {
+    if (!o.reuse_tangent || stiffness.rows() != m.ndof()) stiffness = load_stiffness(m, s, load);
     std::vector<int> nodes = coupled_nodes(m, load, stiffness);
     if (nodes != s.ws.coupled_nodes) {  // a new sparsity pattern
       s.ws.coupled_nodes = std::move(nodes);

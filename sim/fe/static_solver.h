@@ -14,8 +14,9 @@ struct SolveOptions {
   double force_tolerance = 1e-8;  // converged when |r| ≤ tol·max(|F^E|, |F^I|, 1 N)
   int max_iterations = 30;
   int max_bisections = 10;  // of a step that fails to converge
-  // Modified Newton: keep the factorised K_T between iterations and solves (SOM-TA re-forms K_T
-  // only at selected steps); re-form when convergence stalls.
+  // Modified Newton: keep the factorised K_T (and a configuration load's stiffness) between
+  // iterations and solves (SOM-TA re-forms K_T only at selected steps); re-form when convergence
+  // stalls.
   bool reuse_tangent = false;
 };
 

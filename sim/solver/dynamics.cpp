@@ -259,13 +259,13 @@ void solve_seat(const Model& m, State& s, SledMode mode) {
       [&](const fe::SeatState&) -> Eigen::VectorXd { return rate_part + elastic_load_on_seat(m, s, in_range0); },
       m.seat->load_dofs};
   occupants.tolerance = std::max(1.0, 1e-6 * total.lpNorm<Eigen::Infinity>());  // ≥ 1 N: cushion edges
-  const fe::SeatState committed = *s.seat;
+  const fe::SeatCheckpoint committed = fe::checkpoint(*s.seat);
   try {
     fe::SolveOptions coupled = options;
     coupled.max_bisections = 3;  // a jump does not go away in smaller steps: fall back soon
     fe::solve_equilibrium(fe, *s.seat, t_seat, occupants, coupled);
   } catch (const DivergenceError&) {
-    *s.seat = committed;
+    fe::restore(committed, *s.seat);
     ++s.seat_lagged_solves;
     try {
       fe::solve_equilibrium(fe, *s.seat, t_seat, total, options);
