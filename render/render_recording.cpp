@@ -101,7 +101,11 @@ FramePixels render_frame(GlRenderer& gl, const ViewPlan& plan, const sim::Record
 RenderResult render_recording(const sim::Recording& rec, const std::filesystem::path& out_dir,
                               const RenderOptions& options) {
   RenderResult result;
-  if (options.gltf && !rec.snapshots.empty()) {
+  // The animation holds the occupants' ellipsoids and the surfaces (not yet the seat beams): a
+  // seat-only run has nothing for it.
+  const bool animated = !rec.snapshots.empty() &&
+                        (!rec.snapshots.front().ellipsoids.empty() || !rec.snapshots.front().surfaces.empty());
+  if (options.gltf && animated) {
     result.gltf = out_dir / "animation.glb";
     write_gltf_animation(rec, result.gltf);
   }

@@ -167,5 +167,31 @@ TEST(CamiOneOccupantRun, SeatLoadsDoNotAlternateBetweenSamples) {
   }
 }
 
+// A seat-only deck (tests/data/samples/seat_only_warp.yaml): the CAMI seat under the floor warp
+// alone. With no load on the structure its support reactions balance: the forces sum to zero (to
+// the solver's residual, far below the reactions themselves), and the warp does load the seat.
+TEST(SeatOnlyRun, WarpReactionsBalance) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("seatsim_seat_only_" + std::to_string(getpid()));
+  std::filesystem::remove_all(out);
+  const std::string deck = (std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / "seat_only_warp.yaml").string();
+  const CommandResult r = run_seatsim("--quiet run " + quoted(deck) + " -o " + quoted(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out / "animation.glb"));  // nothing to animate without occupants
+  const sim::Recording rec = sim::read_recording(out);
+  std::filesystem::remove_all(out);
+  for (const char axis : {'x', 'y', 'z'}) {
+    double sum = 0.0, largest = 0.0;
+    for (int node : {9, 13, 18, 22}) {
+      const sim::Channel* c = rec.find("seat.reaction.n" + std::to_string(node) + ".force." + axis);
+      ASSERT_NE(c, nullptr) << node << axis;
+      sum += c->values.back();
+      largest = std::max(largest, std::abs(c->values.back()));
+    }
+    EXPECT_LT(std::abs(sum), 1e-6 * largest + 1e-3) << axis;
+    if (axis == 'z') EXPECT_GT(largest, 100.0);  // the warp loads the seat (a mechanism would not)
+  }
+}
+
 }  // namespace
 }  // namespace fe_samples
