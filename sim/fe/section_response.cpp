@@ -13,6 +13,21 @@ SectionResponse integrate_section(const Section& section, const Material& materi
   trial.resize(n);
   stress.resize(n);
   SectionResponse r;
+  if (material.elastic()) {  // σ = E·ε everywhere: no fibre update, the point states stay as they are
+    double a = 0.0, ay = 0.0, az = 0.0, ayy = 0.0, ayz = 0.0, azz = 0.0;  // Σ w·(1, y, z, y², yz, z²)
+    for (size_t k = 0; k < n; ++k) {
+      const SectionPoint& p = section.points[k];
+      const double y = -radial_scale[k] * p.y, z = radial_scale[k] * p.z;  // b = (1, y, z)
+      stress[k] = material.E * (e[0] + y * e[1] + z * e[2]);
+      trial[k] = committed[k];
+      a += p.area, ay += p.area * y, az += p.area * z;
+      ayy += p.area * y * y, ayz += p.area * y * z, azz += p.area * z * z;
+    }
+    r.S << a, ay, az, ay, ayy, ayz, az, ayz, azz;
+    r.S *= material.E;
+    r.s = r.S * e;
+    return r;
+  }
   for (size_t k = 0; k < n; ++k) {
     const SectionPoint& p = section.points[k];
     const Eigen::Vector3d b(1.0, -radial_scale[k] * p.y, radial_scale[k] * p.z);
