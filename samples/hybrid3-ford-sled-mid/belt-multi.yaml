@@ -1,5 +1,5 @@
-# The source's restraint (madymo-hybrid3.md §7) as seatsim multi-segment belts, for when `type: multi`
-# is wired into the solver. Use it in place of the deck's belts:   belts: !include belt-multi.yaml
+# The source's restraint (madymo-hybrid3.md §7) as seatsim multi-segment belts (`type: multi`).
+# Use it in place of the deck's belts:   belts: !include belt-multi.yaml
 # Belt system 1 (3 segments): retractor -> D-ring -> over the upper torso -> inboard tunnel anchor.
 # Belt system 2 (2 segments): tunnel anchor -> over the lower torso -> outboard lap anchor.
 # Differences from MADYMO 4.1 that the deck format imposes (docs/samples-hybrid3-tti.md):

@@ -1,6 +1,7 @@
 #include "sim/solver/build_model.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -165,14 +166,90 @@ int torso_ellipsoid(const Model& m, int occupant, bool upper) {
   return -1;
 }
 
+restraint::WebbingParams webbing_of(const BeltSpec& b) {
+  restraint::WebbingParams w;
+  w.loading = b.webbing;
+  // Default unloading: 5x the first loading slope (docs/belts.md): stiff, so a cycle dissipates.
+  const double first_slope = (b.webbing.y()[1] - b.webbing.y()[0]) / (b.webbing.x()[1] - b.webbing.x()[0]);
+  w.unloading_slope = b.unloading_slope.value_or(5.0 * first_slope);
+  w.slack = b.slack;
+  return w;
+}
+
+// An anchor of a belt: in its frame (sled or ground), or carried by an FE seat node.
+MultiBeltPoint anchor_point(const std::string& name, const AnchorSpec& a, const Model& m) {
+  MultiBeltPoint p;
+  p.name = name;
+  p.p_FA = a.p_SA;
+  if (a.attached_to == "ground") p.attached.to = Attachment::To::Ground;
+  if (a.attached_to.rfind("node:", 0) == 0) {
+    const fe::SeatModel& fe = m.seat->fe;
+    p.node = fe.node_index(std::stoi(a.attached_to.substr(5)));
+    p.arm = a.p_SA - fe.node_p0_W[p.node];
+  }
+  return p;
+}
+
+// type: multi (MADYMO §7): the path's names become anchors or body points, the retractor's anchor
+// first; one webbing law and slip friction for all segments (the deck's).
+void add_multi_belt(const BeltSpec& b, const std::string& deck, Model& m) {
+  const std::string key = "belts." + b.name;
+  int occupant = -1;
+  for (size_t i = 0; i < m.occupants.size(); ++i)
+    if (m.occupants[i].name == b.occupant) occupant = static_cast<int>(i);
+  std::vector<std::string> names = b.path;
+  if (b.retractor && names.back() == b.retractor->at) std::reverse(names.begin(), names.end());
+  if (b.retractor && names.front() != b.retractor->at)
+    throw InputError({deck}, key + ".retractor.at", "the retractor must sit at an end of the path (" + names.front() +
+                                                        " or " + names.back() + "), not at '" + b.retractor->at + "'");
+  std::vector<MultiBeltPoint> path;
+  for (const std::string& name : names) {
+    if (const auto a = b.anchors.find(name); a != b.anchors.end()) {
+      path.push_back(anchor_point(name, a->second, m));
+      continue;
+    }
+    MultiBeltPoint p;
+    p.name = name;
+    for (size_t i = 0; i < m.ellipsoids.size(); ++i)
+      if (m.ellipsoids[i].name == name) p.ellipsoid = static_cast<int>(i);
+    if (p.ellipsoid < 0)
+      throw InputError({deck}, key + ".path", "'" + name + "' is neither an anchor of this belt nor an ellipsoid (occupant.ellipsoid)");
+    path.push_back(p);
+  }
+  if (path.front().ellipsoid >= 0 || path.back().ellipsoid >= 0)
+    throw InputError({deck}, key + ".path", "a belt path starts and ends at anchors");
+  std::vector<restraint::BeltSegmentParams> segments(path.size() - 1);
+  for (restraint::BeltSegmentParams& s : segments) {
+    s.webbing = webbing_of(b);
+    s.friction = b.slip_friction;
+  }
+  for (size_t i = 1; i < segments.size(); ++i) segments[i].webbing.slack = 0.0;  // one slack, in the first segment
+  std::optional<restraint::RetractorParams> retractor;
+  if (b.retractor) {
+    restraint::RetractorParams r;
+    if (b.retractor->lock_time) r.lock_time = *b.retractor->lock_time;
+    r.lock_acceleration = b.retractor->lock_acceleration;
+    // The deck gives pay-out against force; the retractor wants force against pay-out.
+    r.spool = b.retractor->payout ? Table1D(b.retractor->payout->y(), b.retractor->payout->x(), Table1D::Outside::Linear)
+                                  : Table1D({0.0, 1.0}, {0.0, 1e12}, Table1D::Outside::Linear);  // no film spool: rigid
+    retractor = r;
+  }
+  try {
+    MultiBeltModel mb{b.name, occupant, restraint::SegmentBelt(segments, retractor)};
+    mb.path = std::move(path);
+    mb.width = b.width;
+    m.multi_belts.push_back(std::move(mb));
+  } catch (const std::invalid_argument& e) {
+    throw InputError({deck}, key, e.what());
+  }
+}
+
 void add_belt(const BeltSpec& b, const std::string& deck, Model& m) {
   const std::string key = "belts." + b.name;
+  if (b.type == "multi") return add_multi_belt(b, deck, m);
   if (b.retractor)
     throw InputError({deck}, key + ".retractor", "retractors are not yet wired into the solver for lap, shoulder and "
                                                  "harness belts (remove it, or model the pay-out as slack)");
-  if (b.type == "multi")
-    throw InputError({deck}, key + ".type", "multi-segment belts are not yet wired into the solver (use lap, "
-                                            "shoulder_left, shoulder_right or harness)");
   int occupant = -1;
   for (size_t i = 0; i < m.occupants.size(); ++i)
     if (m.occupants[i].name == b.occupant) occupant = static_cast<int>(i);
@@ -181,12 +258,7 @@ void add_belt(const BeltSpec& b, const std::string& deck, Model& m) {
            : b.type == "shoulder_left"  ? restraint::SomtaBeltKind::ShoulderLeft
            : b.type == "shoulder_right" ? restraint::SomtaBeltKind::ShoulderRight
                                         : restraint::SomtaBeltKind::DoubleHarness;
-  restraint::WebbingParams w;
-  w.loading = b.webbing;
-  // Default unloading: 5x the first loading slope (docs/belts.md): stiff, so a cycle dissipates.
-  const double first_slope = (b.webbing.y()[1] - b.webbing.y()[0]) / (b.webbing.x()[1] - b.webbing.x()[0]);
-  w.unloading_slope = b.unloading_slope.value_or(5.0 * first_slope);
-  w.slack = b.slack;
+  const restraint::WebbingParams w = webbing_of(b);
   r.lap_webbing = w;
   r.shoulder_webbing = w;
   r.shoulder_webbing.slack = 0.0;  // SOM-TA's slack is one input, taken up in the lap belt
@@ -259,6 +331,10 @@ std::vector<int> seat_load_dofs(const Model& m) {
     for (int node : b.anchor_node)
       if (node >= 0)
         for (int k = 0; k < 6; ++k) dofs.insert(6 * node + k);
+  for (const MultiBeltModel& b : m.multi_belts)
+    for (const MultiBeltPoint& p : b.path)
+      if (p.node >= 0)
+        for (int k = 0; k < 6; ++k) dofs.insert(6 * p.node + k);
   std::vector<int> free;
   for (int d : dofs)
     if (m.seat->fe.dof_code[d] == fe::DofCode::Free) free.push_back(d);

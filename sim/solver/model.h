@@ -22,6 +22,7 @@
 #include "sim/core/recording.h"
 #include "sim/multibody/tree.h"
 #include "sim/pulse/crash_pulse.h"
+#include "sim/restraint/segment_belt.h"
 #include "sim/restraint/somta_restraint.h"
 #include "sim/solver/joint_resistance_model.h"
 #include "sim/solver/seat_coupling.h"
@@ -124,6 +125,30 @@ struct BeltModel {
   std::vector<std::string> straps;  // shoulder straps, in the restraint's order: shoulder_left, shoulder_right
 };
 
+// A MADYMO multi-segment belt (madymo-hybrid3.md §7; restraint::SegmentBelt): straight segments
+// between the points of its path, each an anchor (sled, ground or seat node) or a point fixed on a
+// body where the webbing crosses it (MADYMO's body points). The body points are found when the
+// belts are fitted after seating: the point of the body's contact ellipsoid facing the straight
+// line between its path neighbours. Material slips through the junctions (capstan rule) and pays
+// out of the retractor at the first point.
+struct MultiBeltPoint {
+  std::string name;                              // anchor name or occupant.ellipsoid
+  int ellipsoid = -1;                            // a body point on this ellipsoid, or an anchor:
+  Attachment attached;                           //   in the sled or ground frame,
+  Eigen::Vector3d p_FA = Eigen::Vector3d::Zero();  //   at this point of that frame (m),
+  int node = -1;                                 //   or carried by this FE seat node
+  Eigen::Vector3d arm = Eigen::Vector3d::Zero();   //   at this arm from it at t0 (S, m)
+};
+
+struct MultiBeltModel {
+  MultiBeltModel(std::string n, int occ, restraint::SegmentBelt b) : name(std::move(n)), occupant(occ), belt(std::move(b)) {}
+  std::string name;
+  int occupant = 0;
+  restraint::SegmentBelt belt;
+  std::vector<MultiBeltPoint> path;  // (nsegment + 1), the retractor's anchor first
+  double width = 0.05;               // m
+};
+
 struct Model {
   std::string title;
   UnitSystem deck_units = UnitSystem::SI;
@@ -136,6 +161,7 @@ struct Model {
   std::vector<SceneMesh> scene_meshes;  // the same meshes for the renderer
   std::vector<ContactModel> contacts;
   std::vector<BeltModel> belts;
+  std::vector<MultiBeltModel> multi_belts;
   std::optional<SeatCouplingModel> seat;  // the FE seat, when the deck has one
   pulse::CrashPulse pulse{pulse::CrashPulseSpec{}};
   std::map<std::string, std::string> pulse_facts;  // for the manifest

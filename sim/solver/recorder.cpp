@@ -93,6 +93,21 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
       });
     }
   }
+  for (size_t k = 0; k < m.multi_belts.size(); ++k) {  // per segment (1-based) and junction; the retractor
+    const MultiBeltModel& b = m.multi_belts[k];
+    const std::string prefix = "belt." + b.name;
+    for (int i = 0; i < b.belt.nsegment(); ++i) {
+      const std::string seg = prefix + ".segment" + std::to_string(i + 1);
+      add(seg + ".force", "N", "belts", "force", [k, i](const Model&, const State& s) { return s.multi_belt_result[k].force[i]; });
+      add(seg + ".strain", "1", "belts", "dimensionless", [k, i](const Model&, const State& s) { return s.multi_belt_result[k].strain[i]; });
+      if (i > 0)  // material moved from segment i into segment i + 1 through their junction
+        add(prefix + ".junction" + std::to_string(i) + ".slip", "m", "belts", "length",
+            [k, i](const Model&, const State& s) { return s.multi_belt_result[k].slip[i]; });
+    }
+    add(prefix + ".payout", "m", "belts", "length", [k](const Model&, const State& s) { return s.multi_belt_result[k].payout; });
+    add(prefix + ".locked", "1", "belts", "dimensionless",
+        [k](const Model&, const State& s) { return s.multi_belt_result[k].locked ? 1.0 : 0.0; });
+  }
   if (m.seat) {
     const fe::SeatModel& fe = m.seat->fe;
     for (size_t k = 0; k < m.seat->support_node.size(); ++k) {
@@ -160,6 +175,13 @@ void Recorder::snapshot(const Model& m, const State& s) {
       const double force = j == 0 ? out.lap.tension : (j - 1 < out.shoulders.size() ? out.shoulders[j - 1].tension : 0.0);
       snap.belts.push_back({m.belts[k].name + (j == 0 ? ".lap" : ".shoulder"), lines[j], force, m.belts[k].width});
     }
+  }
+  for (size_t k = 0; k < m.multi_belts.size(); ++k) {  // each segment a straight ribbon
+    const std::vector<Eigen::Vector3d> path = multi_belt_path_W(m, s, k);
+    const restraint::SegmentBelt::Output& out = s.multi_belt_result[k];
+    for (size_t i = 0; i + 1 < path.size(); ++i)
+      snap.belts.push_back({m.multi_belts[k].name + ".segment" + std::to_string(i + 1), {path[i], path[i + 1]},
+                            i < out.force.size() ? out.force[i] : 0.0, m.multi_belts[k].width});
   }
   for (size_t i = 0; i < m.surfaces.size(); ++i) {
     const SurfaceModel& f = m.surfaces[i];

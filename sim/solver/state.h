@@ -49,6 +49,9 @@ struct State {
   std::vector<contact::Ellipsoid> ellipsoid_W;      // (nellipsoid)
   std::vector<ContactResult> contact_result;        // (ncontact)
   std::vector<restraint::SomtaRestraintOutput> belt_result;  // (nbelt)
+  std::vector<restraint::SegmentBelt::State> multi_belt;           // (nmulti_belt)
+  std::vector<restraint::SegmentBelt::Output> multi_belt_result;   // (nmulti_belt)
+  std::vector<std::vector<Eigen::Vector3d>> multi_belt_p_B;        // (nmulti_belt)(npoint) body points, set by fit_belts
   mb::BodyForces f_ext_W;                           // (nbody) contact and belt forces
   mb::VecX qfrc_joint;                              // (nv) joint resistance
   mb::VecX qdd;                                     // (nv)
