@@ -253,6 +253,25 @@ std::string rating_text(const sim::TestOverlay& o) {
   return "R = " + format_fixed(o.rating->overall, 3) + ", " + o.rating->grade;
 }
 
+// A criterion's limit drawn across a panel as a dashed grey line, where the limit is in the
+// channel's own unit (a force limit on a force channel; not HIC on an acceleration), on the side
+// of zero where the criterion found its peak (a compressive load may be negative).
+std::vector<Series> limit_lines(const sim::Recording& rec, const Curve& c, sim::UnitSystem units) {
+  std::vector<Series> lines;
+  if (c.time.empty() || c.values.empty()) return lines;
+  for (const sim::CriterionResult& r : rec.criteria) {
+    if (r.channel != c.name || !r.limit || r.unit != c.unit) continue;
+    const size_t at = static_cast<size_t>(std::lower_bound(c.time.begin(), c.time.end(), r.t_start) - c.time.begin());
+    const double side = c.values[std::min(at, c.values.size() - 1)] < 0.0 ? -1.0 : 1.0;
+    Series line = to_series({c.name, c.unit, {c.time.front(), c.time.back()}, {side * *r.limit, side * *r.limit}}, units,
+                            {0.45, 0.45, 0.45}, Dash::Dashed,
+                            "limit: " + r.label + (r.regulation.empty() ? "" : " (" + r.regulation + ")"));
+    line.width = 1.0;
+    lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
 Section time_history_section(const sim::Recording& rec, const ReportOptions& opt) {
   const sim::UnitSystem units = units_of(rec, opt);
   Section s{"time_histories", "Time histories", {}, true};
@@ -270,7 +289,10 @@ Section time_history_section(const sim::Recording& rec, const ReportOptions& opt
         plot.series.push_back(std::move(t));
       }
     }
-    const bool has_test = plot.series.size() > p.curves.size();
+    const size_t ncurves_and_tests = plot.series.size();
+    for (const Curve& c : p.curves)
+      for (Series& line : limit_lines(rec, c, units)) plot.series.push_back(std::move(line));
+    const bool has_test = ncurves_and_tests > p.curves.size();
     s.blocks.push_back(Figure{p.id, p.title + (has_test ? "; dashed: test, with its ISO/TS 18571 rating" : ""), plot});
   }
   if (panels.empty()) s.blocks.push_back(Paragraph{"No channels match the report's naming convention.", Style::Note});

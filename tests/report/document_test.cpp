@@ -84,6 +84,33 @@ TEST(BuildDocument, MinimumPulseDrawnBehindTheSledAcceleration) {
   EXPECT_NEAR(*std::max_element(plot.series[1].y.begin(), plot.series[1].y.end()), 16.2, 0.01);
 }
 
+// A criterion's limit goes on the time-history panel of its channel when the units agree, on the
+// side of zero where the criterion found its peak (the synthetic lumbar load is compressive,
+// negative); HIC (unit 1) is not drawn on the head acceleration.
+TEST(BuildDocument, LimitsDrawnOnTheirChannelsPanels) {
+  const Document d = build_document(report_test::make_recording(), ReportOptions{});
+  const Section* s = find_section(d, "time_histories");
+  ASSERT_NE(s, nullptr);
+  int lumbar_limits = 0, head_limits = 0;
+  for (const Block& b : s->blocks) {
+    const Figure* f = std::get_if<Figure>(&b);
+    if (!f) continue;
+    const PlotSpec& plot = std::get<PlotSpec>(f->body);
+    for (const Series& line : plot.series) {
+      if (line.label.rfind("limit: ", 0) != 0) continue;
+      if (line.label.find("Lumbar") != std::string::npos) {
+        ++lumbar_limits;
+        ASSERT_EQ(line.y.size(), 2u);
+        EXPECT_NEAR(line.y[0], -6.672, 1e-9);  // kN: the synthetic deck is SI, forces shown in kN
+        EXPECT_EQ(line.dash, Dash::Dashed);
+      }
+      if (line.label.find("HIC") != std::string::npos) ++head_limits;
+    }
+  }
+  EXPECT_EQ(lumbar_limits, 3);  // one per occupant
+  EXPECT_EQ(head_limits, 0);
+}
+
 // 150 seat elements make the element table longer than a page: it must continue on the next
 // page with its header repeated, and no row may run past the bottom margin.
 TEST(PdfTables, LongTableSplitsWithRepeatedHeader) {
