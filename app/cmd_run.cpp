@@ -34,6 +34,9 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   rec.facts.program_version = seatsim::kVersion;
   rec.facts.deck_path = deck.path.filename().string();  // not the absolute path: outputs do not depend on where the deck is
   rec.scene.subtitle = deck.seat.name.empty() ? deck.description : deck.seat.name;
+  rec.scene.seat = deck.seat.type.empty() ? "none (surfaces only)"
+                   : deck.seat.type == "fe" ? (deck.seat.name.empty() ? "finite-element seat" : deck.seat.name)
+                                            : "rigid seat" + (deck.seat.name.empty() ? "" : ": " + deck.seat.name);
   sim::solver::add_test_data(deck.test_data, deck.path.string(), rec);
   if (model.regulation != "none" && rec.time.size() >= 2)  // none when the run diverged while seating
     sim::evaluate_criteria(rec, sim::solver::criteria_mapping(model), sim::find_regulation(model.regulation));

@@ -219,4 +219,16 @@ std::vector<Figure> pulse_figures(const std::vector<const sim::Recording*>& runs
   return figures;
 }
 
+std::string seat_description(const sim::Recording& rec) {
+  // Recordings written before the scene named its seat: the subtitle (the seat's name or the deck's description).
+  std::string seat = !rec.scene.seat.empty() ? rec.scene.seat : rec.scene.subtitle.empty() ? "(not named)" : rec.scene.subtitle;
+  if (!rec.snapshots.empty() && !rec.snapshots.front().beams.empty()) {
+    const auto& beams = rec.snapshots.front().beams;
+    const long absorbers = std::count_if(beams.begin(), beams.end(), [](const sim::SnapBeam& b) { return b.is_absorber; });
+    seat += "; " + std::to_string(beams.size()) + " beam elements";
+    if (absorbers) seat += " (" + std::to_string(absorbers) + " energy absorbers)";
+  }
+  return seat;
+}
+
 }  // namespace report

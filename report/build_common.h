@@ -62,4 +62,7 @@ std::string slug(std::string_view text);
 
 std::string capitalize(std::string_view text);
 
+// The seat for the manifests: its name and kind, and the beam and absorber count of an FE seat.
+std::string seat_description(const sim::Recording& rec);
+
 }  // namespace report

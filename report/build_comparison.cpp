@@ -28,7 +28,7 @@ Section facts_section(const sim::Recording& a, const sim::Recording& b, const st
     t.row_fail.push_back(false);
   };
   row("Title", a.scene.title, b.scene.title);
-  row("Seat", a.scene.subtitle, b.scene.subtitle);
+  row("Seat", seat_description(a), seat_description(b));
   row("Deck", a.facts.deck_path, b.facts.deck_path);
   row("Deck hash", a.facts.deck_hash, b.facts.deck_hash);
   row("Program version", a.facts.program_version, b.facts.program_version);

@@ -86,16 +86,6 @@ Section summary_section(const sim::Recording& rec, const ReportOptions& opt) {
   return s;
 }
 
-std::string seat_description(const sim::Recording& rec) {
-  std::string seat = rec.scene.subtitle.empty() ? "(not named)" : rec.scene.subtitle;
-  if (!rec.snapshots.empty()) {
-    const auto& beams = rec.snapshots.front().beams;
-    const long absorbers = std::count_if(beams.begin(), beams.end(), [](const sim::SnapBeam& b) { return b.is_absorber; });
-    seat += "; " + std::to_string(beams.size()) + " beam elements";
-    if (absorbers) seat += " (" + std::to_string(absorbers) + " energy absorbers)";
-  }
-  return seat;
-}
 
 std::string restraint_description(const sim::Recording& rec) {
   if (rec.snapshots.empty() || rec.snapshots.front().belts.empty()) return "none recorded";

@@ -9,11 +9,11 @@ description: >
   Pulse: SYNTHETIC - the low-severity test pulse (23.5 g peak) is only a curve in
   the source's Fig. 4; reconstructed by constant-dV scaling of the tabulated mid pulse
   (a(t) = s a_mid(s t), s = 23.5/27.5), madymo-hybrid3.md section 14 #15.
-  Belt: the source's 5-segment three-point belt with retractor cannot run yet (type multi is not
-  wired into the solver; belt-multi.yaml holds it); this deck uses the closest SOM-TA belts - a
-  lap belt with the source's lap webbing and a left shoulder belt (D-ring on the left, to the
-  inboard tunnel anchor) with the source's shoulder webbing, at the source's anchor positions,
-  without the film-spool retractor. The source has no knee bolster (no knee contact).
+  Belt: the closest SOM-TA belts - a lap belt with the source's lap webbing and a left shoulder
+  belt (D-ring on the left, to the inboard tunnel anchor) with the source's shoulder webbing, at
+  the source's anchor positions, without the film-spool retractor. The source's 5-segment belt
+  with retractor runs as type multi from belt-multi.yaml (docs/belts.md compares the two). The
+  source has no knee bolster (no knee contact).
 units: SI
 occupants:
   - name: driver

@@ -6,11 +6,11 @@ description: >
   Hybrid III 50th (MADYMO 3D 15-segment database) on the Ford hard-seat sled with the source's
   seat cushion, seat back, floor and toe-board planes and their tabulated Ford characteristics.
   Pulse: the source's tabulated mid-severity function 1 (peak 27.5 g at 45 ms, dV 15.3 m/s).
-  Belt: the source's 5-segment three-point belt with retractor cannot run yet (type multi is not
-  wired into the solver; belt-multi.yaml holds it); this deck uses the closest SOM-TA belts - a
-  lap belt with the source's lap webbing and a left shoulder belt (D-ring on the left, to the
-  inboard tunnel anchor) with the source's shoulder webbing, at the source's anchor positions,
-  without the film-spool retractor. The source has no knee bolster (no knee contact).
+  Belt: the closest SOM-TA belts - a lap belt with the source's lap webbing and a left shoulder
+  belt (D-ring on the left, to the inboard tunnel anchor) with the source's shoulder webbing, at
+  the source's anchor positions, without the film-spool retractor. The source's 5-segment belt
+  with retractor runs as type multi from belt-multi.yaml (docs/belts.md compares the two). The
+  source has no knee bolster (no knee contact).
 units: SI
 occupants:
   - name: driver

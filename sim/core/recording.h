@@ -43,6 +43,7 @@ struct OccupantInfo {
 struct SceneInfo {
   std::string title;               // deck title, printed on every frame
   std::string subtitle;            // second line (e.g. the seat)
+  std::string seat;                // the seat as the manifest names it: "CAMI ... (fe)", "rigid", "none"
   UnitSystem deck_units = UnitSystem::SI;  // the grid is 1 ft when english, 0.25 m when SI
   std::vector<OccupantInfo> occupants;
   std::vector<SceneMesh> meshes;

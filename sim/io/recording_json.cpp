@@ -138,7 +138,7 @@ Snapshot snapshot_from_json(const json& j) {
 }
 
 json to_json(const SceneInfo& s) {
-  json j{{"title", s.title}, {"subtitle", s.subtitle}, {"deck_units", unit_system_name(s.deck_units)},
+  json j{{"title", s.title}, {"subtitle", s.subtitle}, {"seat", s.seat}, {"deck_units", unit_system_name(s.deck_units)},
          {"strip_times", s.strip_times}};
   j["occupants"] = json::array();
   for (const OccupantInfo& o : s.occupants) j["occupants"].push_back({{"name", o.name}, {"model", o.model}, {"mass", o.mass}});
@@ -158,6 +158,7 @@ SceneInfo scene_from_json(const json& j) {
   SceneInfo s;
   s.title = j.at("title");
   s.subtitle = j.at("subtitle");
+  s.seat = j.value("seat", std::string());
   s.deck_units = j.at("deck_units") == "english" ? UnitSystem::English : UnitSystem::SI;
   s.strip_times = j.at("strip_times").get<std::vector<double>>();
   for (const json& o : j.at("occupants")) s.occupants.push_back({o.at("name"), o.at("model"), o.at("mass")});

@@ -111,6 +111,26 @@ TEST(BuildDocument, LimitsDrawnOnTheirChannelsPanels) {
   EXPECT_EQ(head_limits, 0);
 }
 
+// The manifest's Seat row names the seat (not the deck's description) and counts beams only when
+// there is an FE seat.
+TEST(BuildDocument, ManifestSeatRowNamesTheSeat) {
+  auto seat_row = [](const Document& d) {
+    for (const Block& b : find_section(d, "manifest")->blocks)
+      if (const Table* t = std::get_if<Table>(&b))
+        for (const auto& row : t->rows)
+          if (!row.empty() && row[0].text == "Seat") return row[1].text;
+    return std::string("(no row)");
+  };
+  sim::Recording fe = report_test::make_recording();
+  fe.scene.seat = "triple seat";
+  EXPECT_NE(seat_row(build_document(fe, ReportOptions{})).find("triple seat; "), std::string::npos);
+  EXPECT_NE(seat_row(build_document(fe, ReportOptions{})).find("beam elements"), std::string::npos);
+  sim::Recording planes = report_test::make_recording();
+  planes.scene.seat = "none (surfaces only)";
+  for (sim::Snapshot& snap : planes.snapshots) snap.beams.clear();
+  EXPECT_EQ(seat_row(build_document(planes, ReportOptions{})), "none (surfaces only)");
+}
+
 // 150 seat elements make the element table longer than a page: it must continue on the next
 // page with its header repeated, and no row may run past the bottom margin.
 TEST(PdfTables, LongTableSplitsWithRepeatedHeader) {
