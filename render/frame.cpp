@@ -177,8 +177,10 @@ DrawList frame_draw_list(const ViewPlan& plan, const sim::Recording& rec, size_t
 Overlay frame_overlay(const ViewPlan& plan, const sim::Recording& rec, size_t frame, const Camera& camera,
                       const EventScales& scales, const std::string& program_version) {
   Overlay o;
-  if (plan.spec.traces) add_traces(o, plan, rec, frame, camera);
-  add_title_block(o, rec, frame, camera, program_version, plan.spec.traces);
+  // Paths need occupants (a seat-only run has none to trace).
+  const bool traces = plan.spec.traces && !rec.scene.occupants.empty();
+  if (traces) add_traces(o, plan, rec, frame, camera);
+  add_title_block(o, rec, frame, camera, program_version, traces);
   add_legends(o, plan, camera, scales);
   return o;
 }
