@@ -13,6 +13,7 @@
 #include "sim/multibody/kinematics.h"
 #include "sim/multibody/point_kinematics.h"
 #include "sim/multibody/state_check.h"
+#include "sim/solver/multi_belt.h"
 #include "sim/solver/occupant_builder.h"
 
 namespace sim::solver {
@@ -60,56 +61,6 @@ restraint::SomtaRestraintPose belt_pose(const Model& m, const State& s, const Be
   pose.lower_torso.ellipsoid = s.ellipsoid_W[b.lower_torso];
   if (b.upper_torso >= 0) pose.upper_torso.ellipsoid = s.ellipsoid_W[b.upper_torso];
   return pose;
-}
-
-// Point i of multi belt k in W: an anchor where its frame or seat node has it, or its body point.
-Vector3d multi_belt_point_W(const Model& m, const State& s, size_t k, size_t i) {
-  const MultiBeltPoint& p = m.multi_belts[k].path[i];
-  if (p.ellipsoid >= 0) {
-    const mb::Transform& X_WB = s.data.X_WB[m.ellipsoids[p.ellipsoid].body];
-    return X_WB.R() * s.multi_belt_p_B[k][i] + X_WB.p();
-  }
-  if (p.node >= 0) return attachment_pose(s, {}).point_W(fe::point_on_node(m.seat->fe, *s.seat, p.node, p.arm));
-  return attachment_pose(s, p.attached).point_W(p.p_FA);
-}
-
-std::vector<restraint::SegmentEnds> multi_belt_ends(const Model& m, const State& s, size_t k) {
-  std::vector<restraint::SegmentEnds> ends(m.multi_belts[k].path.size() - 1);
-  for (size_t i = 0; i < ends.size(); ++i) ends[i] = {multi_belt_point_W(m, s, k, i), multi_belt_point_W(m, s, k, i + 1)};
-  return ends;
-}
-
-// The body points of multi belt k where the webbing crosses each body of its path, at the
-// current pose: the point of the contact ellipsoid on the ray from its centre toward the nearest
-// point of the straight line between the path neighbours (facing the webbing), held in the body.
-void place_multi_belt_body_points(const Model& m, State& s, size_t k) {
-  const std::vector<MultiBeltPoint>& path = m.multi_belts[k].path;
-  s.multi_belt_p_B[k].assign(path.size(), Vector3d::Zero());
-  auto neighbour_W = [&](size_t i) {  // an anchor, or a neighbouring body's ellipsoid centre
-    return path[i].ellipsoid >= 0 ? s.ellipsoid_W[path[i].ellipsoid].p_WE : multi_belt_point_W(m, s, k, i);
-  };
-  for (size_t i = 1; i + 1 < path.size(); ++i) {
-    if (path[i].ellipsoid < 0) continue;  // an anchor (a D-ring)
-    const contact::Ellipsoid& e = s.ellipsoid_W[path[i].ellipsoid];
-    const Vector3d a = neighbour_W(i - 1), b = neighbour_W(i + 1), ab = b - a;
-    const double t = ab.squaredNorm() > 0.0 ? std::clamp((e.p_WE - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-    Vector3d d = a + t * ab - e.p_WE;
-    if (d.norm() < 1e-9) d = s.sled.R_WS * Vector3d::UnitX();  // the line through the centre: the front
-    const Vector3d u = e.R_WE.transpose() * d.normalized();   // in ellipsoid axes
-    const Vector3d p_W = e.p_WE + e.R_WE * (u / u.cwiseQuotient(e.semi_axes).norm());
-    const mb::Transform& X_WB = s.data.X_WB[m.ellipsoids[path[i].ellipsoid].body];
-    s.multi_belt_p_B[k][i] = X_WB.R().transpose() * (p_W - X_WB.p());
-  }
-}
-
-// Fits every multi belt to the current pose: body points, then unstretched webbing.
-void fit_multi_belts(const Model& m, State& s) {
-  s.multi_belt.clear();
-  s.multi_belt_p_B.resize(m.multi_belts.size());
-  for (size_t k = 0; k < m.multi_belts.size(); ++k) {
-    place_multi_belt_body_points(m, s, k);
-    s.multi_belt.push_back(m.multi_belts[k].belt.initial_state(multi_belt_ends(m, s, k), s.sled.t));
-  }
 }
 
 // A cushion carried by four seat nodes: the plane through the deformed P1, P2, P3, raised by its
@@ -169,11 +120,6 @@ void belt_force(const Model& m, State& s, size_t i) {
   s.belt_result[i] = m.belts[i].restraint.evaluate(s.belt[i], belt_pose(m, s, m.belts[i]));
 }
 
-// Multi belt k at the current pose; the retractor's vehicle sensor feels the sled's acceleration.
-void multi_belt_force(const Model& m, State& s, size_t k) {
-  s.multi_belt_result[k] =
-      m.multi_belts[k].belt.evaluate(s.multi_belt[k], multi_belt_ends(m, s, k), s.sled.t, s.sled.a_WSo_W.norm());
-}
 
 void fwd_position(const Model& m, State& s, double t, const mb::VecX& q, const mb::VecX& v, SledMode mode) {
   mb::forward_kinematics(m.tree, q, v, s.data);                    // poses and velocities of the bodies
@@ -222,7 +168,7 @@ void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
     apply(b.upper_torso, out.upper_torso);
   }
   for (size_t k = 0; k < m.multi_belts.size() && s.belts_active; ++k) {  // multi-segment belts
-    multi_belt_force(m, s, k);
+    evaluate_multi_belt(m, s, k);
     const std::vector<MultiBeltPoint>& path = m.multi_belts[k].path;
     const restraint::SegmentBelt::Output& out = s.multi_belt_result[k];
     for (size_t i = 0; i + 1 < path.size(); ++i)
@@ -310,7 +256,7 @@ Eigen::VectorXd elastic_load_on_seat(const Model& m, State& s, const std::vector
   for (size_t i = 0; i < m.belts.size() && s.belts_active; ++i)
     if (rides_on_seat(m.belts[i])) belt_force(m, s, i);
   for (size_t k = 0; k < m.multi_belts.size() && s.belts_active; ++k)
-    if (rides_on_seat(m.multi_belts[k])) multi_belt_force(m, s, k);
+    if (rides_on_seat(m.multi_belts[k])) evaluate_multi_belt(m, s, k);
   return seat_load(m, s, CushionPart::Elastic);
 }
 
@@ -385,11 +331,6 @@ void evaluate(const Model& m, State& s, double t, const mb::VecX& q, const mb::V
   fwd_acceleration(m, s, q, v);
 }
 
-std::vector<Vector3d> multi_belt_path_W(const Model& m, const State& s, size_t k) {
-  std::vector<Vector3d> path;
-  for (size_t i = 0; i < m.multi_belts[k].path.size(); ++i) path.push_back(multi_belt_point_W(m, s, k, i));
-  return path;
-}
 
 double mechanical_energy(const Model& m, const State& s) {
   return mb::kinetic_energy(m.tree, s.data) + mb::gravity_potential(m.tree, s.data);

@@ -42,7 +42,4 @@ void reset_energy_reference(const Model& m, State& s);
 // Kinetic + gravity potential of all occupants (needs evaluate or forward_kinematics).
 double mechanical_energy(const Model& m, const State& s);
 
-// The points of multi belt k in W, in path order (for snapshots).
-std::vector<Eigen::Vector3d> multi_belt_path_W(const Model& m, const State& s, size_t k);
-
 }  // namespace sim::solver

@@ -6,6 +6,7 @@
 #include "sim/multibody/point_kinematics.h"
 #include "sim/restraint/somta_restraint.h"
 #include "sim/solver/dynamics.h"
+#include "sim/solver/multi_belt.h"
 
 namespace sim::solver {
 namespace {
