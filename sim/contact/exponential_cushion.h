@@ -15,11 +15,7 @@ namespace sim::contact {
 
 class ExponentialCushion {
  public:
-  struct State {
-    double delta_prev = 0.0;  // m, at the last accepted step (clamped at 0)
-    double force_prev = 0.0;  // N
-    ContactEnergy energy;
-  };
+  using State = ElasticLawState;
 
   // A (N) > 0, b (1/m) > 0, C0 (N·s/m) ≥ 0. Throws std::invalid_argument naming the parameter.
   ExponentialCushion(double A, double b, double C0);

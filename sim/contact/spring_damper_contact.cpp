@@ -31,13 +31,6 @@ NormalForce SpringDamperContact::force(const State&, double delta, double delta_
   return f;
 }
 
-void SpringDamperContact::commit(State& s, double delta, double delta_rate) const {
-  const double x = std::max(delta, 0.0);
-  const double f = force(s, delta, delta_rate).total;
-  s.energy.add_step(s.delta_prev, s.force_prev, x, f);
-  s.energy.stored = potential(x);
-  s.delta_prev = x;
-  s.force_prev = f;
-}
+void SpringDamperContact::commit(State& s, double delta, double delta_rate) const { commit_elastic_law(*this, s, delta, delta_rate); }
 
 }  // namespace sim::contact

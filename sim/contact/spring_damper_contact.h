@@ -12,11 +12,7 @@ namespace sim::contact {
 
 class SpringDamperContact {
  public:
-  struct State {
-    double delta_prev = 0.0;
-    double force_prev = 0.0;
-    ContactEnergy energy;
-  };
+  using State = ElasticLawState;
   // k (N/m^e) > 0, e ≥ 1, c (N·s/m^{p+1}) ≥ 0, p ≥ 0. Throws std::invalid_argument naming the parameter.
   SpringDamperContact(double stiffness, double damping, double exponent = 1.0, double damping_exponent = 0.0);
 
