@@ -139,12 +139,13 @@ Eigen::MatrixXd load_stiffness(const SeatModel& m, SeatState& s, const Configura
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(m.ndof(), m.ndof());
   const Eigen::VectorXd L0 = load.evaluate(s);
   const Snapshot snap = save(s);
+  Eigen::VectorXd du = Eigen::VectorXd::Zero(m.ndof());
   for (int d : load.dofs) {
-    Eigen::VectorXd du = Eigen::VectorXd::Zero(m.ndof());
     du(d) = kStep;
     apply_increment(m, s, du);
     K.col(d) = -(load.evaluate(s) - L0) / kStep;
     restore(snap, s);
+    du(d) = 0.0;
   }
   return K;
 }

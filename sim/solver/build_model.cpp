@@ -284,16 +284,15 @@ void add_belt(const BeltSpec& b, const std::string& deck, Model& m) {
   }
   const std::pair<const char*, int> slots[] = {{"lap_left", 0}, {"lap_right", 1}, {"shoulder_left", 2}, {"shoulder_right", 3}};
   for (const auto& [name, a] : b.anchors) {
-    if (a.attached_to == "ground") bm.attached.to = Attachment::To::Ground;
-    if (a.attached_to.rfind("node:", 0) != 0) continue;
+    const MultiBeltPoint p = anchor_point(name, a, m);
+    if (p.attached.to == Attachment::To::Ground) bm.attached.to = Attachment::To::Ground;
+    if (p.node < 0) continue;
     // The single shoulder anchor takes the slot of its side.
     int slot = name == "shoulder" ? (b.type == "shoulder_left" ? 2 : 3) : -1;
     for (const auto& [n, k] : slots)
       if (name == n) slot = k;
-    const fe::SeatModel& fe = m.seat->fe;
-    const int node = fe.node_index(std::stoi(a.attached_to.substr(5)));
-    bm.anchor_node[slot] = node;
-    bm.anchor_arm[slot] = a.p_SA - fe.node_p0_W[node];
+    bm.anchor_node[slot] = p.node;
+    bm.anchor_arm[slot] = p.arm;
   }
   bm.lower_torso = torso_ellipsoid(m, occupant, false);
   bm.upper_torso = torso_ellipsoid(m, occupant, true);

@@ -105,15 +105,22 @@ void locate_contact(const Model& m, State& s, size_t i) {
   }
 }
 
+// f(pair, history) with contact i's pair, whatever its law, and that law's history state in s
+// (const or not as s is).
+template <class S, class F>
+decltype(auto) visit_contact(const Model& m, S& s, size_t i, F&& f) {
+  return std::visit(
+      [&](const auto& pair) -> decltype(auto) {
+        using Pair = std::decay_t<decltype(pair)>;
+        return f(pair, std::get<typename Pair::State>(s.contact[i]));
+      },
+      m.contacts[i].pair);
+}
+
 // Force of contact i from its law and history.
 void contact_force(const Model& m, State& s, size_t i) {
   ContactResult& r = s.contact_result[i];
-  r.force = std::visit(
-      [&](const auto& pair) {
-        using Pair = std::decay_t<decltype(pair)>;
-        return pair.force(std::get<typename Pair::State>(s.contact[i]), r.point, r.a, r.b);
-      },
-      m.contacts[i].pair);
+  r.force = visit_contact(m, s, i, [&](const auto& pair, const auto& h) { return pair.force(h, r.point, r.a, r.b); });
 }
 
 void belt_force(const Model& m, State& s, size_t i) {
@@ -191,12 +198,7 @@ enum class CushionPart { Total, Elastic };
 
 contact::ContactForce elastic_contact_force(const Model& m, const State& s, size_t i) {
   const ContactResult& r = s.contact_result[i];
-  return std::visit(
-      [&](const auto& pair) {
-        using Pair = std::decay_t<decltype(pair)>;
-        return pair.elastic_force(std::get<typename Pair::State>(s.contact[i]), r.point, r.a, r.b);
-      },
-      m.contacts[i].pair);
+  return visit_contact(m, s, i, [&](const auto& pair, const auto& h) { return pair.elastic_force(h, r.point, r.a, r.b); });
 }
 
 // The seat's share of the occupant loads now: cushion reactions on the seat_nodes surfaces and
@@ -378,12 +380,7 @@ void accept_step(const Model& m, State& s, double dt, SledMode mode) {
   for (size_t i = 0; i < m.resistances.size(); ++i) commit_joint_resistance(m.resistances[i], s.resistance[i], s.mb.q);
   for (size_t i = 0; i < m.contacts.size(); ++i) {
     const ContactResult& r = s.contact_result[i];
-    std::visit(
-        [&](const auto& pair) {
-          using Pair = std::decay_t<decltype(pair)>;
-          pair.commit(std::get<typename Pair::State>(s.contact[i]), r.point, r.a, r.b, dt);
-        },
-        m.contacts[i].pair);
+    visit_contact(m, s, i, [&](const auto& pair, auto& h) { pair.commit(h, r.point, r.a, r.b, dt); });
     if (m.contacts[i].predict_impact) {
       const contact::ContactVelocity cv = r.point.in_range ? contact::contact_velocity(r.point, r.a, r.b)
                                                            : contact::ContactVelocity{};
