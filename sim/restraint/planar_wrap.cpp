@@ -54,49 +54,29 @@ std::optional<PlanarWrap> planar_wrap(const Eigen::Vector3d& start_W, const Eige
   // The guide direction: the wrap side, projected into the plane.
   const Eigen::Vector3d g_raw = obstacle.wrap_side_E.cwiseQuotient(a);
   Eigen::Vector3d g = g_raw - g_raw.dot(m) * m;
-  if (r2 <= 0.0 || g.norm() < 1e-12) {
-    // The plane misses the ellipsoid: the straight line is the path unless it cuts the body.
-    return straight();
-  }
+  if (r2 <= 0.0) return straight();          // the plane misses the ellipsoid, and so does the line in it
+  if (g.norm() < 1e-12) return std::nullopt;  // the wrap side is normal to the plane: no side to choose
   k.r = std::sqrt(r2);
   k.u = g.normalized();
   k.v = m.cross(k.u);
-  // Tangent points from an end on the guide side (the larger component along u).
-  auto tangent_point = [&](const Eigen::Vector3d& q) -> std::optional<double> {
-    const Eigen::Vector3d w = q - k.c;
-    const double d = w.norm();
-    if (d <= k.r * (1.0 + 1e-12)) return std::nullopt;  // the end is inside the section
-    const Eigen::Vector3d wh = w / d, wp = m.cross(wh);
-    const double along = k.r * k.r / d, across = k.r * std::sqrt(d * d - k.r * k.r) / d;
-    const Eigen::Vector3d t1 = k.c + along * wh + across * wp, t2 = k.c + along * wh - across * wp;
-    return angle_of(k, (t1 - k.c).dot(k.u) >= (t2 - k.c).dot(k.u) ? t1 : t2);
-  };
-  const std::optional<double> th1 = tangent_point(yS), th2 = tangent_point(yP);
-  if (!th1 || !th2) return std::nullopt;
-  // Clear of the body: the straight line passes on the guide side of the circle (the arc between
-  // the tangent points would run backwards).
-  double t1 = *th1, t2 = *th2;
-  // The arc from T1 to T2 through θ = 0 (the guide point): go the short way round through 0.
-  double span = t2 - t1;
-  if (t1 > 0.0 && t2 < 0.0) {
-    span = t2 - t1;  // from positive angle down through 0 to negative
-  } else if (t1 < 0.0 && t2 > 0.0) {
-    span = t2 - t1;
-  } else {
-    // Both tangent points on one side of the guide: the belt touches only if the segment dips
-    // into the body; check the segment's closest approach in y-space.
-    const Eigen::Vector3d d = yP - yS;
-    const double s = std::clamp((k.c - yS).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    if ((yS + s * d - k.c).norm() >= k.r) return straight();
-  }
-  // The straight line clears the body when its closest point to the centre is outside the circle
-  // and on the guide side.
-  {
-    const Eigen::Vector3d d = yP - yS;
-    const double s = std::clamp((k.c - yS).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    const Eigen::Vector3d closest = yS + s * d;
-    if ((closest - k.c).norm() >= k.r && (closest - k.c).dot(k.u) > 0.0) return straight();
-  }
+  // The belt runs from the start over the guide side (θ = 0) to the end. Measure angles ψ = σθ
+  // so that the start is at ψ_S ∈ (0, π] and the end at ψ_E ∈ [−π, 0): the taut path leaves the
+  // start tangent at ψ_S − α_S and reaches the end's tangent at ψ_E + α_E (α = acos(r/d), d the
+  // end's distance from the centre), the belt turning monotonically through the guide side. When
+  // these tangent points pass each other the straight line clears the body on the guide side (the
+  // belt lies in front of a body that has moved away from it); otherwise the body is between the
+  // line and the belt, however far it has moved through the line, and the belt wraps it. The rule
+  // is continuous: the arc shrinks to nothing exactly when the line becomes tangent.
+  const Eigen::Vector3d wS = yS - k.c, wP = yP - k.c;
+  const double dS = wS.norm(), dP = wP.norm();
+  if (dS <= k.r * (1.0 + 1e-12) || dP <= k.r * (1.0 + 1e-12)) return std::nullopt;  // an end inside the section
+  const double phiS = angle_of(k, yS), phiP = angle_of(k, yP);
+  if ((phiS > 0.0) == (phiP > 0.0)) return std::nullopt;  // both ends on one side of the guide: ambiguous
+  const double sigma = phiS > 0.0 ? 1.0 : -1.0;
+  const double tS = sigma * phiS - std::acos(k.r / dS);  // ψ of the start's tangent point
+  const double tP = sigma * phiP + std::acos(k.r / dP);  // ψ of the end's tangent point
+  if (tS <= tP) return straight();
+  const double t1 = sigma * tS, span = sigma * (tP - tS);  // θ from the start's tangent point
   // Nodes: start, n−2 on the arc (T1 … T2 evenly in θ), end.
   out.nodes_W.resize(nodes);
   out.touching.assign(nodes, 0);
@@ -104,6 +84,7 @@ std::optional<PlanarWrap> planar_wrap(const Eigen::Vector3d& start_W, const Eige
   out.nodes_W.back() = end_W;
   out.touching.front() = out.touching.back() = -1;
   for (int i = 1; i < nodes - 1; ++i) out.nodes_W[i] = to_W(k.at(t1 + span * (i - 1) / (nodes - 3)));
+  out.arc_mid_W = to_W(k.at(t1 + 0.5 * span));
   // Exact length: straight parts plus ∫|dX/dθ| dθ over the arc.
   double arc = 0.0;
   const double half = 0.5 * span, mid = t1 + half;

@@ -79,6 +79,7 @@ WrapBeltOutput WrapBelt::evaluate(State& s, const Eigen::Vector3d& start_W, cons
 
 void WrapBelt::commit(State& s, const WrapBeltOutput& out) const {
   webbing_.commit(s.webbing, out.strain, s.zero_load_length);
+  adopt_wrap_side(s.path);
 }
 
 }  // namespace sim::restraint

@@ -14,11 +14,13 @@
 // The side the belt passes on is chosen by the first path: each obstacle's wrap_side_E (a
 // direction in the ellipsoid's frame, e.g. +x for a belt across the front of the pelvis) seeds a
 // guide point on that side. On a convex body a free (frictionless) belt can slide continuously
-// to another side; options.section_plane holds it in SOM-TA's planar section instead.
+// to another side; options.section_plane holds it in SOM-TA's planar section instead, whose side
+// is then carried in W from step to step (WrapPathState::side_W).
 //
 // Accuracy. The chords between nodes cut below the surface, so the length is short of the true
 // path by about Σ_arcs arc·(h/ρ)²/24 (h node spacing, ρ radius of curvature). The zero-load length
 // is measured with the same discretisation, so elongations see only the change of this error.
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -55,6 +57,18 @@ struct WrapPathState {
   // so the sweeps only resolve the change of shape.
   std::vector<Eigen::Matrix3d> R_WE_prev;
   std::vector<Eigen::Vector3d> p_WE_prev;
+  // The side the belt lies on, held in W between steps (section_plane only). A frictionless belt
+  // does not turn with the body under it: when the pelvis pitches 60° forward over a lap belt the
+  // belt stays across its front-top, it does not follow the pelvis's x axis round to the bottom
+  // and slip off. Zero until the first commit: the obstacle's wrap_side_E is used.
+  Eigen::Vector3d side_W = Eigen::Vector3d::Zero();
+  // The side found by the last solve (centre → middle of the wrapped arc, or → the closest point
+  // of a straight path, so that a body coming back is wrapped from the side the belt is on);
+  // adopt_wrap_side makes it the held side once the step is accepted.
+  Eigen::Vector3d side_found_W = Eigen::Vector3d::Zero();
+  // The middle of the wrapped arc when the closed form (planar_wrap.h) gave the path: exactly on
+  // the section, and on a symmetric occupant's plane of symmetry (a middle node need not be).
+  std::optional<Eigen::Vector3d> arc_mid_W;
   int sweeps = 0;                        // used by the last solve
   bool converged = false;
   bool initialised() const { return !nodes_W.empty(); }
@@ -63,6 +77,9 @@ struct WrapPathState {
 // (start, end, obstacles, options, state) → path in state, returns its length (m).
 double solve_wrap_path(const Eigen::Vector3d& start_W, const Eigen::Vector3d& end_W,
                        std::span<const WrapObstacle> obstacles, const WrapPathOptions& options, WrapPathState& state);
+
+// At an accepted step: the side found by the last solve becomes the side held for the next.
+inline void adopt_wrap_side(WrapPathState& state) { state.side_W = state.side_found_W; }
 
 // Length of a polyline (m).
 double polyline_length(std::span<const Eigen::Vector3d> nodes);

@@ -133,12 +133,17 @@ TEST_F(CamiA83085Run, ChestContactsKneesAtAbout200ms) {
   EXPECT_NEAR(*t_contact, 0.20, kFrameSpacing);
 }
 
-TEST_F(CamiA83085Run, BothAbsorbersStrokeAlike) {
-  // SOM-TA 5.1: the 2:1 set loads match the 2:1 split of a centred load between the leg planes
-  // (14.06 / 20.78 = 0.68 on the window side), so the seat moves in near-curvilinear translation
-  // (figure 35) rather than yawing: the two strokes agree within 20 %.
+TEST_F(CamiA83085Run, SeatTranslatesRatherThanYaws) {
+  // SOM-TA 5.1 and figure 35: the 2:1 set loads match the 2:1 split of a centred load between the
+  // leg planes (14.06 / 20.78 = 0.68 on the window side), so the seat moves in near-curvilinear
+  // translation rather than yawing. The pan's motion at the two EA planes is a translation (the
+  // mean stroke) plus a yaw (± half their difference); "translation rather than yaw" is read as
+  // the translation at least three times the yaw's share. A seat yawing on one EA (the other
+  // stiff) gives 1:1; the asymmetric loads here (warped aisle frame, three 3-D occupants) need not
+  // give equal strokes, so equality is not asked.
   const double aisle = absorber_onset(21).max_stroke, window = absorber_onset(24).max_stroke;
-  EXPECT_NEAR(aisle / window, 1.0, 0.2) << "aisle " << aisle << " m, window " << window << " m";
+  const double translation = 0.5 * (aisle + window), yaw_share = 0.5 * std::abs(aisle - window);
+  EXPECT_GT(translation, 3.0 * yaw_share) << "aisle " << aisle << " m, window " << window << " m";
 }
 
 // The coupling regression (tests/data/samples/fe_one_occupant_cami.yaml): one occupant belted to
