@@ -5,6 +5,8 @@
 
 #include "sim/multibody/rotation.h"
 
+#include <Eigen/Geometry>
+
 namespace sim::mb {
 
 namespace {
@@ -21,7 +23,8 @@ BendingCone bending_cone(const TreeData& d, int parent, int child, const Vec3& k
   return c;
 }
 
-BallJointResistance::BallJointResistance(const BallJointResistanceParams& p) : p_(p), bending_(p.bending) {
+BallJointResistance::BallJointResistance(const BallJointResistanceParams& p)
+    : p_(p), bending_(p.bending), friction_(p.bending.friction()) {
   if (!(p.axis_parent_P.norm() > 1e-12) || !(p.axis_child_C.norm() > 1e-12))
     throw std::invalid_argument("BallJointResistance: segment axes must be nonzero");
   if (!(p.twist_stiffness >= 0.0) || !(p.twist_damping >= 0.0))
@@ -40,7 +43,19 @@ double BallJointResistance::twist_angle(const Tree& tree, const TreeData& d, int
   return 2.0 * std::atan2(r.vec().dot(p_.axis_child_C), r.w());
 }
 
-Vec3 BallJointResistance::torque_on_child_W(const Tree& tree, const TreeData& d, int child) const {
+Quat BallJointResistance::relative_orientation(const Tree& tree, const TreeData& d, int child) const {
+  return Quat(Mat3(R_W(d, tree.body_parent[child]).transpose() * d.X_WB[child].R())).normalized();
+}
+
+Vec3 BallJointResistance::bending_deflection_C(const Quat& q_PC, const Quat& anchor_PC) const {
+  Quat delta = anchor_PC.conjugate() * q_PC;
+  if (delta.w() < 0) delta.coeffs() = -delta.coeffs();  // the shorter way round
+  const Eigen::AngleAxisd aa(delta);
+  const Vec3 phi = aa.angle() * aa.axis();
+  return phi - phi.dot(p_.axis_child_C) * p_.axis_child_C;
+}
+
+Vec3 BallJointResistance::torque_on_child_W(const Tree& tree, const TreeData& d, int child, const Quat& anchor_PC) const {
   const int parent = tree.body_parent[child];
   const BendingCone c = bending_cone(d, parent, child, p_.axis_parent_P, p_.axis_child_C);
   const double s = c.cross_W.norm();
@@ -49,14 +64,21 @@ Vec3 BallJointResistance::torque_on_child_W(const Tree& tree, const TreeData& d,
   const Vec3 w_rel = w_W(d, child) - w_W(d, parent);
   const double w_twist = w_rel.dot(c.k_n_W);
   const Vec3 w_perp = w_rel - w_twist * c.k_n_W;
-  const double wp = w_perp.norm();
-  const SomtaDummyJointParams& b = p_.bending;
-  // tanh(|ω⊥|/ε)/|ω⊥| → 1/ε as |ω⊥| → 0 (error below 1e-16 relative for |ω⊥| < 1e-8 ε).
-  const double g = wp < 1e-8 * b.rate_epsilon ? 1.0 / b.rate_epsilon : std::tanh(wp / b.rate_epsilon) / wp;
-  tau -= (b.hold_torque * g + b.damping) * w_perp;
+  const Mat3& R_WC = d.X_WB[child].R();
+  if (friction_.limit > 0.0)
+    tau += R_WC * friction_.torque(bending_deflection_C(relative_orientation(tree, d, child), anchor_PC), R_WC.transpose() * w_perp);
+  tau -= p_.bending.damping * w_perp;
   if (p_.twist_stiffness > 0.0 || p_.twist_damping > 0.0)
     tau -= (p_.twist_stiffness * twist_angle(tree, d, child) + p_.twist_damping * w_twist) * c.k_n_W;
   return tau;
+}
+
+Quat BallJointResistance::committed_anchor(const Tree& tree, const TreeData& d, int child, const Quat& anchor_PC) const {
+  const Quat q_PC = relative_orientation(tree, d, child);
+  const Vec3 kept = friction_.committed_deflection(bending_deflection_C(q_PC, anchor_PC));
+  const double angle = kept.norm();
+  if (angle == 0.0) return q_PC;
+  return (q_PC * Quat(Eigen::AngleAxisd(-angle, kept / angle))).normalized();  // anchor⁻¹·q_PC = exp(kept)
 }
 
 void add_joint_torque(const Tree& tree, const TreeData& d, int b, const Vec3& tau_W, VecX& qfrc) {

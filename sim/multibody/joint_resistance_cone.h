@@ -7,15 +7,19 @@
 //   ω_rel = ω_C − ω_P,  ω⊥ = ω_rel − (ω_rel·k_n) k_n   bending part of the relative rate
 //
 // torque on the child (the parent gets the opposite), in W:
-//   τ = −E(β)·n − M_D·tanh(|ω⊥|/ε)·ω⊥/|ω⊥| − J·ω⊥ − (k_t γ + c_t γ̇)·k_n
-// E and M_D, ε, J come from a SomtaDummyJoint (its upper side only: β ≥ 0). SOM-TA's J·β̇ along n is
+//   τ = −E(β)·n + R_WC·F(φ⊥, ω⊥_C) − J·ω⊥ − (k_t γ + c_t γ̇)·k_n
+// E, M_D and J come from a SomtaDummyJoint (its upper side only: β ≥ 0). SOM-TA's J·β̇ along n is
 // replaced by J·ω⊥, which equals it for bending in a fixed plane and stays smooth at β = 0 where n
-// is undefined; the friction uses the same vector. E·n is computed as E(β)/sin β·(k_m × k_n) and is
+// is undefined. F is the hold torque as a stick spring (stick_slip_friction.h) on the bending part
+// φ⊥ of the rotation vector φ of q_anchor⁻¹·q_PC (in C; q_anchor the relative orientation the
+// joint is stuck at, a history variable), |F| ≤ M_D; the anchor's twist is reset at every commit,
+// so that φ stays small and its bending part is the bending deflection. E·n is computed as E(β)/sin β·(k_m × k_n) and is
 // set to 0 when |k_m × k_n| < 1e-12 (E is flat there: the cubic starts with zero slope). The axis
 // is also undefined at β = π; keep limit angles below π (a 180° shoulder limit is never active).
 // Twist γ: swing-twist angle about k_n_C of R_ref⁻¹·R_PC, R_ref the relative orientation at which
 // the twist is zero; γ̇ = ω_rel·k_n.
 #include "sim/multibody/configuration.h"
+#include "sim/multibody/rotation.h"
 #include "sim/multibody/joint_resistance_somta_dummy.h"
 #include "sim/multibody/tree_data.h"
 
@@ -43,13 +47,20 @@ struct BallJointResistanceParams {
 class BallJointResistance {
  public:
   explicit BallJointResistance(const BallJointResistanceParams& p);  // throws std::invalid_argument
-  // Torque on body `child` from its parent, in W [N·m]. Needs forward_kinematics.
-  Vec3 torque_on_child_W(const Tree& tree, const TreeData& d, int child) const;
+  // Torque on body `child` from its parent, in W [N·m], with the friction stuck at anchor_PC.
+  // Needs forward_kinematics.
+  Vec3 torque_on_child_W(const Tree& tree, const TreeData& d, int child, const Quat& anchor_PC) const;
+  // The child's orientation relative to its parent, R_PC, as a quaternion (the initial anchor).
+  Quat relative_orientation(const Tree& tree, const TreeData& d, int child) const;
+  // The anchor after an accepted step: moved where the bending slipped, its twist reset.
+  Quat committed_anchor(const Tree& tree, const TreeData& d, int child, const Quat& anchor_PC) const;
   double twist_angle(const Tree& tree, const TreeData& d, int child) const;
 
  private:
+  Vec3 bending_deflection_C(const Quat& q_PC, const Quat& anchor_PC) const;
   BallJointResistanceParams p_;
   SomtaDummyJoint bending_;
+  StickSlipFriction friction_;
 };
 
 // Generalized forces of an internal torque pair across body b's joint: τ on b and −τ on its

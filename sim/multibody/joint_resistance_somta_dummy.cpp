@@ -7,18 +7,23 @@
 
 namespace sim::mb {
 
-SomtaDummyJoint::SomtaDummyJoint(const SomtaDummyJointParams& p) : p_(p) {
-  if (!(p.hold_torque >= 0.0) || !std::isfinite(p.hold_torque)) throw std::invalid_argument("SomtaDummyJoint: hold_torque must be >= 0");
-  if (!(p.rate_epsilon > 0.0) || !std::isfinite(p.rate_epsilon)) throw std::invalid_argument("SomtaDummyJoint: rate_epsilon must be > 0");
+SomtaDummyJoint::SomtaDummyJoint(const SomtaDummyJointParams& p) : p_(p), friction_(p.friction()) {
+  friction_.validate("SomtaDummyJoint");
   if (!(p.damping >= 0.0) || !std::isfinite(p.damping)) throw std::invalid_argument("SomtaDummyJoint: damping must be >= 0");
   p.upper.validate("SomtaDummyJoint.upper");
   p.lower.validate("SomtaDummyJoint.lower");
 }
 
-double SomtaDummyJoint::friction(double theta_dot) const { return p_.hold_torque * std::tanh(theta_dot / p_.rate_epsilon); }
+double SomtaDummyJoint::friction(double theta, double theta_dot, double anchor) const {
+  return -friction_.torque(theta - anchor, theta_dot);
+}
 
-double SomtaDummyJoint::torque(double theta, double theta_dot) const {
-  return -(friction(theta_dot) + elastic(theta) + p_.damping * theta_dot);  // SOM-TA eq. 30, per joint
+double SomtaDummyJoint::torque(double theta, double theta_dot, double anchor) const {
+  return -(friction(theta, theta_dot, anchor) + elastic(theta) + p_.damping * theta_dot);  // SOM-TA eq. 30, per joint
+}
+
+double SomtaDummyJoint::committed_anchor(double theta, double anchor) const {
+  return theta - friction_.committed_deflection(theta - anchor);
 }
 
 double somta_hold_torque(const Tree& tree, const TreeData& d, int body, double load_factor) {

@@ -346,9 +346,10 @@ State initial_state(const Model& m) {
   }
   initial_configuration(m, s.mb.q, s.mb.v);
   s.mb.t = 0.0;
-  for (const JointResistanceModel& r : m.resistances) s.resistance.push_back(initial_resistance_state(r, s.mb.q));
   for (const ContactModel& c : m.contacts) s.contact.push_back(initial_contact_state(c.pair));
   fwd_position(m, s, 0.0, s.mb.q, s.mb.v, SledMode::Pulse);
+  for (const JointResistanceModel& r : m.resistances)
+    s.resistance.push_back(initial_resistance_state(m.tree, s.data, r, s.mb.q));
   for (const BeltModel& b : m.belts) s.belt.push_back(b.restraint.initial_state(belt_pose(m, s, b)));
   fit_multi_belts(m, s);
   evaluate(m, s, 0.0, s.mb.q, s.mb.v);
@@ -377,7 +378,7 @@ void accept_step(const Model& m, State& s, double dt, SledMode mode) {
   mb::check_state(m.tree, s.mb);
   evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
   mb::check_acceleration(m.tree, s.mb.t, s.qdd);
-  for (size_t i = 0; i < m.resistances.size(); ++i) commit_joint_resistance(m.resistances[i], s.resistance[i], s.mb.q);
+  for (size_t i = 0; i < m.resistances.size(); ++i) commit_joint_resistance(m.tree, s.data, m.resistances[i], s.resistance[i], s.mb.q);
   for (size_t i = 0; i < m.contacts.size(); ++i) {
     const ContactResult& r = s.contact_result[i];
     visit_contact(m, s, i, [&](const auto& pair, auto& h) { pair.commit(h, r.point, r.a, r.b, dt); });

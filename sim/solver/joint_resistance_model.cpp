@@ -14,7 +14,8 @@ Overloaded(F...) -> Overloaded<F...>;
 
 }  // namespace
 
-JointResistanceState initial_resistance_state(const JointResistanceModel& m, const mb::VecX& q) {
+JointResistanceState initial_resistance_state(const mb::Tree& tree, const mb::TreeData& d, const JointResistanceModel& m,
+                                              const mb::VecX& q) {
   JointResistanceState s;
   for (const CoordinateResistance& c : m.coordinates) {
     const double x = q[c.q_index];
@@ -22,7 +23,9 @@ JointResistanceState initial_resistance_state(const JointResistanceModel& m, con
     mb::TabulatedDofState tab{x, 0.0};
     if (const auto* t = std::get_if<mb::TabulatedDof>(&c.law)) tab = t->initial_state(x);
     s.tabulated.push_back(tab);
+    s.friction_anchor.push_back(x);
   }
+  if (m.cone) s.cone_anchor = m.cone->relative_orientation(tree, d, m.body);
   if (m.flexion_torsion) s.flexion_torsion = m.flexion_torsion->initial_state(q.data() + m.q_adr);
   return s;
 }
@@ -34,12 +37,12 @@ void add_joint_resistance(const mb::Tree& tree, const mb::TreeData& d, const Joi
     const double x = q[c.q_index], x_dot = v[c.v_index];
     qfrc[c.v_index] += std::visit(
         Overloaded{[&](const mb::LinearSpringDamper& law) { return law.torque(x, x_dot); },
-                   [&](const mb::SomtaDummyJoint& law) { return law.torque(x, x_dot); },
+                   [&](const mb::SomtaDummyJoint& law) { return law.torque(x, x_dot, s.friction_anchor[i]); },
                    [&](const mb::SomtaHumanJoint& law) { return law.torque(x, x_dot, s.human[i]); },
                    [&](const mb::TabulatedDof& law) { return law.torque(x, x_dot, s.tabulated[i]); }},
         c.law);
   }
-  if (m.cone) mb::add_joint_torque(tree, d, m.body, m.cone->torque_on_child_W(tree, d, m.body), qfrc);
+  if (m.cone) mb::add_joint_torque(tree, d, m.body, m.cone->torque_on_child_W(tree, d, m.body, s.cone_anchor), qfrc);
   if (m.ball_linear) {
     const Eigen::Quaterniond q_JC(q[m.q_adr], q[m.q_adr + 1], q[m.q_adr + 2], q[m.q_adr + 3]);
     const Eigen::AngleAxisd aa(q_JC);
@@ -50,12 +53,16 @@ void add_joint_resistance(const mb::Tree& tree, const mb::TreeData& d, const Joi
     qfrc.segment<3>(m.v_adr) += m.flexion_torsion->torque_C(q.data() + m.q_adr, v.data() + m.v_adr, s.flexion_torsion);
 }
 
-void commit_joint_resistance(const JointResistanceModel& m, JointResistanceState& s, const mb::VecX& q) {
+void commit_joint_resistance(const mb::Tree& tree, const mb::TreeData& d, const JointResistanceModel& m,
+                             JointResistanceState& s, const mb::VecX& q) {
   for (size_t i = 0; i < m.coordinates.size(); ++i) {
     const CoordinateResistance& c = m.coordinates[i];
     if (const auto* h = std::get_if<mb::SomtaHumanJoint>(&c.law)) h->commit(q[c.q_index], s.human[i]);
     if (const auto* t = std::get_if<mb::TabulatedDof>(&c.law)) t->commit(q[c.q_index], s.tabulated[i]);
+    if (const auto* f = std::get_if<mb::SomtaDummyJoint>(&c.law))
+      s.friction_anchor[i] = f->committed_anchor(q[c.q_index], s.friction_anchor[i]);
   }
+  if (m.cone) s.cone_anchor = m.cone->committed_anchor(tree, d, m.body, s.cone_anchor);
   if (m.flexion_torsion) m.flexion_torsion->commit(q.data() + m.q_adr, s.flexion_torsion);
 }
 

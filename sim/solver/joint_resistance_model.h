@@ -44,21 +44,26 @@ struct JointResistanceModel {
   std::optional<mb::LinearSpringDamper> ball_linear;
 };
 
-// The history some laws keep (muscle tone, hysteresis), per joint.
+// The history some laws keep (muscle tone, hysteresis, where friction is stuck), per joint.
 struct JointResistanceState {
   std::vector<mb::SomtaHumanJointState> human;  // (ncoordinate)
   std::vector<mb::TabulatedDofState> tabulated; // (ncoordinate)
+  std::vector<double> friction_anchor;          // (ncoordinate) SOM-TA dummy hold torque's anchor
+  mb::Quat cone_anchor = mb::Quat::Identity();  // the ball joint's, as R_PC
   mb::FlexionTorsionResistanceState flexion_torsion;
 };
 
-// (q) -> the initial history (tone holds the initial angle; tables start on the loading curve).
-JointResistanceState initial_resistance_state(const JointResistanceModel& m, const mb::VecX& q);
+// (q, kinematics of q) -> the initial history (tone holds the initial angle; tables start on the
+// loading curve; friction is stuck where the joint is).
+JointResistanceState initial_resistance_state(const mb::Tree& tree, const mb::TreeData& d, const JointResistanceModel& m,
+                                              const mb::VecX& q);
 
 // Adds the joint's generalized forces to qfrc (nv). Needs forward_kinematics in d.
 void add_joint_resistance(const mb::Tree& tree, const mb::TreeData& d, const JointResistanceModel& m,
                           const JointResistanceState& s, const mb::VecX& q, const mb::VecX& v, mb::VecX& qfrc);
 
-// Accepts a step: advances the history.
-void commit_joint_resistance(const JointResistanceModel& m, JointResistanceState& s, const mb::VecX& q);
+// Accepts a step: advances the history. Needs forward_kinematics of q in d.
+void commit_joint_resistance(const mb::Tree& tree, const mb::TreeData& d, const JointResistanceModel& m,
+                             JointResistanceState& s, const mb::VecX& q);
 
 }  // namespace sim::solver

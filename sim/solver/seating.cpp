@@ -16,6 +16,24 @@ namespace {
 // cushion falls onto it within the settling time: terminal speed g/(2ω) = 0.39 m/s) on each DOF's own inertia, c_i = 2 ω M_ii.
 constexpr double kSettleFrequencyHz = 2.0;
 
+// The settling motion is smooth and heavily damped and only its end state matters: an adaptive
+// step with loose tolerances (mm and mm/s) and a longer largest step than the crash's (whose
+// dt_max resolves impacts).
+constexpr double kSettlingMaxStep = 2e-3;        // s
+constexpr double kSettlingAtol = 1e-5;           // m, rad, m/s, rad/s
+constexpr double kSettlingRtol = 1e-4;
+constexpr double kResidualCheckInterval = 0.01;  // s
+
+mb::AdaptiveOptions settling_integrator(const SolverSpec& solver) {
+  mb::AdaptiveOptions a;
+  a.atol = std::max(kSettlingAtol, solver.atol);
+  a.rtol = std::max(kSettlingRtol, solver.rtol);
+  a.h_min = std::min(solver.dt_min, solver.dt);
+  a.h_max = std::max(kSettlingMaxStep, solver.dt_max);
+  a.h_initial = solver.dt;
+  return a;
+}
+
 mb::VecX settling_damping(const Model& m, const State& s) {
   mb::TreeData d(m.tree);
   mb::forward_kinematics(m.tree, s.mb.q, s.mb.v, d);
@@ -63,22 +81,30 @@ void seat_occupants(const Model& m, State& s, RunFacts& facts) {
     s.mb.v.setZero();
     s.belts_active = false;
     s.seating_damping = settling_damping(m, s);
-    mb::Rk4Integrator rk4(m.tree);
     const mb::AccelerationFn f = [&](double t, const mb::VecX& q, const mb::VecX& v, mb::VecX& vdot) {
       evaluate(m, s, t, q, v, SledMode::Frozen);
       vdot = s.qdd;
     };
-    const double h = m.solver.dt;
+    // Seating happens before t = 0: the integrator's clock runs, the model's stays at t_start.
     const double t_start = s.mb.t;
-    long steps = 0;
-    for (double t = 0.0; t < duration; t += h) {
-      rk4.step(f, h, s.mb);
-      s.mb.t = t_start;  // seating happens before t = 0
-      accept_step(m, s, h, SledMode::Frozen);
-      ++steps;
+    double t_prev = 0.0;
+    const mb::AcceptedStepFn accepted = [&](const mb::MbState& st) {
+      const double t_integrator = st.t;
+      s.mb.t = t_start;
+      accept_step(m, s, t_integrator - t_prev, SledMode::Frozen);
+      s.mb.t = t_integrator;
+      t_prev = t_integrator;
+    };
+    mb::DormandPrince45 dopri(m.tree, settling_integrator(m.solver));
+    s.mb.t = 0.0;
+    for (double t = 0.0; t < duration;) {
+      t = std::min(duration, t + kResidualCheckInterval);
+      dopri.advance(f, s.mb, t, accepted);
       // At least 100 ms so a body starting at rest is not taken as settled (it first falls).
       if (t > 0.1 && residual_speed(m, s) < residual) break;
     }
+    s.mb.t = t_start;
+    const long steps = dopri.stats().accepted;
     facts.pulse["seating"] = "settled in " + std::to_string(steps) + " steps, residual speed " +
                              std::to_string(residual_speed(m, s)) + " m/s";
     s.seating_damping.resize(0);

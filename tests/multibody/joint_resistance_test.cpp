@@ -52,10 +52,11 @@ double drop(const Forearm& fa, TorqueFn tau, double T, double h, const std::func
 
 // ---- SOM-TA dummy joint ----
 
-// The torso rule (2 g) hold torque holds a 1 g load: the regularised friction lets it creep at
-// θ̇ = ε·artanh(1/2) only, so after T = 0.5 s the sag is ε·0.549·T = 2.7e-3 rad (±5 % for the
-// start-up transient and cos θ ≈ 1), against > 1 rad for the same arm with no hold torque.
-TEST(SomtaDummyJoint, HoldTorqueHoldsOneGLoad) {
+// The torso rule (2 g) hold torque holds a 1 g load: the stick spring (k = M_D/θ_s) gives under
+// half its limit, so the arm comes to rest at the static deflection θ_s/2 and stays there (no
+// creep). ω = √(k/I) = 96 rad/s and ζ = ω·t_c/2 = 0.096: the release transient decays as
+// e^(−ζωt), to 1e-4 of itself by 1 s; cos θ ≈ 1 at 0.25° is 1e-5.
+TEST(SomtaDummyJoint, HoldTorqueHoldsOneGLoadWithoutCreep) {
   const Forearm fa;
   TreeData d(fa.tree);
   forward_kinematics(fa.tree, VecX::Zero(1), VecX::Zero(1), d);
@@ -63,14 +64,40 @@ TEST(SomtaDummyJoint, HoldTorqueHoldsOneGLoad) {
   EXPECT_NEAR(M_D, 2 * fa.gravity_moment(), 1e-12);
   SomtaDummyJointParams p;
   p.hold_torque = M_D;
-  p.rate_epsilon = 1e-2;  // M_D/(ε I) ≈ 8000 1/s: RK4 at 1e-4 s is stable (0.8 < 2.78)
   const SomtaDummyJoint joint(p);
-  const double T = 0.5;
-  const double sag = drop(fa, [&](double th, double thd) { return joint.torque(th, thd); }, T, 1e-4);
-  const double creep = p.rate_epsilon * std::atanh(0.5) * T;
-  EXPECT_NEAR(sag, creep, 0.05 * creep);
-  const double free_fall = drop(fa, [](double, double) { return 0.0; }, T, 1e-4);
+  double anchor = 0.0;
+  const auto tau = [&](double th, double thd) { return joint.torque(th, thd, anchor); };
+  const auto commit = [&](double th) { anchor = joint.committed_anchor(th, anchor); };
+  const double sag = drop(fa, tau, 1.0, 1e-4, commit);
+  EXPECT_NEAR(sag, 0.5 * p.stick_angle, 1e-3 * 0.5 * p.stick_angle);
+  EXPECT_EQ(anchor, 0.0);  // it never slipped
+  const double sag_later = drop(fa, tau, 2.0, 1e-4, commit);
+  EXPECT_NEAR(sag_later, sag, 1e-4 * sag);
+  const double free_fall = drop(fa, [](double, double) { return 0.0; }, 0.5, 1e-4);
   EXPECT_GT(free_fall, 1.0);
+}
+
+// A hold torque of half the gravity moment G cannot hold the arm. With an undamped stick spring
+// (t_c = 0) the motion is, in closed form for small angles: the spring phase
+// θ = (G/k)(1 − cos ωt) until kθ = M_D (cos ωt₁ = 1 − M_D/G), then sliding at exactly M_D:
+// θ = θ_s + θ̇₁(t − t₁) + (G − M_D)(t − t₁)²/(2I). At 0.1 s, θ ≈ 0.12 rad: cos θ ≈ 0.993 lowers the
+// net torque by up to 1.4 %, the displacement by about half that; 1 %.
+TEST(SomtaDummyJoint, LoadAboveTheHoldTorqueSlidesAtIt) {
+  const Forearm fa;
+  SomtaDummyJointParams p;
+  p.hold_torque = 0.5 * fa.gravity_moment();
+  p.stick_time = 0.0;
+  const SomtaDummyJoint joint(p);
+  double anchor = 0.0;
+  const double T = 0.1;
+  const double th = drop(fa, [&](double x, double xd) { return joint.torque(x, xd, anchor); }, T, 1e-4,
+                         [&](double x) { anchor = joint.committed_anchor(x, anchor); });
+  const double G = fa.gravity_moment(), I = fa.pivot_inertia(), k = p.hold_torque / p.stick_angle;
+  const double w = std::sqrt(k / I), t1 = std::acos(1.0 - p.hold_torque / G) / w;
+  const double rate1 = G / (I * w) * std::sin(w * t1), dt = T - t1;
+  const double expected = p.stick_angle + rate1 * dt + 0.5 * (G - p.hold_torque) / I * dt * dt;
+  EXPECT_NEAR(th, expected, 0.01 * expected);
+  EXPECT_NEAR(anchor, th - p.stick_angle, 1e-12);  // the anchor followed the slip
 }
 
 // The cubic limit curve (fig. 9): zero at the start angle, ΔM at β, zero slope at the start,
@@ -78,7 +105,6 @@ TEST(SomtaDummyJoint, HoldTorqueHoldsOneGLoad) {
 TEST(SomtaDummyJoint, CubicRiseValuesAtStartAndLimit) {
   SomtaDummyJointParams p;
   p.hold_torque = 5.0;
-  p.rate_epsilon = 1e-3;
   p.upper = {100 * kDegree, 142 * kDegree, 45.0, -1};  // elbow, Table 6 β = 142°; M_L = 50 N·m
   p.lower = {0.0, 10 * kDegree, 20.0, 500.0};
   const SomtaDummyJoint j(p);
@@ -91,18 +117,23 @@ TEST(SomtaDummyJoint, CubicRiseValuesAtStartAndLimit) {
   EXPECT_NEAR(up.slope(142 * kDegree - 1e-12), 3 * 45.0 / w, 1e-6);
   EXPECT_NEAR(up.slope(142 * kDegree + 1e-12), 3 * 45.0 / w, 1e-12);
   EXPECT_NEAR(j.elastic(143 * kDegree), 45.0 + 3 * 45.0 / w * kDegree, 1e-9);
-  EXPECT_NEAR(j.torque(142 * kDegree, 10.0), -(50.0 + 0.0), 1e-9);  // tanh(1e4) = 1
+  EXPECT_NEAR(j.torque(142 * kDegree, 10.0, 0.0), -(50.0 + 0.0), 1e-9);  // sliding: |F| = M_D
   EXPECT_NEAR(j.elastic(-10 * kDegree), -20.0, 1e-12);
   EXPECT_NEAR(j.elastic(-11 * kDegree), -20.0 - 500.0 * kDegree, 1e-9);
-  // Friction resists motion in either direction and does not restore at rest.
-  EXPECT_EQ(j.torque(0.3, 0.0), 0.0);
-  EXPECT_LT(j.torque(0.3, 1.0), 0.0);
-  EXPECT_GT(j.torque(0.3, -1.0), 0.0);
+  // Friction resists motion in either direction; at rest it restores only within the stick give
+  // (k = M_D/θ_s), and never beyond M_D.
+  EXPECT_EQ(j.torque(0.3, 0.0, 0.3), 0.0);
+  EXPECT_LT(j.torque(0.3, 1.0, 0.3), 0.0);
+  EXPECT_GT(j.torque(0.3, -1.0, 0.3), 0.0);
+  EXPECT_NEAR(j.torque(0.3 + 0.25 * p.stick_angle, 0.0, 0.3), -0.25 * 5.0, 1e-12);
+  EXPECT_NEAR(j.torque(0.3 + 3.0 * p.stick_angle, 0.0, 0.3), -5.0, 1e-12);
+  EXPECT_NEAR(j.committed_anchor(0.3 + 3.0 * p.stick_angle, 0.3), 0.3 + 2.0 * p.stick_angle, 1e-15);
+  EXPECT_EQ(j.committed_anchor(0.3 + 0.5 * p.stick_angle, 0.3), 0.3);
   SomtaDummyJointParams bad = p;
   bad.upper.start_angle = 150 * kDegree;
   EXPECT_THROW(SomtaDummyJoint{bad}, std::invalid_argument);
   bad = p;
-  bad.rate_epsilon = 0;
+  bad.stick_angle = 0;
   EXPECT_THROW(SomtaDummyJoint{bad}, std::invalid_argument);
 }
 
@@ -257,14 +288,19 @@ TEST(Energy, JointWorkClosesTheBalance) {
 
 // ---- ball joint on its bending cone (SOM-TA eqs. 23-24) ----
 
-TEST(BallJointResistance, ConeAngleAxisAndPlanarEquivalence) {
+// A 1 kg thorax on a ball joint at the world origin, its mass centre 0.2 m up its z axis; no gravity.
+Tree thorax_on_a_ball() {
   Tree t;
   t.gravity_W.setZero();
   t.add_body("thorax", -1, JointBall{}, Transform(), SpatialInertia::from_mass_centre(1, Vec3(0, 0, 0.2), Mat3::Identity() * 0.1));
+  return t;
+}
+
+TEST(BallJointResistance, ConeAngleAxisAndPlanarEquivalence) {
+  const Tree t = thorax_on_a_ball();
   TreeData d(t);
   BallJointResistanceParams p;
   p.bending.hold_torque = 3.0;
-  p.bending.rate_epsilon = 0.05;
   p.bending.damping = 0.7;
   p.bending.upper = {0.2, 40 * kDegree, 100.0, -1};  // back, Table 6 β = 40°
   const BallJointResistance cone(p);
@@ -276,19 +312,23 @@ TEST(BallJointResistance, ConeAngleAxisAndPlanarEquivalence) {
       forward_kinematics(t, q, Vec3(thd, 0, 0), d);
       const BendingCone c = bending_cone(d, -1, 0, p.axis_parent_P, p.axis_child_C);
       EXPECT_NEAR(c.angle, th, 1e-14);
-      const Vec3 tau = cone.torque_on_child_W(t, d, 0);
-      // Bending in a fixed plane about x: the cone model is the planar SOM-TA joint on θ.
-      EXPECT_NEAR(tau.x(), planar.torque(th, thd), 1e-12) << th << " " << thd;
-      EXPECT_NEAR(tau.y(), 0.0, 1e-12);
-      EXPECT_NEAR(tau.z(), 0.0, 1e-12);
+      // Bending in a fixed plane about x: the cone model is the planar SOM-TA joint on θ, both
+      // stuck at the straight position, and both at a quarter of the stick give from it.
+      for (double stuck : {0.0, th - 0.25 * p.bending.stick_angle}) {
+        const Vec3 tau = cone.torque_on_child_W(t, d, 0, Quat(Eigen::AngleAxisd(stuck, Vec3::UnitX())));
+        EXPECT_NEAR(tau.x(), planar.torque(th, thd, stuck), 1e-12) << th << " " << thd;
+        EXPECT_NEAR(tau.y(), 0.0, 1e-12);
+        EXPECT_NEAR(tau.z(), 0.0, 1e-12);
+      }
     }
   }
   // Robust at β = 0: finite, and only the rate terms act.
   VecX q0 = tree_neutral(t);
   forward_kinematics(t, q0, Vec3(0.0, 1e-12, 0.0), d);
-  const Vec3 tau0 = cone.torque_on_child_W(t, d, 0);
+  const Vec3 tau0 = cone.torque_on_child_W(t, d, 0, Quat::Identity());
   EXPECT_TRUE(tau0.allFinite());
-  EXPECT_NEAR(tau0.y(), -(3.0 / 0.05 + 0.7) * 1e-12, 1e-20);
+  const double k = 3.0 / p.bending.stick_angle;  // the stick spring; its damping is k·t_c
+  EXPECT_NEAR(tau0.y(), -(k * p.bending.stick_time + 0.7) * 1e-12, 1e-20);
   // Twist about the segment axis.
   BallJointResistanceParams pt = p;
   pt.twist_stiffness = 20.0;
@@ -297,12 +337,37 @@ TEST(BallJointResistance, ConeAngleAxisAndPlanarEquivalence) {
   quat_to(Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())), qt.data());
   forward_kinematics(t, qt, Vec3::Zero(), d);
   EXPECT_NEAR(twisted.twist_angle(t, d, 0), 0.3, 1e-14);
-  EXPECT_LT((twisted.torque_on_child_W(t, d, 0) - Vec3(0, 0, -6.0)).norm(), 1e-12);
+  // Stuck where it is: the friction adds nothing, and twist is not its business.
+  EXPECT_LT((twisted.torque_on_child_W(t, d, 0, Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ()))) - Vec3(0, 0, -6.0)).norm(), 1e-12);
+  EXPECT_LT((twisted.torque_on_child_W(t, d, 0, Quat::Identity()) - Vec3(0, 0, -6.0)).norm(), 1e-12);
   // The generalized force of the pair is the torque in the child frame on the ball's DOFs.
   VecX qfrc = VecX::Zero(3);
   add_joint_torque(t, d, 0, Vec3(1, 2, 3), qfrc);
   EXPECT_LT((qfrc - d.X_WB[0].R().transpose() * Vec3(1, 2, 3)).norm(), 1e-14);
 }
+
+// A ball joint bent and twisted well past its stick give: the committed anchor keeps exactly θ_s of
+// bending deflection (so the friction at rest is M_D, the sliding torque), no twist, and a second
+// commit leaves it where it is.
+TEST(BallJointResistance, CommitKeepsTheStickGiveAndDropsTheTwist) {
+  const Tree t = thorax_on_a_ball();
+  TreeData d(t);
+  BallJointResistanceParams p;
+  p.bending.hold_torque = 3.0;  // no limit curve: the friction alone
+  const BallJointResistance cone(p);
+  VecX q(4);
+  quat_to(Quat(Eigen::AngleAxisd(0.5, Vec3::UnitX()) * Eigen::AngleAxisd(0.3, Vec3::UnitZ())), q.data());
+  forward_kinematics(t, q, Vec3::Zero(), d);
+  const Quat a = cone.committed_anchor(t, d, 0, Quat::Identity());
+  EXPECT_NEAR(cone.torque_on_child_W(t, d, 0, a).norm(), 3.0, 1e-12);
+  Quat delta = a.conjugate() * cone.relative_orientation(t, d, 0);
+  if (delta.w() < 0) delta.coeffs() = -delta.coeffs();
+  const Eigen::AngleAxisd aa(delta);
+  EXPECT_NEAR(aa.angle(), p.bending.stick_angle, 1e-12);
+  EXPECT_NEAR(aa.axis().dot(p.axis_child_C), 0.0, 1e-12);  // no twist left
+  EXPECT_LT(cone.committed_anchor(t, d, 0, a).angularDistance(a), 1e-12);
+}
+
 
 // ---- virtual accelerometer ----
 

@@ -4,7 +4,7 @@
 //
 // SOM-TA's static seating *assumes* 15 % of the weight on the floor (4.2 step 2). A dynamic
 // settle finds the split the statics give instead: with the thighs level, the knees at 90° and
-// the feet under the knees, the regularised joint friction creeps away, and each foot carries
+// the feet under the knees, the settle slides the joints past their hold torque, and each foot carries
 // its lower leg plus the share of the thigh that the moment balance about the hip gives,
 //   F_foot = w_leg + w_thigh · d_cg / d_knee   (d from the hip along the thigh),
 // 22.0 % of the weight on the floor for this occupant's masses, not 15 %.
@@ -126,10 +126,6 @@ TEST(SeatedOccupant, DoesNotDriftAtOneGWithoutAPulse) {
 }
 
 TEST(SeatedOccupant, SeatingReachesItsResidualSpeed) {
-  GTEST_SKIP() << "solver bug: the settle never meets its residual speed (2 mm/s) for this seated occupant: after "
-                  "1 s it stops at 5.8 mm/s with only 97.4 % of the weight on pan and floor (the rest on the "
-                  "seating damping), after 3 s at 4.4 mm/s: the regularised joint friction (tanh over 0.01 rad/s) "
-                  "lets the loaded hips and knees creep, and the 5 Hz critical seating damping keeps that creep slow";
   const Seated& s = seated();
   const std::string text = s.rec.facts.pulse.at("seating");  // "settled in N steps, residual speed X m/s"
   const double residual = std::stod(text.substr(text.find("residual speed ") + 15));
