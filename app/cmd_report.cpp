@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/command.h"
+#include "app/minimum_pulse.h"
 #include "report/report.h"
 #include "sim/io/recording_io.h"
 
@@ -16,6 +17,7 @@ void add_report_command(CLI::App& root, const GlobalOptions& global, int& exit_c
       const sim::Recording rec = sim::read_recording(*out);
       report::ReportOptions o;
       o.frames = report::find_frames(std::filesystem::path(*out) / "frames");
+      o.minimum_pulse = minimum_pulse(rec);
       report::write_report(rec, *out, o);
       if (!global.quiet) std::cerr << "seatsim: wrote " << *out << "/report.html, report.pdf, summary.json, junit.xml\n";
       return kExitOk;
@@ -37,7 +39,9 @@ void add_compare_command(CLI::App& root, const GlobalOptions& global, int& exit_
   cmd->callback([args, &global, &exit_code] {
     exit_code = guarded([&] {
       const sim::Recording a = sim::read_recording(args->a), b = sim::read_recording(args->b);
-      report::write_comparison(a, b, {args->label_a, args->label_b}, args->out, report::ReportOptions{});
+      report::ReportOptions o;
+      o.minimum_pulse = minimum_pulse(a);  // run A's standard (the comparison plots along its direction)
+      report::write_comparison(a, b, {args->label_a, args->label_b}, args->out, o);
       if (!global.quiet) std::cerr << "seatsim: wrote " << args->out << "/report.html, report.pdf\n";
       return kExitOk;
     });

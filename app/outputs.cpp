@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "app/minimum_pulse.h"
 #include "render/render_recording.h"
 #include "report/report.h"
 #include "seatsim/version.h"
@@ -24,6 +25,7 @@ void write_products(const sim::Recording& rec, const std::filesystem::path& out_
   report::ReportOptions po;
   po.frames = report::find_frames(out_dir / "frames");
   if (rr.frames_skipped) po.frames_skipped_reason = rr.skip_reason;
+  po.minimum_pulse = minimum_pulse(rec);
   report::write_report(rec, out_dir, po);
   if (!o.quiet) std::cerr << "seatsim: wrote " << (out_dir / "report.html").string() << ", report.pdf, summary.json, junit.xml\n";
 }

@@ -185,11 +185,43 @@ std::vector<std::string> criteria_owners(const sim::Recording& rec) {
   return owners;
 }
 
+namespace {
+
+// The sled channel `prefix` + ".x" when direction_S is x, else the projection
+// Σ_k direction_S[k] · (prefix + "." + axis k) named "prefix · u"; nullopt when a needed axis is missing.
+std::optional<Curve> sled_curve(const sim::Recording& rec, const std::string& prefix, const std::array<double, 3>& d_S) {
+  static const char* const kAxes[] = {"x", "y", "z"};
+  const bool along_x = d_S[0] == 1.0 && d_S[1] == 0.0 && d_S[2] == 0.0;
+  Curve c{along_x ? prefix + ".x" : prefix + " · u", "", rec.time, std::vector<double>(rec.time.size(), 0.0)};
+  for (int k = 0; k < 3; ++k) {
+    if (d_S[k] == 0.0) continue;
+    const sim::Channel* ch = rec.find(prefix + "." + kAxes[k]);
+    if (!ch || ch->values.size() != rec.time.size()) return std::nullopt;
+    c.unit = ch->unit;
+    for (size_t i = 0; i < c.values.size(); ++i) c.values[i] += d_S[k] * ch->values[i];
+  }
+  return c;
+}
+
+// "u = (0.500, 0, −0.866)".
+std::string direction_text(const std::array<double, 3>& d) {
+  const auto c = [](double v) { return v == 0.0 ? std::string("0") : format_fixed(v, 3); };
+  return "u = (" + c(d[0]) + ", " + c(d[1]) + ", " + c(d[2]) + ")";
+}
+
+}  // namespace
+
 std::vector<Figure> pulse_figures(const std::vector<const sim::Recording*>& runs, const std::vector<std::string>& labels,
                                   sim::UnitSystem units, const std::optional<MinimumPulse>& minimum) {
-  PlotSpec accel{"Sled acceleration (" + std::string(channels::kSledAccelX) + ")", "Time [ms]",
+  const std::array<double, 3> d_S = minimum ? minimum->direction_S : std::array<double, 3>{1.0, 0.0, 0.0};
+  const bool along_x = d_S[0] == 1.0 && d_S[1] == 0.0 && d_S[2] == 0.0;
+  // Along a standard's impact direction u (sled axes) the title names u; along x, the channel.
+  const std::string accel_name = along_x ? std::string(channels::kSledAccelX) : "sled.accel · u, " + direction_text(d_S) + " in sled axes";
+  const std::string velocity_name = along_x ? std::string(channels::kSledVelocityX) : "sled.velocity · u";
+  const std::string along = along_x ? "" : " along the impact direction";
+  PlotSpec accel{"Sled acceleration" + along + " (" + accel_name + ")", "Time [ms]",
                  axis_label("acceleration", "m/s^2", units), {}, true};
-  PlotSpec velocity{"Sled velocity (" + std::string(channels::kSledVelocityX) + ")", "Time [ms]",
+  PlotSpec velocity{"Sled velocity" + along + " (" + velocity_name + ")", "Time [ms]",
                     axis_label("velocity", "m/s", units), {}, true};
   if (minimum) {
     const DisplayUnit g = display_unit("m/s^2", units);
@@ -206,16 +238,17 @@ std::vector<Figure> pulse_figures(const std::vector<const sim::Recording*>& runs
   for (size_t r = 0; r < runs.size(); ++r) {
     const Dash dash = r == 0 ? Dash::Solid : Dash::Dashed;
     const std::string prefix = runs.size() > 1 ? labels[r] + ": " : "";
-    if (const sim::Channel* a = runs[r]->find(channels::kSledAccelX))
-      accel.series.push_back(to_series({a->name, a->unit, runs[r]->time, a->values}, units, palette(r), dash, prefix + "sled acceleration"));
-    if (const sim::Channel* v = runs[r]->find(channels::kSledVelocityX))
-      velocity.series.push_back(to_series({v->name, v->unit, runs[r]->time, v->values}, units, palette(r), dash, prefix + "sled velocity"));
+    if (const std::optional<Curve> a = sled_curve(*runs[r], "sled.accel", d_S))
+      accel.series.push_back(to_series(*a, units, palette(r), dash, prefix + "sled acceleration"));
+    if (const std::optional<Curve> v = sled_curve(*runs[r], "sled.velocity", d_S))
+      velocity.series.push_back(to_series(*v, units, palette(r), dash, prefix + "sled velocity"));
   }
   std::vector<Figure> figures;
   const bool has_accel = std::any_of(accel.series.begin(), accel.series.end(), [](const Series& s) { return !s.filled; });
   if (has_accel || minimum)
-    figures.push_back({"pulse_accel", "Crash pulse: sled acceleration" + std::string(minimum ? ", with the standard's minimum pulse behind it" : ""), accel});
-  if (!velocity.series.empty()) figures.push_back({"pulse_velocity", "Crash pulse: sled velocity", velocity});
+    figures.push_back({"pulse_accel", "Crash pulse: sled acceleration" + along +
+                                          std::string(minimum ? ", with the standard's minimum pulse behind it" : ""), accel});
+  if (!velocity.series.empty()) figures.push_back({"pulse_velocity", "Crash pulse: sled velocity" + along, velocity});
   return figures;
 }
 

@@ -24,16 +24,23 @@ struct ViewFrames {
   std::vector<std::filesystem::path> frames;   // frame_0000.png ... in index order
 };
 
-// A standard's minimum crash pulse, drawn behind the sled acceleration: a
-// triangle from (t_start, 0) up to (t_start + rise_time, peak) and down to (t_start + duration, 0)
-// (14 CFR 25.562 / SAE AS8049 "minimum" pulse: the test pulse must lie above it).
+// A standard's minimum crash pulse, drawn behind the sled acceleration: a triangle from
+// (t_start, 0) up to (t_start + rise_time, peak) and down to (t_start + duration, 0)
+// (14 CFR 25.562(b): the test pulse must reach the peak within the rise time and give at least the
+// velocity change). The pulse plot then shows the sled acceleration and velocity along
+// `direction_S`, the standard's impact-velocity direction in sled axes, so that a Test 1 pulse
+// (60° to the longitudinal axis) is compared along its own direction, not by its x component.
 struct MinimumPulse {
-  std::string label = "minimum pulse";  // e.g. "14 CFR 25.562(b)(2) minimum, 16 g"
+  std::string label = "minimum pulse";  // e.g. "14 CFR 25.562(b)(2) Test 2 minimum: 16 g within 90 ms"
   double t_start = 0.0;                 // s
   double rise_time = 0.090;             // s
   double duration = 0.180;              // s (total, start to end)
-  double peak = 16.0 * 9.80665;         // m/s^2, same sign convention as sled.accel.x
+  // m/s², the acceleration along direction_S at the apex; a deceleration is negative, as in
+  // sled.accel.x of a forward sled test.
+  double peak = -16.0 * 9.80665;
   double velocity_change = 0.0;         // m/s, printed in the legend when > 0
+  // Unit vector in sled axes S (x forward, y left, z up); (1, 0, 0): the plot shows sled.accel.x.
+  std::array<double, 3> direction_S{1.0, 0.0, 0.0};
 };
 
 struct ReportOptions {

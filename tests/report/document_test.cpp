@@ -84,6 +84,32 @@ TEST(BuildDocument, MinimumPulseDrawnBehindTheSledAcceleration) {
   EXPECT_NEAR(*std::max_element(plot.series[1].y.begin(), plot.series[1].y.end()), 16.2, 0.01);
 }
 
+// A standard pulse along a direction other than x (14 CFR 25.562 Test 1: 60° to the longitudinal
+// axis) is plotted as the projection sled.accel · u, so that it lies over its minimum; a missing
+// axis channel drops the curve instead of plotting a wrong one.
+TEST(BuildDocument, MinimumPulseAlongItsDirectionProjectsTheSledChannels) {
+  sim::Recording rec = report_test::make_recording();
+  const sim::Channel x = *rec.find("sled.accel.x");
+  for (const char* axis : {"y", "z"}) {
+    const size_t k = rec.add_channel(std::string("sled.accel.") + axis, "m/s^2", "sled", "acceleration");
+    rec.channels[k].values.assign(x.values.size(), axis[0] == 'z' ? -2.0 : 7.0);
+  }
+  ReportOptions opt;
+  opt.minimum_pulse = MinimumPulse{"minimum", 0.0, 0.08, 0.155, -14.0 * sim::kStandardGravity, 10.67, {0.5, 0.0, -0.866}};
+  const Document d = build_document(rec, opt);
+  const Figure& f = std::get<Figure>(find_section(d, "pulse")->blocks.at(0));
+  EXPECT_NE(f.caption.find("along the impact direction"), std::string::npos) << f.caption;
+  const PlotSpec& plot = std::get<PlotSpec>(f.body);
+  EXPECT_NE(plot.title.find("sled.accel · u, u = (0.500, 0, \u2212" "0.866) in sled axes"), std::string::npos) << plot.title;
+  ASSERT_EQ(plot.series.size(), 2u);
+  EXPECT_DOUBLE_EQ(plot.series[0].y[1], -14.0);  // g, as given
+  // 0.5 x − 0.866 z (y has weight 0), in g; 1e-12 g: round-off of the sum and the unit scale.
+  const size_t i = x.values.size() / 10;
+  EXPECT_NEAR(plot.series[1].y.at(i), (0.5 * x.values[i] - 0.866 * -2.0) / sim::kStandardGravity, 1e-12);
+  // No sled.velocity.z: no velocity curve along u (and no velocity figure).
+  EXPECT_EQ(find_section(d, "pulse")->blocks.size(), 1u);
+}
+
 // A criterion's limit goes on the time-history panel of its channel when the units agree, on the
 // side of zero where the criterion found its peak (the synthetic lumbar load is compressive,
 // negative); HIC (unit 1) is not drawn on the head acceleration.
