@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <regex>
 #include <set>
 
 #include "report/build_common.h"
@@ -34,6 +35,52 @@ Table key_value_table(std::string caption, std::vector<std::pair<std::string, st
   t.numeric = {false, false};
   for (auto& [k, v] : rows) {
     t.rows.push_back({{k, Style::Strong}, {v}});
+    t.row_fail.push_back(false);
+  }
+  return t;
+}
+
+// RunFacts::pulse keys (sim::solver::build_pulse) as the manifest names them.
+std::string pulse_fact_name(const std::string& key) {
+  static const std::pair<const char*, const char*> names[] = {
+      {"delta_v", "Velocity change Δv"}, {"time_to_peak", "Time to peak"}, {"initial_velocity", "Initial velocity"},
+      {"check", "Check against the standard"}};
+  for (const auto& [k, n] : names)
+    if (key == k) return n;
+  std::string name = capitalize(key);
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return name;
+}
+
+// The solver writes pulse figures as SI text ("14.96 m/s", "0.0667 s"); shown in the report's
+// units like every other value. Other text is kept as it is.
+std::string pulse_fact_value(const std::string& text, sim::UnitSystem units) {
+  static const std::regex number_unit(R"(^(-?[0-9.]+(?:[eE][-+]?[0-9]+)?) (m/s|s)$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, number_unit)) return text;
+  const double v = std::stod(m[1]);
+  return m[2] == "s" ? ms(v) : display_value(v, "m/s", units);
+}
+
+// The preloads of the contacts and cushions that carry one; those at zero are counted, not
+// listed (a three-occupant FE deck has dozens of contacts, most of them open at t = 0).
+Table initial_loads_table(const std::map<std::string, double>& loads, sim::UnitSystem units) {
+  Table t;
+  t.caption = "Initial (1 g preload) loads at t = 0";
+  t.header = {"Contact or cushion", "Load"};
+  t.widths = {3.0, 1.0};
+  t.numeric = {false, true};
+  int unloaded = 0;
+  for (const auto& [name, load] : loads) {
+    if (load == 0.0) {
+      ++unloaded;
+      continue;
+    }
+    t.rows.push_back({{name, Style::Strong}, {display_value(load, "N", units)}});
+    t.row_fail.push_back(false);
+  }
+  if (unloaded) {
+    t.rows.push_back({{std::to_string(unloaded) + " other contacts and cushions", Style::Note}, {"0", Style::Note}});
     t.row_fail.push_back(false);
   }
   return t;
@@ -120,7 +167,8 @@ Section manifest_section(const sim::Recording& rec, const ReportOptions& opt) {
   }
   if (!occ.rows.empty()) s.blocks.push_back(occ);
   if (!f.pulse.empty()) {
-    std::vector<std::pair<std::string, std::string>> rows(f.pulse.begin(), f.pulse.end());
+    std::vector<std::pair<std::string, std::string>> rows;
+    for (const auto& [k, v] : f.pulse) rows.emplace_back(pulse_fact_name(k), pulse_fact_value(v, units));
     s.blocks.push_back(key_value_table("Crash pulse", rows));
   }
   s.blocks.push_back(key_value_table("Solver", {
@@ -132,11 +180,7 @@ Section manifest_section(const sim::Recording& rec, const ReportOptions& opt) {
       {"Energy balance error", format_fixed(f.energy_error * 100.0, 3) + " % of the largest energy term"},
       {"Outcome", f.diverged ? "diverged: " + f.divergence_message : "completed"},
   }));
-  if (!f.initial_loads.empty()) {
-    std::vector<std::pair<std::string, std::string>> rows;
-    for (const auto& [k, v] : f.initial_loads) rows.emplace_back(k, display_value(v, "N", units));
-    s.blocks.push_back(key_value_table("Initial (1 g preload) loads at t = 0", rows));
-  }
+  if (!f.initial_loads.empty()) s.blocks.push_back(initial_loads_table(f.initial_loads, units));
   return s;
 }
 
@@ -291,7 +335,7 @@ Section time_history_section(const sim::Recording& rec, const ReportOptions& opt
     Table t;
     t.caption = "Other channels (not plotted): peaks";
     t.header = {"Channel", "Group", "Minimum", "Maximum"};
-    t.widths = {2.2, 1.2, 1.0, 1.0};
+    t.widths = {2.8, 1.1, 0.9, 0.9};
     t.numeric = {false, false, true, true};
     for (const sim::Channel* ch : rest) {
       if (ch->values.empty()) continue;

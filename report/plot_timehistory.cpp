@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "report/plot_draw.h"
 #include "report/plot_ticks.h"
@@ -30,8 +31,14 @@ struct Range {
   bool empty() const { return !(lo <= hi); }
 };
 
+// Legend entries on a grid of equal columns, in series order, row by row; an entry wider than a
+// column (a criterion limit's long label) spans as many columns as it needs, so that one long
+// label does not force every entry into a row of its own.
 struct LegendLayout {
-  int columns = 1;
+  struct Place {
+    int column = 0, row = 0, span = 1;
+  };
+  std::vector<Place> places;  // one per series
   double column_width = 0.0;
   double height = 0.0;
 };
@@ -39,12 +46,23 @@ struct LegendLayout {
 LegendLayout layout_legend(const Canvas& canvas, const PlotSpec& plot, double width) {
   LegendLayout l;
   if (plot.series.empty()) return l;
-  double widest = 0.0;
-  for (const Series& s : plot.series) widest = std::max(widest, canvas.text_width(s.label, kLegendSize));
-  l.column_width = std::min(width, widest + kLegendSample + 14.0);
-  l.columns = std::max(1, static_cast<int>(width / l.column_width));
-  const int rows = (static_cast<int>(plot.series.size()) + l.columns - 1) / l.columns;
-  l.height = rows * kLegendRow + 6.0;
+  std::vector<double> entry;
+  double widest = 0.0, widest_short = 0.0;
+  for (const Series& s : plot.series) {
+    entry.push_back(canvas.text_width(s.label, kLegendSize) + kLegendSample + 14.0);
+    widest = std::max(widest, entry.back());
+    if (entry.back() <= 0.5 * width) widest_short = std::max(widest_short, entry.back());
+  }
+  l.column_width = std::min(width, widest_short > 0.0 ? widest_short : widest);
+  const int columns = std::max(1, static_cast<int>(width / l.column_width));
+  int column = 0, row = 0;
+  for (double w : entry) {
+    const int span = std::min(columns, std::max(1, static_cast<int>(std::ceil(w / l.column_width - 1e-9))));
+    if (column + span > columns) column = 0, ++row;
+    l.places.push_back({column, row, span});
+    column += span;
+  }
+  l.height = (row + 1) * kLegendRow + 6.0;
   return l;
 }
 
@@ -64,8 +82,9 @@ void draw_legend(Canvas& canvas, const PlotSpec& plot, const LegendLayout& l, do
   cairo_t* cr = canvas.cr();
   for (size_t i = 0; i < plot.series.size(); ++i) {
     const Series& s = plot.series[i];
-    const double cx = x + static_cast<double>(i % l.columns) * l.column_width;
-    const double cy = y + static_cast<double>(i / l.columns) * kLegendRow + kLegendRow - 3.0;
+    const LegendLayout::Place& at = l.places[i];
+    const double cx = x + at.column * l.column_width;
+    const double cy = y + at.row * kLegendRow + kLegendRow - 3.0;
     if (s.filled) {
       canvas.set_color(s.color, 0.25);
       cairo_rectangle(cr, cx, cy - 6.0, kLegendSample - 4.0, 7.0);
@@ -78,7 +97,7 @@ void draw_legend(Canvas& canvas, const PlotSpec& plot, const LegendLayout& l, do
       cairo_stroke(cr);
     }
     canvas.set_color(kInk);
-    canvas.text(cx + kLegendSample, cy, fit_label(canvas, s.label, l.column_width - kLegendSample - 6.0), kLegendSize);
+    canvas.text(cx + kLegendSample, cy, fit_label(canvas, s.label, at.span * l.column_width - kLegendSample - 6.0), kLegendSize);
   }
   cairo_set_dash(cr, nullptr, 0, 0.0);
 }

@@ -64,8 +64,8 @@ ReportRun* CamiReport::run_ = nullptr;
 TEST_F(CamiReport, PdfHasTheExpectedSections) {
   const std::string& t = run_->pdf_text;
   for (const char* s : {"Summary", "Run manifest", "Crash pulse", "Frames", "Injury and load criteria", "Time histories",
-                        "Seat results", "Deck hash (SHA-256)", "Energy balance error", "Occupant left", "Occupant center",
-                        "Occupant right", "Sled acceleration (sled.accel.x)", "Time [ms]", "Acceleration [g]",
+                        "Seat results", "Deck hash (SHA-256)", "Energy balance error", "Occupant aisle", "Occupant center",
+                        "Occupant window", "Sled acceleration (sled.accel.x)", "Time [ms]", "Acceleration [g]",
                         "Peak stress and plastic strain per element", "Page 1 of"})
     EXPECT_NE(t.find(s), std::string::npos) << s;
   // Frames were rendered (OSMesa is a build dependency): no "skipped" note, one sheet per view.
