@@ -3,6 +3,7 @@
 #include <cairo-pdf.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -277,6 +278,27 @@ SurfacePtr load_png(const std::filesystem::path& p) {
   return SurfacePtr(s, cairo_surface_destroy);
 }
 
+// Frames are embedded at no more than kImagePixelsPerPoint (2.5 px/pt = 180 dpi, sharp in print)
+// of their width on the page: a 800-px frame on a 160-pt contact-sheet cell is halved, which
+// quarters the pixels Cairo deflates into the PDF (most of the report's time; docs/performance.md).
+constexpr double kImagePixelsPerPoint = 2.5;
+
+SurfacePtr fit_resolution(const SurfacePtr& img, double width_pt) {
+  const int iw = cairo_image_surface_get_width(img.get()), ih = cairo_image_surface_get_height(img.get());
+  const int w = static_cast<int>(std::ceil(width_pt * kImagePixelsPerPoint));
+  if (iw <= w) return img;
+  const int h = std::max(1, static_cast<int>(std::lround(static_cast<double>(ih) * w / iw)));
+  cairo_surface_t* out = cairo_image_surface_create(cairo_image_surface_get_format(img.get()), w, h);
+  cairo_t* cr = cairo_create(out);
+  cairo_scale(cr, static_cast<double>(w) / iw, static_cast<double>(h) / ih);
+  cairo_set_source_surface(cr, img.get(), 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
+  cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
+  cairo_paint(cr);
+  cairo_destroy(cr);
+  return SurfacePtr(out, cairo_surface_destroy);
+}
+
 void draw_image(Canvas& c, const SurfacePtr& img, double x, double y, double w, double h) {
   cairo_t* cr = c.cr();
   const double sx = w / cairo_image_surface_get_width(img.get());
@@ -323,6 +345,7 @@ void lay_frames(Layout& L, const FrameSheet& sheet) {
     double row_h = 0.0;
     for (size_t j = i; j < std::min(sheet.items.size(), i + kColumns); ++j) {
       SurfacePtr img = load_png(sheet.items[j].png);
+      if (img) img = fit_resolution(img, cw);
       if (img) row_h = std::max(row_h, cw * cairo_image_surface_get_height(img.get()) / cairo_image_surface_get_width(img.get()));
       row.emplace_back(img, sheet.items[j].label);
     }
