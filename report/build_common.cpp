@@ -216,12 +216,13 @@ std::vector<Figure> pulse_figures(const std::vector<const sim::Recording*>& runs
   const std::array<double, 3> d_S = minimum ? minimum->direction_S : std::array<double, 3>{1.0, 0.0, 0.0};
   const bool along_x = d_S[0] == 1.0 && d_S[1] == 0.0 && d_S[2] == 0.0;
   // Along a standard's impact direction u (sled axes) the title names u; along x, the channel.
-  const std::string accel_name = along_x ? std::string(channels::kSledAccelX) : "sled.accel · u, " + direction_text(d_S) + " in sled axes";
+  const std::string u = along_x ? "" : " along " + direction_text(d_S);
+  const std::string accel_name = along_x ? std::string(channels::kSledAccelX) : "sled.accel · u";
   const std::string velocity_name = along_x ? std::string(channels::kSledVelocityX) : "sled.velocity · u";
-  const std::string along = along_x ? "" : " along the impact direction";
-  PlotSpec accel{"Sled acceleration" + along + " (" + accel_name + ")", "Time [ms]",
+  const std::string along = along_x ? "" : " along the impact direction u (sled axes)";
+  PlotSpec accel{"Sled acceleration" + u + " (" + accel_name + ")", "Time [ms]",
                  axis_label("acceleration", "m/s^2", units), {}, true};
-  PlotSpec velocity{"Sled velocity" + along + " (" + velocity_name + ")", "Time [ms]",
+  PlotSpec velocity{"Sled velocity" + u + " (" + velocity_name + ")", "Time [ms]",
                     axis_label("velocity", "m/s", units), {}, true};
   if (minimum) {
     const DisplayUnit g = display_unit("m/s^2", units);

@@ -100,7 +100,7 @@ TEST(BuildDocument, MinimumPulseAlongItsDirectionProjectsTheSledChannels) {
   const Figure& f = std::get<Figure>(find_section(d, "pulse")->blocks.at(0));
   EXPECT_NE(f.caption.find("along the impact direction"), std::string::npos) << f.caption;
   const PlotSpec& plot = std::get<PlotSpec>(f.body);
-  EXPECT_NE(plot.title.find("sled.accel · u, u = (0.500, 0, \u2212" "0.866) in sled axes"), std::string::npos) << plot.title;
+  EXPECT_EQ(plot.title, "Sled acceleration along u = (0.500, 0, \u2212" "0.866) (sled.accel · u)");
   ASSERT_EQ(plot.series.size(), 2u);
   EXPECT_DOUBLE_EQ(plot.series[0].y[1], -14.0);  // g, as given
   // 0.5 x − 0.866 z (y has weight 0), in g; 1e-12 g: round-off of the sum and the unit scale.

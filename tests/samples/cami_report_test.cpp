@@ -222,7 +222,7 @@ TEST(StandardPulseReport, DrawsTheMinimumPulseAlsoWhenRebuilt) {
   const char* minimum = "14 CFR 25.562(b)(2) Test 2 minimum: 16 g within 90 ms";
   EXPECT_NE(t2.pdf_text.find(minimum), std::string::npos) << t2.pdf_text.substr(0, 3000);
   EXPECT_NE(t2.pdf_text.find("with the standard's minimum pulse behind it"), std::string::npos);
-  EXPECT_NE(t2.pdf_text.find("Sled acceleration along the impact direction"), std::string::npos);
+  EXPECT_NE(t2.pdf_text.find("Crash pulse: sled acceleration along the impact direction u (sled axes)"), std::string::npos);
   const std::string svg = read_file(t2.dir / "report_assets" / "pulse_accel.svg");
   EXPECT_NE(svg.find(minimum), std::string::npos);
   EXPECT_NE(svg.find("u = (0.985, \u2212" "0.174, 0)"), std::string::npos);  // cos 10°, −sin 10°: yawed left
