@@ -77,8 +77,6 @@ TEST(Determinism, RepeatedRunsAndThreadCountsWriteTheSameBytes) {
 }
 
 TEST(Determinism, ReportIsByteIdentical) {
-  GTEST_SKIP() << "bug (report, not solver): report.html and report.pdf print the run's wall time (Solver table, "
-                  "\"Wall time\", report/build_report.cpp), so two runs of the same deck never match byte for byte";
   const fs::path root = fresh_dir("determinism_report");
   ASSERT_TRUE(run_all(root, {{"a", "--threads 2"}, {"b", "--threads 1"}}));
   const auto report = [](const fs::path& f) { return f == "report.html" || f == "report.pdf" || f.begin()->string() == "report_assets"; };
