@@ -25,6 +25,10 @@ Eigen::Matrix<double, 6, 1> support_reaction(const SeatModel& m, const SeatState
 
 double absorber_stroke(const SeatState& s, int absorber) { return s.absorber_stroke.at(absorber); }
 double absorber_force(const SeatState& s, int absorber) { return s.absorber_force.at(absorber); }
+bool absorber_bottomed(const SeatModel& m, const SeatState& s, int absorber) {
+  // The return mapping stops the stroke at exactly max_stroke, so the comparison is exact.
+  return s.absorber_stroke.at(absorber) >= m.absorber_law.at(absorber).max_stroke;
+}
 
 std::vector<Eigen::Vector3d> beam_centre_line(const SeatModel& m, const SeatState& s, int e, int nsegments) {
   if (nsegments < 1) throw std::invalid_argument("beam_centre_line: nsegments must be >= 1");

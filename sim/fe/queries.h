@@ -23,6 +23,9 @@ Eigen::Matrix<double, 6, 1> support_reaction(const SeatModel& model, const SeatS
 
 double absorber_stroke(const SeatState& state, int absorber);  // m (≥ 0, compressive stroke)
 double absorber_force(const SeatState& state, int absorber);   // N, tension positive
+// Whether the absorber has bottomed: its committed stroke has reached the law's max_stroke, so it
+// no longer strokes and further compression is elastic (absorber.h). Always false without max_stroke.
+bool absorber_bottomed(const SeatModel& model, const SeatState& state, int absorber);
 
 // Deformed centre line of beam e as nsegments + 1 points (W, m): the element ends plus the cubic
 // Hermite transverse displacements in the co-rotated frame.

@@ -247,6 +247,10 @@ namespace {
 // K_ff⁻¹·(F^E − F^I − K_fp·ΔU_p) while the prescribed DoFs take their new values ΔU_p. This keeps a
 // large prescribed motion (the floor warp) from being imposed as a jump on the adjacent elements.
 void predict(const SeatModel& m, SeatState& s, const StepLoad& load, double time) {
+  if (m.free_dof.empty()) {  // every DoF supported (e.g. an element driven at both ends): nothing to solve
+    impose_supports(m, s, time);
+    return;
+  }
   const Eigen::VectorXd f_ext = assemble_step(m, s, load, true);
   Eigen::VectorXd du_p = Eigen::VectorXd::Zero(m.ndof());
   for (int d = 0; d < m.ndof(); ++d) {

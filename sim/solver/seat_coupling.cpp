@@ -118,8 +118,12 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
       const double slope = a.stroke_hardening * law.stiffness;
       law.crush_force = Table1D({0.0, 1.0}, {*a.load, *a.load + slope}, Table1D::Outside::Linear);
     } else {
+      // The table gives the slope while stroking, so stroke_hardening does not apply to it (the
+      // deck cannot tell a given stroke_hardening from its default here; docs/seat-fe.md).
       law.crush_force = *a.curve;
     }
+    // Bottoming (fe/absorber.h): beyond max_stroke the absorber is a solid link of slope k.
+    if (a.max_stroke) law.max_stroke = *a.max_stroke;
     spec.absorbers.push_back({a.element, e->node_i, e->node_j, law});
   }
   double warp_time = 0.0;
