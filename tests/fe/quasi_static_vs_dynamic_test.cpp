@@ -153,8 +153,8 @@ TEST(QuasiStaticVsDynamic, CamiSeatAgreesUnderASlowlyRampedOccupantLoad) {
   const double dt = stable_time_step(m, scratch);
   EXPECT_LE(dt, 0.8 * 2.0 / omega(omega.size() - 1));  // the Gershgorin estimate is conservative
 
-  // 1,500 lb forward and 300 lb down per place: both EAs stroke (aisle from ~65 %, window from
-  // ~85 % of the load), the seat ending as a linkage held by the EAs' hardening.
+  // 1,500 lb forward and 300 lb down per place: both EAs stroke (aisle from ~68 %, window from
+  // ~84 % of the load), the seat ending as a linkage held by the EAs' hardening.
   const Eigen::VectorXd peak = occupant_load(m, 1500, 300);
   SeatState end = warped;
   for (int k = 1; k <= 16; ++k) solve_equilibrium(m, end, kWarpEnd + k * 1e-3, peak * (k / 16.0));
