@@ -286,8 +286,8 @@ TEST(AbsorberElement, TabulatedCurveBottomsUnderPrescribedCompression) {
 // from rest to a load that bottoms it. The response is piecewise linear in the axial motion and the
 // tangent exact on every piece, so Newton lands on the solution one iteration after its iterate
 // enters the final (bottomed) piece: quadratic convergence in its piecewise-linear form. An
-// inconsistent tangent (e.g. k·h/(k + h) kept after bottoming) converges only linearly, at the rate
-// 1 − (k_bar + k_stroking)/(k_bar + k), which is > 0.9 here and would need > 100 iterations.
+// inconsistent tangent (k·h/(k + h) kept after bottoming) would overshoot every iteration by the
+// factor (k_bar + k)/(k_bar + k·h/(k + h)) ≈ 25 here and diverge but for the line search.
 TEST(AbsorberElement, NewtonConvergesInAFewIterationsThroughBottoming) {
   const double L = 0.4;
   const Material steel = elastic_material(200e9, 0.3, 7850);
@@ -309,9 +309,10 @@ TEST(AbsorberElement, NewtonConvergesInAFewIterationsThroughBottoming) {
   options.max_bisections = 0;  // one step, no help from load cutting
   const SolveReport report = solve_equilibrium(m, s, 0.0, load, options);
   EXPECT_EQ(report.substeps, 1);
-  // Predictor plus one iteration per piece entered (stroking, bottomed) plus the exact step and its
-  // check; the bar's co-rotational axial force is linear in the chord length, so no more are needed.
-  EXPECT_LE(report.iterations, 6);
+  // After the linear predictor, at most one Newton step per piece the iterate can stand on (elastic,
+  // stroking, bottomed), the one from the bottomed piece being exact: ≤ 3. The bar's co-rotational
+  // axial force is linear in the chord length, so nothing else needs iterating.
+  EXPECT_LE(report.iterations, 3);  // measured: 2
   EXPECT_TRUE(absorber_bottomed(m, s, 0));
   // Exact for the linear bar and law: residual tolerance 1e-8 of P over the bar's stiffness.
   EXPECT_NEAR(-s.node_u_W[1].x(), c, 1e-8 * P / k_bar);
