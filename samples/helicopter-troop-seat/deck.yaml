@@ -91,12 +91,13 @@ seat:
     # elastically along the curve (KEYOPT(1) = 0); the absorber here keeps its stroke (crushing is
     # permanent). ASSUMED, in the table (a tabulated absorber takes its law from the table only):
     # the load rises by 0.05 % of k1 per metre of stroke (+1.5 kN over 0.254 m), so the massless
-    # seat is not a mechanism while the tube strokes (the thesis's plateau is flat); past 0.254 m
-    # the tube bottoms, modelled as a rise to 200 kN over 5 mm.
+    # seat is not a mechanism while the tube strokes (the thesis's plateau is flat). At 0.254 m the
+    # tube bottoms (max_stroke): it strokes no further and compresses elastically at k1.
     - element: 11
       type: tabulated
-      curve: [[0.0, 8902.39], [0.254, 10386.3], [0.259, 200000]]
+      curve: [[0.0, 8902.39], [0.254, 10386.3]]
       stiffness: 11682933.7
+      max_stroke: 0.254
   supports:
     # Roller bearings (thesis Figs. 3.11-3.12: the frame restrained in X and Z of its model, free
     # vertically): x and y held at the four bearing nodes, free along z; rotations follow from

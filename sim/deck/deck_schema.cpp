@@ -466,7 +466,8 @@ const Schema& absorber_schema() {
           qty("stiffness", Q::LinearStiffness, "Elastic stiffness before stroking.").gt0(),
           qty("max_stroke", Q::Length, "Stroke at which it bottoms out.").gt0(),
           number("stroke_hardening", "Slope while stroking as a fraction of the elastic stiffness (a massless "
-                 "quasi-static seat needs a small one once every absorber strokes).").def("0.01").ge0(),
+                 "quasi-static seat needs a small one once every absorber strokes). Constant absorbers only: a "
+                 "tabulated one takes the slope from its curve.").def("0.01").ge0(),
       }};
   return s;
 }

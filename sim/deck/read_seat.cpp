@@ -145,6 +145,8 @@ SeatSpec read_seat(const Value& v) {
     if (ab.type == "tabulated" && !ab.curve) a.fail("a tabulated absorber needs 'curve'");
     ab.stiffness = a["stiffness"].optional_quantity();
     ab.max_stroke = a["max_stroke"].optional_quantity();
+    if (ab.type == "tabulated" && a["stroke_hardening"].present())
+      a["stroke_hardening"].fail("a tabulated absorber takes its slope while stroking from 'curve'; 'stroke_hardening' is for a constant absorber");
     ab.stroke_hardening = a["stroke_hardening"].number();
     seat.absorbers.push_back(ab);
   }

@@ -123,6 +123,8 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
       const std::string prefix = "seat.absorber.e" + std::to_string(fe.absorber_id[a]);
       add(prefix + ".stroke", "m", "seat", "length", [a](const Model&, const State& s) { return fe::absorber_stroke(*s.seat, a); });
       add(prefix + ".force", "N", "seat", "force", [a](const Model&, const State& s) { return fe::absorber_force(*s.seat, a); });
+      add(prefix + ".bottomed", "1", "seat", "dimensionless",
+          [a](const Model& m, const State& s) { return fe::absorber_bottomed(m.seat->fe, *s.seat, a) ? 1.0 : 0.0; });
     }
   }
   add("energy.kinetic", "J", "energy", "energy", [](const Model& m, const State& s) { return mb::kinetic_energy(m.tree, s.data); });

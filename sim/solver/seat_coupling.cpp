@@ -118,8 +118,7 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
       const double slope = a.stroke_hardening * law.stiffness;
       law.crush_force = Table1D({0.0, 1.0}, {*a.load, *a.load + slope}, Table1D::Outside::Linear);
     } else {
-      // The table gives the slope while stroking, so stroke_hardening does not apply to it (the
-      // deck cannot tell a given stroke_hardening from its default here; docs/seat-fe.md).
+      // The table gives the slope while stroking (the deck rejects stroke_hardening with a curve).
       law.crush_force = *a.curve;
     }
     // Bottoming (fe/absorber.h): beyond max_stroke the absorber is a solid link of slope k.
