@@ -86,6 +86,21 @@ Table initial_loads_table(const std::map<std::string, double>& loads, sim::UnitS
   return t;
 }
 
+// SOM-TA's impact prediction (4.4.1): the first contact of every pair that asks for it, in time
+// order, with the approach speed.
+Table impacts_table(const std::vector<sim::RunFacts::Impact>& impacts, sim::UnitSystem units) {
+  Table t;
+  t.caption = "Impact prediction: first contacts";
+  t.header = {"Contact (body / surface)", "Time", "Approach speed"};
+  t.widths = {3.0, 1.0, 1.2};
+  t.numeric = {false, true, true};
+  for (const sim::RunFacts::Impact& i : impacts) {
+    t.rows.push_back({{i.contact, Style::Strong}, {ms(i.time)}, {display_value(i.speed, "m/s", units)}});
+    t.row_fail.push_back(false);
+  }
+  return t;
+}
+
 std::string owner_title(const std::string& occupant) { return occupant.empty() ? "Seat" : "Occupant " + occupant; }
 
 // ---------------------------------------------------------------------------------------------
@@ -181,6 +196,7 @@ Section manifest_section(const sim::Recording& rec, const ReportOptions& opt) {
       {"Outcome", f.diverged ? "diverged: " + f.divergence_message : "completed"},
   }));
   if (!f.initial_loads.empty()) s.blocks.push_back(initial_loads_table(f.initial_loads, units));
+  if (!f.impacts.empty()) s.blocks.push_back(impacts_table(f.impacts, units));
   return s;
 }
 

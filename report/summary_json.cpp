@@ -60,6 +60,10 @@ std::string summary_json(const sim::Recording& rec) {
   ordered_json pulse = ordered_json::object();
   for (const auto& [k, v] : f.pulse) pulse[k] = v;
   j["pulse"] = pulse;
+  ordered_json impacts = ordered_json::array();  // SOM-TA 4.4.1, in time order
+  for (const sim::RunFacts::Impact& i : f.impacts)
+    impacts.push_back({{"contact", i.contact}, {"time_s", i.time}, {"approach_speed_m_s", i.speed}});
+  j["impacts"] = impacts;
   j["criteria_counts"] = {{"total", n.total}, {"passed", n.passed}, {"failed", n.failed}, {"reported_only", n.reported}};
   ordered_json occupants = ordered_json::array();
   for (const std::string& owner : criteria_owners(rec)) {

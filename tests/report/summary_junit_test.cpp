@@ -51,6 +51,19 @@ TEST(SummaryJson, CountsAndPerOccupantCriteria) {
   EXPECT_DOUBLE_EQ(j["correlation"][0]["rating"]["R"].get<double>(), 0.894);
 }
 
+// SOM-TA 4.4.1: each predicted first contact with its time and approach speed, in time order.
+TEST(SummaryJson, ListsThePredictedImpacts) {
+  sim::Recording rec = report_test::make_recording();
+  EXPECT_TRUE(nlohmann::json::parse(summary_json(rec))["impacts"].empty());
+  rec.facts.impacts = {{"knee_seat_back:center.knee_left/seat_back", 0.0912, 6.25},
+                       {"head_seat_back:center.head/seat_back", 0.1203, 9.5}};
+  const nlohmann::json j = nlohmann::json::parse(summary_json(rec));
+  ASSERT_EQ(j["impacts"].size(), 2u);
+  EXPECT_EQ(j["impacts"][1]["contact"], "head_seat_back:center.head/seat_back");
+  EXPECT_DOUBLE_EQ(j["impacts"][0]["time_s"].get<double>(), 0.0912);
+  EXPECT_DOUBLE_EQ(j["impacts"][1]["approach_speed_m_s"].get<double>(), 9.5);
+}
+
 TEST(SummaryJson, OnlyWallTimeDiffersBetweenRunsOfOneDeck) {
   const std::string a = summary_json(report_test::make_recording({.wall_time = 10.0}));
   const std::string b = summary_json(report_test::make_recording({.wall_time = 31.7}));

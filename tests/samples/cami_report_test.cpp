@@ -66,7 +66,8 @@ TEST_F(CamiReport, PdfHasTheExpectedSections) {
   for (const char* s : {"Summary", "Run manifest", "Crash pulse", "Frames", "Injury and load criteria", "Time histories",
                         "Seat results", "Deck hash (SHA-256)", "Energy balance error", "Occupant aisle", "Occupant center",
                         "Occupant window", "Sled acceleration (sled.accel.x)", "Time [ms]", "Acceleration [g]",
-                        "Peak stress and plastic strain per element", "Page 1 of"})
+                        "Peak stress and plastic strain per element", "Impact prediction: first contacts",
+                        "chest_knee_window", "Page 1 of"})
     EXPECT_NE(t.find(s), std::string::npos) << s;
   // Frames were rendered (OSMesa is a build dependency): no "skipped" note, one sheet per view.
   EXPECT_EQ(t.find("Frames skipped"), std::string::npos);
