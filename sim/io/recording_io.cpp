@@ -1,7 +1,7 @@
 #include "sim/io/recording_io.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <charconv>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -14,10 +14,12 @@ namespace sim {
 namespace {
 
 // 10 significant digits: enough for every channel's resolution, and the same text on every run.
+// std::to_chars with a precision formats as printf's %.10g does, without the locale and varargs
+// machinery (snprintf was 6 % of a CAMI run).
 void append_number(std::string& out, double v) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  out += buffer;
+  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 10);
+  out.append(buffer, r.ptr);
 }
 
 // Groups in order of first appearance, so file contents do not depend on anything but the Recording.
