@@ -45,6 +45,7 @@ void Rk4Integrator::step(const AccelerationFn& f, double h, MbState& s) {
     }
     l_[i].resize(nv);
     f(s.t + c[i] * h, qi_, vi_, l_[i]);
+    if (g_) s.integral += h * b[i] * g_();
     tree_chart_rate(tree_, dq_, vi_, k_[i]);
   }
   dq_ = h * (b[0] * k_[0] + b[1] * k_[1] + b[2] * k_[2] + b[3] * k_[3]);
@@ -127,14 +128,17 @@ bool DormandPrince45::attempt(const AccelerationFn& f, MbState& s, double h, dou
       qi_ = s.q;
       if (fsal_valid_) {
         L_[0] = fsal_;
+        g_stage_[0] = g_fsal_;
       } else {
         f(s.t, s.q, s.v, L_[0]);
         ++stats_.evaluations;
+        if (g_) g_stage_[0] = g_();
       }
     } else {
       tree_integrate(tree_, s.q, dq_, qi_);
       f(s.t + kC[i] * h, qi_, vi_, L_[i]);
       ++stats_.evaluations;
+      if (g_) g_stage_[i] = g_();
     }
     tree_chart_rate(tree_, dq_, vi_, K_[i]);
     if (i == kStages - 1) { q_new_ = qi_; v_new_ = vi_; }  // stage 7 is the 5th-order solution
@@ -180,7 +184,10 @@ void DormandPrince45::advance(const AccelerationFn& f, MbState& s, double t_end,
       s.q = q_new_;
       s.v = v_new_;
       s.t = last ? t_end : s.t + h;
+      if (g_)
+        for (int i = 0; i < kStages; ++i) s.integral += h * kB[i] * g_stage_[i];
       fsal_ = L_[kStages - 1];
+      g_fsal_ = g_stage_[kStages - 1];
       fsal_valid_ = true;
       if (accepted) {
         accepted(s);

@@ -24,7 +24,15 @@ struct MbState {
   double t = 0.0;  // time [s]
   VecX q;          // (nq) configuration
   VecX v;          // (nv) velocities
+  // ∫ g dt over the accepted steps, g the integrand set on the integrator (set_integrand), by the
+  // step's own quadrature (its b weights over the stage values): as accurate as the state itself,
+  // where a trapezoid over the step ends is O(h²). Used for the work of the external forces.
+  double integral = 0.0;
 };
+
+// Read right after each acceleration call: a scalar of the state just evaluated (e.g. the power
+// of the non-conservative forces that the call computed).
+using IntegrandFn = std::function<double()>;
 
 // (t, q, v) -> vdot (nv). vdot arrives sized nv.
 using AccelerationFn = std::function<void(double t, const VecX& q, const VecX& v, VecX& vdot)>;
@@ -46,10 +54,12 @@ class Rk4Integrator {
   explicit Rk4Integrator(const Tree& tree);
   // One step of size h > 0 [s]; throws std::invalid_argument if h is not positive and finite.
   void step(const AccelerationFn& f, double h, MbState& s);
+  void set_integrand(IntegrandFn g) { g_ = std::move(g); }
   const IntegratorStats& stats() const { return stats_; }
 
  private:
   const Tree& tree_;
+  IntegrandFn g_;
   VecX dq_, dq_dot_, qi_, vi_, k_[4], l_[4];
   IntegratorStats stats_;
 };
@@ -85,11 +95,14 @@ class DormandPrince45 {
   // Throws sim::DivergenceError when the error is not finite at h_min or after max_steps attempts.
   void advance(const AccelerationFn& f, MbState& s, double t_end, const AcceptedStepFn& accepted = {});
   double step_size() const { return h_; }  // the next step the controller proposes [s]
+  void set_integrand(IntegrandFn g) { g_ = std::move(g); }
   const IntegratorStats& stats() const { return stats_; }
 
  private:
   bool attempt(const AccelerationFn& f, MbState& s, double h, double& err);
   const Tree& tree_;
+  IntegrandFn g_;
+  double g_stage_[7] = {}, g_fsal_ = 0.0;
   AdaptiveOptions opt_;
   double h_;
   bool fsal_valid_ = false;

@@ -374,7 +374,7 @@ void reset_energy_reference(const Model& m, State& s) {
   s.power_prev = s.power;
 }
 
-void accept_step(const Model& m, State& s, double dt, SledMode mode) {
+void accept_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
   mb::check_state(m.tree, s.mb);
   evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
   mb::check_acceleration(m.tree, s.mb.t, s.qdd);
@@ -393,7 +393,7 @@ void accept_step(const Model& m, State& s, double dt, SledMode mode) {
   for (size_t k = 0; k < m.multi_belts.size() && s.belts_active; ++k)
     m.multi_belts[k].belt.commit(s.multi_belt[k], s.multi_belt_result[k], s.mb.t);
   if (m.seat) solve_seat(m, s, mode);
-  s.work_external += 0.5 * (s.power_prev + s.power) * dt;  // trapezoid over the accepted step
+  s.work_external += work ? *work : 0.5 * (s.power_prev + s.power) * dt;
   s.power_prev = s.power;
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 // One evaluation of the occupants' equations of motion, in named stages:
 //
 //   fwd_position      tree kinematics, sled pose, surfaces and ellipsoids in W, contact geometry
@@ -19,7 +20,10 @@ void evaluate(const Model& m, State& s, double t, const mb::VecX& q, const mb::V
 
 // Accepts the state in s.mb after a step of length dt: commits the history of joints, contacts
 // and belts, integrates the external work, and checks for divergence (throws DivergenceError).
-void accept_step(const Model& m, State& s, double dt, SledMode mode = SledMode::Pulse);
+// work: the external work over the step by the integrator's own quadrature (MbState::integral of
+// s.power); without it, the trapezoid of the power at the two step ends.
+void accept_step(const Model& m, State& s, double dt, SledMode mode = SledMode::Pulse,
+                 std::optional<double> work = std::nullopt);
 
 // Initial state: configuration, histories, zero-load belt lengths and energy reference.
 State initial_state(const Model& m);

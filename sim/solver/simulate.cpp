@@ -21,7 +21,10 @@ class Stepper {
       vdot = s_.qdd;
     };
     accepted_ = [this](const mb::MbState& st) {
-      accept_step(m_, s_, st.t - t_last_);
+      // The external work by the integrator's quadrature where it has one (rk4, dopri5).
+      const std::optional<double> work = adams_ ? std::nullopt : std::optional(st.integral - integral_last_);
+      integral_last_ = st.integral;
+      accept_step(m_, s_, st.t - t_last_, SledMode::Pulse, work);
       dt_min_ = std::min(dt_min_, st.t - t_last_);
       dt_max_ = std::max(dt_max_, st.t - t_last_);
       t_last_ = st.t;
@@ -46,6 +49,10 @@ class Stepper {
     } else {
       rk4_.emplace(m.tree);
     }
+    const mb::IntegrandFn power = [this] { return s_.power; };
+    if (dopri_) dopri_->set_integrand(power);
+    if (rk4_) rk4_->set_integrand(power);
+    integral_last_ = s_.mb.integral;
   }
 
   void advance_to(double t_next) {
@@ -85,6 +92,7 @@ class Stepper {
   std::optional<mb::AdamsMoulton4> adams_;
   std::optional<mb::Rk4Integrator> rk4_;
   double t_last_ = 0.0, dt_min_ = 1e300, dt_max_ = 0.0;
+  double integral_last_ = 0.0;  // MbState::integral at the last accepted step
   long steps_ = 0;
 };
 

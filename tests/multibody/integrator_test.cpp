@@ -131,6 +131,43 @@ TEST(DormandPrince, MeetsToleranceOnOscillator) {
   EXPECT_THROW(nan_dp.advance(nan_accel, s3, 1.0), DivergenceError);
 }
 
+// The integrand quadrature (MbState::integral): the spring's power on the mass, P = −k x v, has
+// the exact integral W(t) = (k/2)·x0²·sin²(ωt). RK4 integrates it with its own weights: 4th order
+// (halving h divides the error by 16, within [14, 18] at ωh ≤ 0.05), where a trapezoid over the
+// step ends would be 2nd order; dopri5 at 1e-10 meets 1e-8 of k x0²/2 like the state.
+TEST(Quadrature, IntegrandIsIntegratedAtTheIntegratorsOrder) {
+  Oscillator o;
+  double x = 0.0, v = 0.0;  // the state of the last acceleration call
+  const AccelerationFn f = [&](double t, const VecX& q, const VecX& qd, VecX& a) {
+    o.accel()(t, q, qd, a);
+    x = q[0];
+    v = qd[0];
+  };
+  const IntegrandFn power = [&] { return -o.k * x * v; };
+  const double T = 3.0, scale = 0.5 * o.k * o.x0 * o.x0;
+  const auto exact = [&](double t) { return scale * std::pow(std::sin(o.omega() * t), 2); };
+  const auto rk4_error = [&](double h) {
+    Rk4Integrator rk(o.tree);
+    rk.set_integrand(power);
+    MbState s = o.start();
+    const int n = static_cast<int>(std::lround(T / h));
+    for (int i = 0; i < n; ++i) rk.step(f, h, s);
+    return std::abs(s.integral - exact(s.t));
+  };
+  const double h = 0.01;  // ωh = 0.05
+  const double ratio = rk4_error(h) / rk4_error(h / 2);
+  EXPECT_GT(ratio, 14.0);
+  EXPECT_LT(ratio, 18.0);
+  AdaptiveOptions opt;
+  opt.atol = opt.rtol = 1e-10;
+  opt.h_max = 0.1;
+  DormandPrince45 dp(o.tree, opt);
+  dp.set_integrand(power);
+  MbState s = o.start();
+  dp.advance(f, s, T, [](const MbState&) {});
+  EXPECT_LT(std::abs(s.integral - exact(T)), 1e-8 * scale);
+}
+
 // ---- rigid body rotation on SO(3) ----
 
 // RK4 in the exponential chart keeps 4th order on a tumbling asymmetric body (torque-free, the

@@ -143,9 +143,6 @@ TEST(FreeFlight, EnergyAndMomentaAreConserved) {
 // The solver's own balance channel (kinetic + potential − E0 − ∫ joint power dt) must say the
 // same as the independent energy above.
 TEST(FreeFlight, BalanceErrorChannelShowsTheConservation) {
-  GTEST_SKIP() << "solver bug: energy.balance_error reaches 1.7e-3 J = 1.2e-5 of E0 here while the energy "
-                  "itself is conserved to < 1e-6: the external work is a trapezoid of the power over the accepted "
-                  "steps (accept_step), O(h²): dopri5 takes ~0.2 ms steps, and dt_max 1e-4 cuts the error 4x";
   const sim::Recording rec = run_deck_text("free_flight_balance", kDeck);
   ASSERT_FALSE(rec.facts.diverged) << rec.facts.divergence_message;
   const double E0 = channel(rec, "energy.kinetic").values[0] - channel(rec, "energy.external_work").values[0];
