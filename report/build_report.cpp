@@ -44,7 +44,7 @@ Table key_value_table(std::string caption, std::vector<std::pair<std::string, st
 std::string pulse_fact_name(const std::string& key) {
   static const std::pair<const char*, const char*> names[] = {
       {"delta_v", "Velocity change Δv"}, {"time_to_peak", "Time to peak"}, {"initial_velocity", "Initial velocity"},
-      {"check", "Check against the standard"}};
+      {"check", "Check against the standard"}, {"seating_residual_speed", "Seating residual speed"}};
   for (const auto& [k, n] : names)
     if (key == k) return n;
   std::string name = capitalize(key);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "sim/multibody/crba.h"
 #include "sim/multibody/integrator.h"
@@ -46,6 +48,13 @@ double residual_speed(const Model& m, const State& s) {
   double v = 0.0;
   for (int b = 0; b < m.tree.nbody; ++b) v = std::max(v, mb::v_WBo_W(s.data, b).norm());
   return v;
+}
+
+// "0.09641 m/s": a "number unit" fact, which the report shows in the deck's units.
+std::string format_speed(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g m/s", v);
+  return text;
 }
 
 // Every root moves with the sled (and its deck velocity relative to it) at t = 0.
@@ -105,8 +114,8 @@ void seat_occupants(const Model& m, State& s, RunFacts& facts) {
     }
     s.mb.t = t_start;
     const long steps = dopri.stats().accepted;
-    facts.pulse["seating"] = "settled in " + std::to_string(steps) + " steps, residual speed " +
-                             std::to_string(residual_speed(m, s)) + " m/s";
+    facts.pulse["seating"] = "settled in " + std::to_string(steps) + " steps";
+    facts.pulse["seating_residual_speed"] = format_speed(residual_speed(m, s));
     s.seating_damping.resize(0);
   }
   give_sled_velocity(m, s);

@@ -98,7 +98,8 @@ TEST(SeatedOccupant, SeatAndFloorCarryTheWeightAsTheStaticsSay) {
   const double W = s.W;
   std::cout << "initial loads: seat pan " << pan << " N (" << 100 * pan / W << " %), floor " << floor << " N ("
             << 100 * floor / W << " %; statics " << 100 * s.floor_expected / W << " %), back " << back
-            << " N, weight " << W << " N; " << s.rec.facts.pulse.at("seating") << "\n";
+            << " N, weight " << W << " N; " << s.rec.facts.pulse.at("seating") << ", residual speed "
+            << s.rec.facts.pulse.at("seating_residual_speed") << "\n";
   // Vertical equilibrium: pan and floor are level and the back vertical and frictionless, so
   // their normal forces carry the weight. What the seating's extra damping still carries at
   // its residual speed (c·v ≈ 5e3 N·s/m · 4 mm/s ≈ 20 N spread over the DOFs) is ~0.5 %.
@@ -127,8 +128,8 @@ TEST(SeatedOccupant, DoesNotDriftAtOneGWithoutAPulse) {
 
 TEST(SeatedOccupant, SeatingReachesItsResidualSpeed) {
   const Seated& s = seated();
-  const std::string text = s.rec.facts.pulse.at("seating");  // "settled in N steps, residual speed X m/s"
-  const double residual = std::stod(text.substr(text.find("residual speed ") + 15));
+  const std::string text = s.rec.facts.pulse.at("seating_residual_speed");  // "X m/s"
+  const double residual = std::stod(text);
   EXPECT_LT(residual, 0.002) << text;
 }
 
