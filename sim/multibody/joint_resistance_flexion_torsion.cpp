@@ -6,18 +6,28 @@
 #include "sim/multibody/joint_flexion_torsion.h"
 #include "sim/multibody/rotation.h"
 
+#include <Eigen/Geometry>
+
 namespace sim::mb {
 
 FlexionTorsionResistance::FlexionTorsionResistance(TabulatedDofParams flexion, TabulatedDofParams torsion, double damping,
-                                                   double friction, double friction_epsilon)
+                                                   double friction)
     : flexion_(flexion), torsion_(torsion), flexion_table_(flexion.loading), torsion_table_(torsion.loading),
-      damping_(damping), friction_(friction), eps_(friction_epsilon) {
+      damping_(damping) {
   if (!(damping >= 0.0)) throw std::invalid_argument("FlexionTorsionResistance: damping must be >= 0");
-  if (!(friction >= 0.0)) throw std::invalid_argument("FlexionTorsionResistance: friction must be >= 0");
-  if (!(friction_epsilon > 0.0)) throw std::invalid_argument("FlexionTorsionResistance: friction_epsilon must be > 0");
+  friction_.limit = friction;
+  friction_.validate("FlexionTorsionResistance");
 }
 
 namespace {
+// The rotation vector of anchor⁻¹·r, in C (the shorter way round).
+Vec3 deflection_C(const Quat& r, const Quat& anchor) {
+  Quat d = anchor.conjugate() * r;
+  if (d.w() < 0) d.coeffs() = -d.coeffs();
+  const Eigen::AngleAxisd aa(d);
+  return aa.angle() * aa.axis();
+}
+
 // ∂γ/∂ω_C for γ = 2 atan2(q_z, q_w) (see the header).
 Vec3 torsion_gradient(const Quat& r) {
   const double n = r.w() * r.w() + r.z() * r.z();
@@ -28,7 +38,7 @@ Vec3 torsion_gradient(const Quat& r) {
 
 FlexionTorsionResistanceState FlexionTorsionResistance::initial_state(const double* q) const {
   const FlexionTorsionAngles a = JointFlexionTorsion{}.angles(q);
-  return {flexion_.initial_state(a.flexion), torsion_.initial_state(a.torsion)};
+  return {flexion_.initial_state(a.flexion), torsion_.initial_state(a.torsion), quat_from(q).normalized()};
 }
 
 Vec3 FlexionTorsionResistance::torque_C(const double* q, const double* v, const FlexionTorsionResistanceState& s) const {
@@ -37,10 +47,8 @@ Vec3 FlexionTorsionResistance::torque_C(const double* q, const double* v, const 
   const Vec3 w(v[0], v[1], v[2]);
   Vec3 tau = -flexion_.elastic(a.flexion, s.flexion) * (r.conjugate() * a.bending_axis_J);
   tau -= torsion_.elastic(a.torsion, s.torsion) * torsion_gradient(r);
-  const double wn = w.norm();
-  // tanh(|ω|/ε)/|ω| → 1/ε as |ω| → 0.
-  const double g = wn < 1e-8 * eps_ ? 1.0 / eps_ : std::tanh(wn / eps_) / wn;
-  tau -= (damping_ + friction_ * g) * w;
+  tau -= damping_ * w;
+  if (friction_.limit > 0.0) tau += friction_.torque(deflection_C(r, s.friction_anchor), w);
   return tau;
 }
 
@@ -48,6 +56,10 @@ void FlexionTorsionResistance::commit(const double* q, FlexionTorsionResistanceS
   const FlexionTorsionAngles a = JointFlexionTorsion{}.angles(q);
   flexion_.commit(a.flexion, s.flexion);
   torsion_.commit(a.torsion, s.torsion);
+  const Quat r = quat_from(q).normalized();
+  const Vec3 kept = friction_.committed_deflection(deflection_C(r, s.friction_anchor));
+  const double angle = kept.norm();
+  s.friction_anchor = angle > 0.0 ? (r * Quat(Eigen::AngleAxisd(-angle, kept / angle))).normalized() : r;
 }
 
 double FlexionTorsionResistance::elastic_potential(const double* q) const {

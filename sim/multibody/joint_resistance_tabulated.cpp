@@ -7,17 +7,16 @@
 
 namespace sim::mb {
 
-TabulatedDof::TabulatedDof(TabulatedDofParams p) : p_(std::move(p)) {
+TabulatedDof::TabulatedDof(TabulatedDofParams p) : p_(std::move(p)), friction_(p_.stick_slip()) {
   if (p_.loading.empty()) throw std::invalid_argument("TabulatedDof: loading table is empty");
   if (!(p_.hysteresis_slope >= 0.0) || !std::isfinite(p_.hysteresis_slope))
     throw std::invalid_argument("TabulatedDof: hysteresis_slope must be >= 0");
   if (!(p_.damping >= 0.0)) throw std::invalid_argument("TabulatedDof: damping must be >= 0");
-  if (!(p_.friction >= 0.0)) throw std::invalid_argument("TabulatedDof: friction must be >= 0");
-  if (!(p_.friction_epsilon > 0.0)) throw std::invalid_argument("TabulatedDof: friction_epsilon must be > 0");
+  friction_.validate("TabulatedDof");
   if (p_.unloading && p_.unloading->empty()) throw std::invalid_argument("TabulatedDof: unloading table is empty");
 }
 
-TabulatedDofState TabulatedDof::initial_state(double x0) const { return {x0, p_.loading(x0)}; }
+TabulatedDofState TabulatedDof::initial_state(double x0) const { return {x0, p_.loading(x0), x0}; }
 
 double TabulatedDof::elastic(double x, const TabulatedDofState& s) const {
   const double f = p_.loading(x);
@@ -35,12 +34,13 @@ double TabulatedDof::elastic(double x, const TabulatedDofState& s) const {
 }
 
 double TabulatedDof::torque(double x, double x_dot, const TabulatedDofState& s) const {
-  return -(elastic(x, s) + p_.damping * x_dot + p_.friction * std::tanh(x_dot / p_.friction_epsilon));
+  return -(elastic(x, s) + p_.damping * x_dot) + friction_.torque(x - s.anchor, x_dot);
 }
 
 void TabulatedDof::commit(double x, TabulatedDofState& s) const {
   s.T = elastic(x, s);
   s.x = x;
+  s.anchor = x - friction_.committed_deflection(x - s.anchor);
 }
 
 }  // namespace sim::mb

@@ -401,6 +401,44 @@ namespace {
 // torques are the exact gradients of the table potentials (∂α/∂ω, ∂γ/∂ω). RK4 at 1e-5 s over
 // 0.2 s: relative drift 1.6e-8 observed (the tables' kinks cost accuracy; the z-axis torsion
 // torque instead of the exact gradient gives 4e-2); bound 1e-6.
+// MADYMO joint friction (one TabulatedDof with a flat zero table, F = 2 G on the forearm): held at
+// the stick spring's static deflection θ_s/2, as the SOM-TA hold torque is (same closed form).
+TEST(TabulatedDof, FrictionHoldsALoadBelowIt) {
+  const Forearm fa;
+  TabulatedDofParams p;
+  p.loading = Table1D({-1, 1}, {0, 0});
+  p.friction = 2 * fa.gravity_moment();
+  const TabulatedDof dof(p);
+  TabulatedDofState st = dof.initial_state(0.0);
+  const double sag = drop(fa, [&](double x, double xd) { return dof.torque(x, xd, st); }, 1.0, 1e-4,
+                          [&](double x) { dof.commit(x, st); });
+  EXPECT_NEAR(sag, 0.5 * p.stick_angle, 1e-3 * 0.5 * p.stick_angle);
+  EXPECT_EQ(st.anchor, 0.0);
+}
+
+// The flexion-torsion friction acts on the whole relative rotation: at rest, stuck at an
+// orientation past the stick give, it pulls back with exactly F about the deflection's axis; a
+// commit leaves θ_s of give.
+TEST(FlexionTorsionResistance, FrictionIsCappedAndItsAnchorSlides) {
+  TabulatedDofParams flex, tors;
+  flex.loading = Table1D({0, 1}, {0, 0});
+  tors.loading = Table1D({-1, 1}, {0, 0});
+  const double F = 2.0;
+  const FlexionTorsionResistance neck(flex, tors, 0.0, F);
+  VecX q(4);
+  quat_to(Quat::Identity(), q.data());
+  FlexionTorsionResistanceState st = neck.initial_state(q.data());  // stuck at the neutral pose
+  const Vec3 axis = Vec3(0.3, -0.5, 0.8).normalized();
+  quat_to(Quat(Eigen::AngleAxisd(0.2, axis)), q.data());
+  const Vec3 w = Vec3::Zero();
+  const Vec3 tau = neck.torque_C(q.data(), w.data(), st);
+  EXPECT_NEAR(tau.norm(), F, 1e-12);
+  EXPECT_NEAR(tau.normalized().dot(axis), -1.0, 1e-12);
+  neck.commit(q.data(), st);
+  const Quat left = st.friction_anchor.conjugate() * quat_from(q.data());
+  EXPECT_NEAR(Eigen::AngleAxisd(left).angle(), StickSlipFriction{}.stick_angle, 1e-12);
+}
+
 TEST(FlexionTorsionResistance, ElasticNeckConservesEnergy) {
   TabulatedDofParams flex, tors;
   flex.loading = Table1D({0, 0.021, 0.39, 0.5, 0.59, 0.66, 0.68, 0.71, 1.71}, {0, 4.7, 30, 40.6, 53.7, 71.1, 77.7, 84.8, 538},
