@@ -192,7 +192,7 @@ Section manifest_section(const sim::Recording& rec, const ReportOptions& opt) {
       {"Seat steps under lagged loads", std::to_string(f.seat_lagged_solves)},
       {"Step size", format_number(f.dt_min * 1e6, 3) + " µs to " + format_number(f.dt_max * 1e6, 3) + " µs"},
       {"End time", ms(f.t_end)},
-      {"Energy balance error", format_fixed(f.energy_error * 100.0, 3) + " % of the largest energy term"},
+      {"Energy balance error", format_number(f.energy_error * 100.0, 3) + " % of the largest energy term"},
       {"Outcome", f.diverged ? "diverged: " + f.divergence_message : "completed"},
   }));
   if (!f.initial_loads.empty()) s.blocks.push_back(initial_loads_table(f.initial_loads, units));
