@@ -152,7 +152,7 @@ const Schema& dof_resistance_schema() {
           str("loading", "Function name: torque against angle while loading.").req(),
           str("unloading", "Function name: torque against angle while unloading (absent: elastic)."),
           qty("damping", Q::RotationalDamping, "Viscous damping.").def("0").ge0(),
-          qty("friction", Q::Moment, "Coulomb friction torque (regularised).").def("0").ge0(),
+          qty("friction", Q::Moment, "Coulomb friction torque (a stick spring with a sliding anchor: holds below it, slides at it).").def("0").ge0(),
       }});
   return s;
 }
@@ -173,7 +173,7 @@ const Schema& resistance_schema() {
               "limit moment and muscle tone (figure 10); locked: no relative motion.").def("none"),
           qty("stiffness", Q::RotationalStiffness, "linear: stiffness.").ge0(),
           qty("damping", Q::RotationalDamping, "Viscous damping J.").def("0").ge0(),
-          qty("friction", Q::Moment, "Coulomb friction torque (regularised).").def("0").ge0(),
+          qty("friction", Q::Moment, "Coulomb friction torque (a stick spring with a sliding anchor: holds below it, slides at it).").def("0").ge0(),
           list("dofs", dof_resistance_schema(), "tabulated: one entry per degree of freedom."),
           str("flexion", "flexion_torsion: function name of the bending torque."),
           str("torsion", "flexion_torsion: function name of the torsion torque."),
@@ -456,6 +456,18 @@ const Schema& support_schema() {
   return s;
 }
 
+const Schema& seat_load_schema() {
+  static const Schema s{"seat_load", "A load applied at a node against the run's time (seat-only analyses: a static "
+                        "test load brought in through a body block at the belt anchors and the pan).",
+      {
+          integer("node", "Node number.").req(),
+          enm("direction", {"x", "y", "z"}, "Seat axis of the force, or of the moment's vector.").req(),
+          table("force", Q::Time, Q::Force, "Force against time (give force or moment)."),
+          table("moment", Q::Time, Q::Moment, "Moment against time (give force or moment)."),
+      }};
+  return s;
+}
+
 const Schema& absorber_schema() {
   static const Schema s{"absorber", "Energy absorber between two nodes: strokes at a set load.",
       {
@@ -500,6 +512,7 @@ const Schema& seat_schema() {
           list("elements", element_schema(), "fe: beam elements."),
           list("supports", support_schema(), "fe: supports."),
           list("absorbers", absorber_schema(), "fe: energy absorbers."),
+          list("loads", seat_load_schema(), "fe: nodal loads against time."),
           enm("coupling", {"quasi_static", "dynamic"}, "fe: quasi-static solve each step (SOM-TA) or "
               "explicit dynamics with lumped masses.").def("quasi_static"),
       }};

@@ -134,6 +134,16 @@ SeatSpec read_seat(const Value& v) {
     sup.warp_duration = s["warp_duration"].quantity();
     seat.supports.push_back(sup);
   }
+  for (const Value& l : v["loads"].items()) {
+    SeatLoadSpec load;
+    load.node = check_node(l["node"], l["node"].integer());
+    const bool force = l["force"].present(), moment = l["moment"].present();
+    if (force == moment) l.fail("a load needs 'force' or 'moment' (one of them)");
+    const std::string axis = l["direction"].choice();
+    load.dof = (axis == "x" ? 0 : axis == "y" ? 1 : 2) + (moment ? 3 : 0);
+    load.value = l[force ? "force" : "moment"].table(Table1D::Outside::Hold);
+    seat.loads.push_back(load);
+  }
   for (const Value& a : v["absorbers"].items()) {
     AbsorberSpec ab;
     ab.element = static_cast<int>(a["element"].integer());

@@ -146,6 +146,12 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
   }
   for (const NodeSpec& n : seat.nodes)
     if (n.mass > 0.0) spec.masses.push_back({n.id, n.mass, 0.0});
+  // Applied loads against the run's time; the seat's clock runs warp_time ahead (the warp comes first).
+  for (const SeatLoadSpec& l : seat.loads) {
+    std::vector<double> t = l.value.x();
+    for (double& ti : t) ti += warp_time;
+    spec.loads.push_back({l.node, l.dof, Table1D(std::move(t), l.value.y(), Table1D::Outside::Hold)});
+  }
   SeatCouplingModel m;
   try {
     m.fe = fe::build_seat_model(spec);

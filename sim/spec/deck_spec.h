@@ -217,6 +217,13 @@ struct SupportSpec {
   double warp_duration = 0.1;             // s
 };
 
+// An applied nodal load on the FE seat (seat-only analyses: a test load brought in at a node).
+struct SeatLoadSpec {
+  int node = 0;
+  int dof = 0;    // 0..2 force along x y z, 3..5 moment about x y z (seat axes)
+  Table1D value;  // N or N·m against the run's time t (s); held before the first point
+};
+
 struct AbsorberSpec {
   int element = 0;
   std::string type = "constant";
@@ -243,6 +250,7 @@ struct SeatSpec {
   std::vector<ElementSpec> elements;
   std::vector<SupportSpec> supports;
   std::vector<AbsorberSpec> absorbers;
+  std::vector<SeatLoadSpec> loads;
   std::string coupling = "quasi_static";
 };
 

@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <optional>
+#include <tuple>
 #include <unistd.h>
 
 #include "fe_run_util.h"
@@ -195,6 +196,35 @@ TEST(SeatOnlyRun, WarpReactionsBalance) {
     }
     EXPECT_LT(std::abs(sum), 1e-6 * largest + 1e-3) << axis;
     if (axis == 'z') EXPECT_GT(largest, 100.0);  // the warp loads the seat (a mechanism would not)
+  }
+}
+
+// Applied nodal loads in a seat-only deck (tests/data/samples/seat_only_post_loads.yaml): a post
+// fixed at its foot, a force P(t) along x and a moment M(t) about y at its top, h = 0.5 m above.
+// Statics fixes the foot's reactions: R_x = −P, M_y = −(M + P·h) (the top moves 2 mm sideways
+// and drops 10 µm: the lever is h to 2e-5). The seat solve accepts a residual of 1 N or 1 N·m per
+// DoF (docs/seat-fe.md: the resolution of the occupants' loads), hence 1 N(·m); a wrong time
+// shift or a lost load is off by 100 N or more. The tables are in run time: half the force at
+// 5 ms, all of it at 10 ms, the moment from 10 ms.
+TEST(SeatOnlyRun, AppliedLoadsReachTheSupports) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("seatsim_seat_loads_" + std::to_string(getpid()));
+  std::filesystem::remove_all(out);
+  const std::string deck = (std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / "seat_only_post_loads.yaml").string();
+  const CommandResult r = run_seatsim("--quiet run " + quoted(deck) + " -o " + quoted(out.string()) + " --no-frames");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const sim::Recording rec = sim::read_recording(out);
+  std::filesystem::remove_all(out);
+  const sim::Channel* fx = rec.find("seat.reaction.n1.force.x");
+  const sim::Channel* my = rec.find("seat.reaction.n1.moment.y");
+  ASSERT_NE(fx, nullptr);
+  ASSERT_NE(my, nullptr);
+  const double h = 0.5;
+  for (const auto& [t, P, M] : {std::tuple{0.005, 250.0, 0.0}, {0.010, 500.0, 0.0}, {0.015, 500.0, 20.0}, {0.020, 500.0, 40.0}}) {
+    const size_t k = static_cast<size_t>(std::lround(t / 0.001));
+    ASSERT_LT(k, fx->values.size());
+    EXPECT_NEAR(fx->values[k], -P, 1.0) << "t = " << t;
+    EXPECT_NEAR(my->values[k], -(M + P * h), 1.0) << "t = " << t;
   }
 }
 
