@@ -5,8 +5,6 @@
 
 #include "sim/multibody/rotation.h"
 
-#include <Eigen/Geometry>
-
 namespace sim::mb {
 
 namespace {
@@ -48,10 +46,7 @@ Quat BallJointResistance::relative_orientation(const Tree& tree, const TreeData&
 }
 
 Vec3 BallJointResistance::bending_deflection_C(const Quat& q_PC, const Quat& anchor_PC) const {
-  Quat delta = anchor_PC.conjugate() * q_PC;
-  if (delta.w() < 0) delta.coeffs() = -delta.coeffs();  // the shorter way round
-  const Eigen::AngleAxisd aa(delta);
-  const Vec3 phi = aa.angle() * aa.axis();
+  const Vec3 phi = deflection_from_anchor(q_PC, anchor_PC);
   return phi - phi.dot(p_.axis_child_C) * p_.axis_child_C;
 }
 
@@ -75,10 +70,7 @@ Vec3 BallJointResistance::torque_on_child_W(const Tree& tree, const TreeData& d,
 
 Quat BallJointResistance::committed_anchor(const Tree& tree, const TreeData& d, int child, const Quat& anchor_PC) const {
   const Quat q_PC = relative_orientation(tree, d, child);
-  const Vec3 kept = friction_.committed_deflection(bending_deflection_C(q_PC, anchor_PC));
-  const double angle = kept.norm();
-  if (angle == 0.0) return q_PC;
-  return (q_PC * Quat(Eigen::AngleAxisd(-angle, kept / angle))).normalized();  // anchor⁻¹·q_PC = exp(kept)
+  return anchor_keeping(q_PC, friction_.committed_deflection(bending_deflection_C(q_PC, anchor_PC)));
 }
 
 void add_joint_torque(const Tree& tree, const TreeData& d, int b, const Vec3& tau_W, VecX& qfrc) {

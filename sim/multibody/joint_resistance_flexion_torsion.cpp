@@ -6,8 +6,6 @@
 #include "sim/multibody/joint_flexion_torsion.h"
 #include "sim/multibody/rotation.h"
 
-#include <Eigen/Geometry>
-
 namespace sim::mb {
 
 FlexionTorsionResistance::FlexionTorsionResistance(TabulatedDofParams flexion, TabulatedDofParams torsion, double damping,
@@ -20,14 +18,6 @@ FlexionTorsionResistance::FlexionTorsionResistance(TabulatedDofParams flexion, T
 }
 
 namespace {
-// The rotation vector of anchor⁻¹·r, in C (the shorter way round).
-Vec3 deflection_C(const Quat& r, const Quat& anchor) {
-  Quat d = anchor.conjugate() * r;
-  if (d.w() < 0) d.coeffs() = -d.coeffs();
-  const Eigen::AngleAxisd aa(d);
-  return aa.angle() * aa.axis();
-}
-
 // ∂γ/∂ω_C for γ = 2 atan2(q_z, q_w) (see the header).
 Vec3 torsion_gradient(const Quat& r) {
   const double n = r.w() * r.w() + r.z() * r.z();
@@ -48,7 +38,7 @@ Vec3 FlexionTorsionResistance::torque_C(const double* q, const double* v, const 
   Vec3 tau = -flexion_.elastic(a.flexion, s.flexion) * (r.conjugate() * a.bending_axis_J);
   tau -= torsion_.elastic(a.torsion, s.torsion) * torsion_gradient(r);
   tau -= damping_ * w;
-  if (friction_.limit > 0.0) tau += friction_.torque(deflection_C(r, s.friction_anchor), w);
+  if (friction_.limit > 0.0) tau += friction_.torque(deflection_from_anchor(r, s.friction_anchor), w);
   return tau;
 }
 
@@ -57,9 +47,7 @@ void FlexionTorsionResistance::commit(const double* q, FlexionTorsionResistanceS
   flexion_.commit(a.flexion, s.flexion);
   torsion_.commit(a.torsion, s.torsion);
   const Quat r = quat_from(q).normalized();
-  const Vec3 kept = friction_.committed_deflection(deflection_C(r, s.friction_anchor));
-  const double angle = kept.norm();
-  s.friction_anchor = angle > 0.0 ? (r * Quat(Eigen::AngleAxisd(-angle, kept / angle))).normalized() : r;
+  s.friction_anchor = anchor_keeping(r, friction_.committed_deflection(deflection_from_anchor(r, s.friction_anchor)));
 }
 
 double FlexionTorsionResistance::elastic_potential(const double* q) const {

@@ -15,7 +15,10 @@
 // 2 g), I ≥ m·r², so k/I ≤ n·g/(θ_s·r): 150 rad/s for a head 5 cm from its pivot at θ_s = 0.5°.
 // The spring's damping c = k·t_c takes out the stick oscillation (ζ = ω·t_c/2).
 //
-// The vector form acts on a rotation vector (a ball joint's bending): clamp on the norm.
+// The vector form acts on a rotation vector (a ball joint's bending): clamp on the norm. On an
+// orientation q stuck at an anchor orientation, the deflection is log(anchor⁻¹·q) (in q's frame)
+// and the committed anchor is q·exp(−kept): the two helpers below.
+#include "sim/multibody/rotation.h"
 #include "sim/multibody/spatial.h"
 
 namespace sim::mb {
@@ -36,5 +39,10 @@ struct StickSlipFriction {
   Vec3 torque(const Vec3& deflection, const Vec3& rate) const;
   Vec3 committed_deflection(const Vec3& deflection) const;
 };
+
+// The rotation vector from the anchor orientation to q, log(anchor⁻¹·q), shortest arc [rad].
+inline Vec3 deflection_from_anchor(const Quat& q, const Quat& anchor) { return quat_log(anchor.conjugate() * q); }
+// The anchor that leaves q deflected by `kept`: anchor⁻¹·q = exp(kept).
+inline Quat anchor_keeping(const Quat& q, const Vec3& kept) { return (q * quat_exp(-kept)).normalized(); }
 
 }  // namespace sim::mb
