@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
+#include "sim/core/number_text.h"
 #include "sim/core/units.h"
 
 namespace sim::pulse {
@@ -87,13 +87,6 @@ const std::map<PulseStandard, PulseRequirement>& requirements() {
 bool below(double value, double limit) { return value < limit * (1.0 - 1e-9) - 1e-12; }
 bool above(double value, double limit) { return value > limit * (1.0 + 1e-9) + 1e-12; }
 
-std::string fmt(double v, int precision = 4) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 const std::vector<PulseStandard>& all_pulse_standards() {
@@ -119,7 +112,7 @@ CrashPulse standard_pulse(PulseStandard standard, const StandardPulseOptions& op
   const double fall = 2.0 * half_base - rise;
   if (!(rise > 0.0) || !(fall > 0.0))
     throw std::invalid_argument("standard_pulse: " + req.name + ": options give no triangle (delta_v = " +
-                                fmt(dv) + " m/s, peak = " + fmt(peak) + " m/s^2)");
+                                number_text(dv) + " m/s, peak = " + number_text(peak) + " m/s^2)");
 
   CrashPulseSpec spec;
   spec.name = req.name;
@@ -157,14 +150,14 @@ PulseCheck check_pulse(const CrashPulse& pulse, const PulseRequirement& req) {
     c.failures.push_back(req.name + ": " + std::move(why));
   };
   if (below(f.delta_v, req.delta_v_min))
-    fail("delta_v " + fmt(f.delta_v / kFtPerS) + " ft/s is below the minimum " + fmt(req.delta_v_min / kFtPerS) +
+    fail("delta_v " + number_text(f.delta_v / kFtPerS) + " ft/s is below the minimum " + number_text(req.delta_v_min / kFtPerS) +
          " ft/s");
   if (below(f.peak, req.peak_min))
-    fail("peak " + fmt(f.peak / kG) + " g is below the minimum " + fmt(req.peak_min / kG) + " g");
+    fail("peak " + number_text(f.peak / kG) + " g is below the minimum " + number_text(req.peak_min / kG) + " g");
   if (above(f.peak, req.peak_max))
-    fail("peak " + fmt(f.peak / kG) + " g is above the maximum " + fmt(req.peak_max / kG) + " g");
+    fail("peak " + number_text(f.peak / kG) + " g is above the maximum " + number_text(req.peak_max / kG) + " g");
   if (above(f.time_to_peak, req.time_to_peak_max))
-    fail("time_to_peak " + fmt(f.time_to_peak) + " s exceeds the maximum " + fmt(req.time_to_peak_max) + " s");
+    fail("time_to_peak " + number_text(f.time_to_peak) + " s exceeds the maximum " + number_text(req.time_to_peak_max) + " s");
   if (c.ok) c.failures.clear();
   return c;
 }

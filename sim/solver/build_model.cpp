@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <sstream>
 
+#include "sim/core/number_text.h"
 #include "sim/pulse/standard_pulse.h"
 #include "sim/solver/occupant_builder.h"
 
@@ -13,13 +13,6 @@ namespace sim::solver {
 namespace {
 
 using Eigen::Vector3d;
-
-std::string fmt(double v, int precision = 4) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
 
 SurfaceKind kind_of(const std::string& k) {
   if (k == "cushion") return SurfaceKind::Cushion;
@@ -354,9 +347,9 @@ pulse::CrashPulse build_pulse(const PulseSpec& p, std::map<std::string, std::str
     const pulse::PulseCheck check = pulse::check_pulse(pulse, req);
     if (facts) {
       (*facts)["standard"] = req.name;
-      (*facts)["peak"] = fmt(check.figures.peak / kStandardGravity) + " g";
-      (*facts)["delta_v"] = fmt(check.figures.delta_v) + " m/s";
-      (*facts)["time_to_peak"] = fmt(check.figures.time_to_peak) + " s";
+      (*facts)["peak"] = number_text(check.figures.peak / kStandardGravity) + " g";
+      (*facts)["delta_v"] = number_text(check.figures.delta_v) + " m/s";
+      (*facts)["time_to_peak"] = number_text(check.figures.time_to_peak) + " s";
       (*facts)["check"] = check.message();
     }
     return pulse;
@@ -374,17 +367,17 @@ pulse::CrashPulse build_pulse(const PulseSpec& p, std::map<std::string, std::str
   }
   pulse::CrashPulse pulse(spec);
   if (facts) {
-    (*facts)["attitude"] = "yaw " + fmt(p.yaw / kDegree) + " deg, pitch " + fmt(p.pitch / kDegree) + " deg, roll " +
-                           fmt(p.roll / kDegree) + " deg";
-    (*facts)["initial_velocity"] = fmt(p.v0_S.norm()) + " m/s";
+    (*facts)["attitude"] = "yaw " + number_text(p.yaw / kDegree) + " deg, pitch " + number_text(p.pitch / kDegree) + " deg, roll " +
+                           number_text(p.roll / kDegree) + " deg";
+    (*facts)["initial_velocity"] = number_text(p.v0_S.norm()) + " m/s";
     if (!spec.linear_accel[0].empty() || !spec.linear_accel[1].empty() || !spec.linear_accel[2].empty()) {
       Vector3d dir = -p.v0_S;
       if (dir.norm() < 1e-12) dir = Vector3d::UnitX();
       const pulse::PulseFigures f = pulse::figures_along(pulse, dir);
-      (*facts)["peak"] = fmt(f.peak / kStandardGravity) + " g";
-      (*facts)["delta_v"] = fmt(f.delta_v) + " m/s";
-      (*facts)["time_to_peak"] = fmt(f.time_to_peak) + " s";
-      (*facts)["duration"] = fmt(f.duration) + " s";
+      (*facts)["peak"] = number_text(f.peak / kStandardGravity) + " g";
+      (*facts)["delta_v"] = number_text(f.delta_v) + " m/s";
+      (*facts)["time_to_peak"] = number_text(f.time_to_peak) + " s";
+      (*facts)["duration"] = number_text(f.duration) + " s";
     }
   }
   return pulse;

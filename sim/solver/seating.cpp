@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
+#include "sim/core/number_text.h"
 #include "sim/multibody/crba.h"
 #include "sim/multibody/integrator.h"
 #include "sim/multibody/joint_free.h"
@@ -48,13 +48,6 @@ double residual_speed(const Model& m, const State& s) {
   double v = 0.0;
   for (int b = 0; b < m.tree.nbody; ++b) v = std::max(v, mb::v_WBo_W(s.data, b).norm());
   return v;
-}
-
-// "0.09641 m/s": a "number unit" fact, which the report shows in the deck's units.
-std::string format_speed(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g m/s", v);
-  return text;
 }
 
 // Every root moves with the sled (and its deck velocity relative to it) at t = 0.
@@ -115,7 +108,7 @@ void seat_occupants(const Model& m, State& s, RunFacts& facts) {
     s.mb.t = t_start;
     const long steps = dopri.stats().accepted;
     facts.pulse["seating"] = "settled in " + std::to_string(steps) + " steps";
-    facts.pulse["seating_residual_speed"] = format_speed(residual_speed(m, s));
+    facts.pulse["seating_residual_speed"] = number_text(residual_speed(m, s)) + " m/s";
     s.seating_damping.resize(0);
   }
   give_sled_velocity(m, s);
