@@ -147,18 +147,34 @@ TEST_F(CamiA83085Run, SeatTranslatesRatherThanYaws) {
   EXPECT_GT(translation, 3.0 * yaw_share) << "aisle " << aisle << " m, window " << window << " m";
 }
 
+// Runs a deck of tests/data/samples in a fresh temporary folder, which it removes again: the
+// command's result, the recording when one was written, and whether animation.glb was.
+struct TestDeckRun {
+  CommandResult result;
+  std::optional<sim::Recording> recording;
+  bool wrote_animation = false;
+};
+TestDeckRun run_test_deck(const std::string& file, const std::string& flags) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() /
+                                    ("seatsim_" + std::filesystem::path(file).stem().string() + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(out);
+  const std::string deck = (std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / file).string();
+  TestDeckRun run;
+  run.result = run_seatsim("--quiet run " + quoted(deck) + " -o " + quoted(out.string()) + " " + flags);
+  run.wrote_animation = std::filesystem::exists(out / "animation.glb");
+  if (std::filesystem::exists(out / "recording.json")) run.recording = sim::read_recording(out);
+  std::filesystem::remove_all(out);
+  return run;
+}
+
 // The coupling regression (tests/data/samples/fe_one_occupant_cami.yaml): one occupant belted to
 // the seat nodes. The staggered coupling this replaced alternated the belt and absorber loads
 // from sample to sample (1000 lbf / 0 on the belt) and ended in a failed seat solve at 0.203 s.
 TEST(CamiOneOccupantRun, SeatLoadsDoNotAlternateBetweenSamples) {
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / ("seatsim_fe_one_" + std::to_string(getpid()));
-  std::filesystem::remove_all(out);
-  const std::string deck = (std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / "fe_one_occupant_cami.yaml").string();
-  const CommandResult r = run_seatsim("--quiet run " + quoted(deck) + " -o " + quoted(out.string()) + " --no-frames --no-report");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const sim::Recording rec = sim::read_recording(out);
-  std::filesystem::remove_all(out);
+  const TestDeckRun run = run_test_deck("fe_one_occupant_cami.yaml", "--no-frames --no-report");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  ASSERT_TRUE(run.recording.has_value());
+  const sim::Recording& rec = *run.recording;
   // An alternation: two successive sample-to-sample changes of opposite sign, both above 100 lbf.
   const double kJump = 100 * sim::kPoundForce;
   for (const char* name : {"belt.lap_aisle.lap.force", "seat.absorber.e21.force", "seat.absorber.e24.force"}) {
@@ -177,15 +193,11 @@ TEST(CamiOneOccupantRun, SeatLoadsDoNotAlternateBetweenSamples) {
 // alone. With no load on the structure its support reactions balance: the forces sum to zero (to
 // the solver's residual, far below the reactions themselves), and the warp does load the seat.
 TEST(SeatOnlyRun, WarpReactionsBalance) {
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / ("seatsim_seat_only_" + std::to_string(getpid()));
-  std::filesystem::remove_all(out);
-  const std::string deck = (std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / "seat_only_warp.yaml").string();
-  const CommandResult r = run_seatsim("--quiet run " + quoted(deck) + " -o " + quoted(out.string()));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_FALSE(std::filesystem::exists(out / "animation.glb"));  // nothing to animate without occupants
-  const sim::Recording rec = sim::read_recording(out);
-  std::filesystem::remove_all(out);
+  const TestDeckRun run = run_test_deck("seat_only_warp.yaml", "");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  EXPECT_FALSE(run.wrote_animation);  // nothing to animate without occupants
+  ASSERT_TRUE(run.recording.has_value());
+  const sim::Recording& rec = *run.recording;
   for (const char axis : {'x', 'y', 'z'}) {
     double sum = 0.0, largest = 0.0;
     for (int node : {9, 13, 18, 22}) {
@@ -207,14 +219,10 @@ TEST(SeatOnlyRun, WarpReactionsBalance) {
 // shift or a lost load is off by 100 N or more. The tables are in run time: half the force at
 // 5 ms, all of it at 10 ms, the moment from 10 ms.
 TEST(SeatOnlyRun, AppliedLoadsReachTheSupports) {
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / ("seatsim_seat_loads_" + std::to_string(getpid()));
-  std::filesystem::remove_all(out);
-  const std::string deck = (std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / "seat_only_post_loads.yaml").string();
-  const CommandResult r = run_seatsim("--quiet run " + quoted(deck) + " -o " + quoted(out.string()) + " --no-frames");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const sim::Recording rec = sim::read_recording(out);
-  std::filesystem::remove_all(out);
+  const TestDeckRun run = run_test_deck("seat_only_post_loads.yaml", "--no-frames");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  ASSERT_TRUE(run.recording.has_value());
+  const sim::Recording& rec = *run.recording;
   const sim::Channel* fx = rec.find("seat.reaction.n1.force.x");
   const sim::Channel* my = rec.find("seat.reaction.n1.moment.y");
   ASSERT_NE(fx, nullptr);
