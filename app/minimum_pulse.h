@@ -5,10 +5,10 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include "report/report.h"
+#include "sim/core/number_text.h"
 #include "sim/core/recording.h"
 #include "sim/core/units.h"
 #include "sim/pulse/standard_pulse.h"
@@ -22,15 +22,9 @@ namespace app {
 //   duration = 2 · delta_v_min / peak_min   (½ · peak_min · duration = delta_v_min).
 // u_S is the impact-velocity direction in sled axes (unit), along which the report plots the pulse.
 inline report::MinimumPulse minimum_pulse(const sim::pulse::PulseRequirement& req, const Eigen::Vector3d& u_S) {
-  const auto text = [](double v) {
-    std::ostringstream s;
-    s.precision(3);
-    s << v;
-    return s.str();
-  };
   report::MinimumPulse m;
-  m.label = req.name + " minimum: " + text(req.peak_min / sim::kStandardGravity) + " g within " +
-            text(req.time_to_peak_max * 1000.0) + " ms";
+  m.label = req.name + " minimum: " + sim::number_text(req.peak_min / sim::kStandardGravity, 3) + " g within " +
+            sim::number_text(req.time_to_peak_max * 1000.0, 3) + " ms";
   m.t_start = 0.0;  // standard_pulse starts its triangle at t = 0
   m.rise_time = req.time_to_peak_max;
   m.duration = 2.0 * req.delta_v_min / req.peak_min;
