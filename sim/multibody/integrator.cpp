@@ -94,6 +94,29 @@ constexpr double kA[7][6] = {
 constexpr double kB[7] = {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84, 0.0};
 // b − b̂ (5th-order minus embedded 4th-order weights).
 constexpr double kE[7] = {71.0 / 57600, 0.0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
+// Weights of the dense output's last coefficient (Hairer's DOPRI5 continuous extension, order 4).
+constexpr double kD[7] = {-12715105075.0 / 11282082432.0, 0.0, 87487479700.0 / 32700410799.0,
+                          -10690763975.0 / 1880347072.0, 701980252875.0 / 199316789632.0,
+                          -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0};
+
+// y(θ) − y_n of the continuous extension from its four coefficients.
+template <class T>
+T dense_increment(double theta, const T& c1, const T& c2, const T& c3, const T& c4) {
+  const double u = 1.0 - theta;
+  return theta * (c1 + u * (c2 + theta * (c3 + u * c4)));
+}
+
+// The four coefficients of one component group from its increment y_n+1 − y_n, the first and last
+// stage rates and the stage rates k_i (each already times h).
+template <class T, class Stage>
+void dense_coefficients(const T& increment, const Stage& hk, T c[4]) {
+  c[0] = increment;
+  c[1] = hk(0) - increment;
+  c[2] = increment - hk(kStages - 1) - c[1];
+  c[3] = kD[0] * hk(0);
+  for (int i = 1; i < kStages; ++i)
+    if (kD[i] != 0.0) c[3] = c[3] + kD[i] * hk(i);
+}
 }  // namespace
 
 void AdaptiveOptions::validate() const {
@@ -174,13 +197,22 @@ void DormandPrince45::advance(const AccelerationFn& f, MbState& s, double t_end,
     const double h = last ? t_end - s.t : h_;
     double err = 0.0;
     const bool ok = attempt(f, s, h, err);
-    // Standard controller: h_new = h·clamp(safety·err^(−1/5), 0.2, 5).
-    const double fac = std::isfinite(err) && err > 0 ? opt_.safety * std::pow(err, -0.2) : 5.0;
+    // PI controller (Hairer, Nørsett & Wanner §II.4, as their DOPRI5): h_new = h·safety·err^(−α)·
+    // err_prev^β with α = 0.2 − 0.75β, β = 0.04, clamped to [0.2, 5]; no growth right after a
+    // rejection. The β term damps the accept/reject cycles of a plain err^(−1/5) rule.
+    constexpr double kBeta = 0.04, kAlpha = 0.2 - 0.75 * kBeta;
+    const double fac = std::isfinite(err) && err > 0
+                           ? opt_.safety * std::pow(err, -kAlpha) * std::pow(err_prev_, kBeta)
+                           : 5.0;
     if (ok || h <= opt_.h_min * (1 + 1e-12)) {
       if (!std::isfinite(err))
         throw DivergenceError(s.t, "", "DormandPrince45::advance: error estimate at h_min", err);
       if (!ok) ++stats_.forced;
       ++stats_.accepted;
+      dense_.q_n = s.q;
+      dense_.v_n = s.v;
+      dense_.t_n = s.t;
+      dense_.integral_n = s.integral;
       s.q = q_new_;
       s.v = v_new_;
       s.t = last ? t_end : s.t + h;
@@ -188,20 +220,54 @@ void DormandPrince45::advance(const AccelerationFn& f, MbState& s, double t_end,
         for (int i = 0; i < kStages; ++i) s.integral += h * kB[i] * g_stage_[i];
       fsal_ = L_[kStages - 1];
       g_fsal_ = g_stage_[kStages - 1];
+      keep_dense_output(s, h);
       fsal_valid_ = true;
       if (accepted) {
         accepted(s);
         fsal_valid_ = false;  // the commit may change the forces at this very state (a tone lost)
       }
-      if (!last || fac < 1.0) h_ = std::clamp(h * std::clamp(fac, 0.2, 5.0), opt_.h_min, opt_.h_max);
+      const double grow = rejected_last_ ? 1.0 : 5.0;
+      if (!last || fac < 1.0) h_ = std::clamp(h * std::clamp(fac, 0.2, grow), opt_.h_min, opt_.h_max);
+      err_prev_ = std::max(err, 1e-4);
+      rejected_last_ = false;
     } else {
       ++stats_.rejected;
       h_ = std::clamp(h * std::clamp(fac, 0.2, 1.0), opt_.h_min, opt_.h_max);
+      rejected_last_ = true;
     }
   }
   // The callback may change the model inputs between advance() calls (a new pulse segment...):
   // do not carry the FSAL acceleration across calls.
   fsal_valid_ = false;
+}
+
+// The continuous extension's coefficients of the step just accepted (from the state before it,
+// kept in dense_, to s after it).
+void DormandPrince45::keep_dense_output(const MbState& s, double h) {
+  dense_.h = h;
+  dense_coefficients<VecX>(dq_, [&](int i) -> VecX { return h * K_[i]; }, dense_.cq);
+  dense_coefficients<VecX>(s.v - dense_.v_n, [&](int i) -> VecX { return h * L_[i]; }, dense_.cv);
+  dense_coefficients<double>(s.integral - dense_.integral_n, [&](int i) { return h * g_stage_[i]; }, dense_.cg);
+  dense_.end = s;
+  dense_.valid = true;
+}
+
+void DormandPrince45::interpolate(double t, MbState& out) const {
+  if (!dense_.valid) throw std::logic_error("DormandPrince45::interpolate: no accepted step yet");
+  const double theta = (t - dense_.t_n) / dense_.h;
+  // 1e-9 of a step: a sample time computed as k·Δt may miss the step end by round-off.
+  if (!(theta >= -1e-9 && theta <= 1.0 + 1e-9))
+    throw std::domain_error("DormandPrince45::interpolate: t is outside the last step");
+  if (theta >= 1.0) {
+    out = dense_.end;
+    return;
+  }
+  const double th = std::max(theta, 0.0);
+  const VecX dq = dense_increment<VecX>(th, dense_.cq[0], dense_.cq[1], dense_.cq[2], dense_.cq[3]);
+  tree_integrate(tree_, dense_.q_n, dq, out.q);
+  out.v = dense_.v_n + dense_increment<VecX>(th, dense_.cv[0], dense_.cv[1], dense_.cv[2], dense_.cv[3]);
+  out.integral = dense_.integral_n + dense_increment<double>(th, dense_.cg[0], dense_.cg[1], dense_.cg[2], dense_.cg[3]);
+  out.t = th == 0.0 ? dense_.t_n : t;
 }
 
 // ============================================================================================

@@ -97,17 +97,35 @@ class DormandPrince45 {
   double step_size() const { return h_; }  // the next step the controller proposes [s]
   void set_integrand(IntegrandFn g) { g_ = std::move(g); }
   const IntegratorStats& stats() const { return stats_; }
+  // The state at t inside the last accepted step [t_n, t_n+1] by the pair's 4th-order continuous
+  // extension (Hairer, Nørsett & Wanner, §II.6), in the chart at q_n like the stages, so that q
+  // stays on the manifold; `integral` too. Valid in the accepted callback and until the next
+  // step; costs no evaluation of f. At t = t_n+1 it returns the accepted state bit for bit.
+  // Throws std::logic_error before the first accepted step, std::domain_error outside the step.
+  void interpolate(double t, MbState& out) const;
 
  private:
   bool attempt(const AccelerationFn& f, MbState& s, double h, double& err);
+  void keep_dense_output(const MbState& s_n, double h);
   const Tree& tree_;
   IntegrandFn g_;
   double g_stage_[7] = {}, g_fsal_ = 0.0;
   AdaptiveOptions opt_;
   double h_;
+  double err_prev_ = 1e-4;     // error norm of the last accepted step (PI controller)
+  bool rejected_last_ = false;  // the last attempt was rejected: the next accepted step does not grow h
   bool fsal_valid_ = false;
   VecX fsal_;  // acceleration at the current state (first-same-as-last)
   VecX K_[7], L_[7], dq_, vi_, qi_, q_new_, v_new_, eq_, ev_;
+  // Dense output of the last accepted step: y(θ) = y_n + θ(c₁ + (1−θ)(c₂ + θ(c₃ + (1−θ)c₄))) for
+  // y = (Δ in the chart at q_n, v, integral), θ = (t − t_n)/h.
+  struct DenseStep {
+    bool valid = false;
+    double t_n = 0.0, h = 0.0, integral_n = 0.0;
+    VecX q_n, v_n, cq[4], cv[4];
+    MbState end;  // the accepted state, returned as it is at θ = 1
+    double cg[4] = {};
+  } dense_;
   IntegratorStats stats_;
 };
 

@@ -168,6 +168,104 @@ TEST(Quadrature, IntegrandIsIntegratedAtTheIntegratorsOrder) {
   EXPECT_LT(std::abs(s.integral - exact(T)), 1e-8 * scale);
 }
 
+// Largest error of the dense output at the middle of each step, in x and in the spring's work,
+// over 2 s of fixed steps h (h_min = h_max = h, so every step is accepted).
+struct DenseErrors {
+  double x = 0.0, work = 0.0;
+};
+DenseErrors dense_output_errors(double h) {
+  Oscillator o;
+  double x = 0.0, v = 0.0;
+  const AccelerationFn f = [&](double t, const VecX& q, const VecX& qd, VecX& a) {
+    o.accel()(t, q, qd, a);
+    x = q[0];
+    v = qd[0];
+  };
+  AdaptiveOptions opt;
+  opt.h_min = opt.h_max = opt.h_initial = h;
+  DormandPrince45 dp(o.tree, opt);
+  dp.set_integrand([&] { return -o.k * x * v; });
+  MbState s = o.start(), mid;
+  DenseErrors e;
+  double t_prev = 0.0;
+  dp.advance(f, s, 2.0, [&](const MbState& st) {
+    dp.interpolate(0.5 * (t_prev + st.t), mid);
+    e.x = std::max(e.x, o.error(mid));
+    const double work = 0.5 * o.k * o.x0 * o.x0 * std::pow(std::sin(o.omega() * mid.t), 2);
+    e.work = std::max(e.work, std::abs(mid.integral - work));
+    t_prev = st.t;
+  });
+  return e;
+}
+
+// The continuous extension is of order 4 (local error ~h⁵): halving the step divides the
+// mid-step error by ≈ 2⁵ = 32 (ωh = 0.05 .. 0.025; the step's own global error is also O(h⁵)).
+// A cubic Hermite or a linear interpolant between the step ends would give 16 or 4. The work
+// integral interpolates with the same weights and order. At θ = 1 it returns the accepted state
+// bit for bit, and before the first step or outside the step it refuses.
+TEST(DormandPrince, DenseOutputIsFourthOrderInsideTheStep) {
+  const DenseErrors e1 = dense_output_errors(0.01), e2 = dense_output_errors(0.005);
+  EXPECT_GT(e1.x / e2.x, 26.0) << e1.x << " " << e2.x;
+  EXPECT_LT(e1.x / e2.x, 38.0);
+  EXPECT_GT(e1.work / e2.work, 26.0) << e1.work << " " << e2.work;
+  EXPECT_LT(e1.work / e2.work, 38.0);
+  EXPECT_LT(e1.x, 1e-7);  // (ωh)⁵·x0 ≈ 3e-8 m at ωh = 0.05: the size of one step's error
+
+  Oscillator o;
+  AdaptiveOptions opt;
+  DormandPrince45 dp(o.tree, opt);
+  MbState s = o.start(), at_end;
+  EXPECT_THROW(dp.interpolate(0.0, at_end), std::logic_error);
+  bool checked = false;
+  dp.advance(o.accel(), s, 0.3, [&](const MbState& st) {
+    if (checked) return;
+    dp.interpolate(st.t, at_end);
+    EXPECT_EQ(std::memcmp(at_end.q.data(), st.q.data(), sizeof(double)), 0);
+    EXPECT_EQ(std::memcmp(at_end.v.data(), st.v.data(), sizeof(double)), 0);
+    EXPECT_EQ(at_end.t, st.t);
+    EXPECT_THROW(dp.interpolate(st.t + 0.01, at_end), std::domain_error);
+    checked = true;
+  });
+  EXPECT_TRUE(checked);
+}
+
+// On SO(3) the dense output lives in the chart at q_n: quaternions stay unit, and a tumbling body
+// interpolated at mid-step agrees with a fine reference to the step's accuracy.
+TEST(DormandPrince, DenseOutputStaysOnTheRotationManifold) {
+  Tree t;
+  t.gravity_W.setZero();
+  t.add_body("body", -1, JointBall{}, Transform(), SpatialInertia::from_mass_centre(1.0, Vec3::Zero(), Vec3(0.1, 0.2, 0.25).asDiagonal()));
+  TreeData d(t);
+  const AccelerationFn f = [&](double, const VecX& q, const VecX& v, VecX& a) { a = aba(t, q, v, VecX::Zero(3), {}, d); };
+  AdaptiveOptions coarse;
+  coarse.h_min = coarse.h_max = coarse.h_initial = 0.01;
+  DormandPrince45 dp(t, coarse);
+  MbState s{0.0, tree_neutral(t), Vec3(0.1, 8.0, 0.5)}, mid;
+  std::vector<MbState> mids;
+  double t_prev = 0.0;
+  dp.advance(f, s, 0.5, [&](const MbState& st) {
+    dp.interpolate(0.5 * (t_prev + st.t), mid);
+    mids.push_back(mid);
+    t_prev = st.t;
+  });
+  ASSERT_EQ(mids.size(), 50u);
+  double worst = 0.0, norm_error = 0.0;
+  AdaptiveOptions fine;
+  fine.atol = fine.rtol = 1e-12;
+  DormandPrince45 ref_dp(t, fine);
+  MbState ref{0.0, tree_neutral(t), Vec3(0.1, 8.0, 0.5)};
+  for (const MbState& m : mids) {
+    ref_dp.advance(f, ref, m.t);
+    VecX dq;
+    tree_difference(t, ref.q, m.q, dq);
+    worst = std::max(worst, dq.norm());
+    norm_error = std::max(norm_error, std::abs(m.q.norm() - 1.0));
+  }
+  // |ω|h = 0.08 rad: a step's error is ~(|ω|h)⁵ ≈ 3e-6 rad, times the steps so far: 1e-5.
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_LT(norm_error, 1e-14);  // a unit quaternion by construction (exp of the chart increment)
+}
+
 // ---- rigid body rotation on SO(3) ----
 
 // RK4 in the exponential chart keeps 4th order on a tumbling asymmetric body (torque-free, the
