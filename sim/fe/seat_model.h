@@ -112,6 +112,7 @@ struct SeatWorkspace {
   TangentFactorisation factor;             // its LU (pattern analysed once)
   std::vector<int> coupled_nodes;          // nodes a configuration load couples (in the pattern)
   Eigen::MatrixXd load_stiffness;          // −∂L/∂u of the last configuration load (reused like K_T)
+  Eigen::VectorXd rate;                    // (ndof) free-DoF rate of the last solve (m/s, rad/s); empty: none
 };
 
 struct SeatState {

@@ -266,6 +266,19 @@ void predict(const SeatModel& m, SeatState& s, const StepLoad& load, double time
   impose_supports(m, s, time);
 }
 
+// (ndof) free-DoF increment from configuration `from` to the state's: displacements and the
+// spatial rotation vectors of R·R_fromᵀ (apply_increment's convention); zero on supported DoFs.
+Eigen::VectorXd free_increment(const SeatModel& m, const Snapshot& from, const SeatState& s) {
+  Eigen::VectorXd du = Eigen::VectorXd::Zero(m.ndof());
+  for (int n = 0; n < m.nnode; ++n) {
+    du.segment<3>(6 * n) = s.node_u_W[n] - from.u[n];
+    du.segment<3>(6 * n + 3) = rotation_vector(s.node_R_W[n] * from.R[n].transpose());
+  }
+  for (int d = 0; d < m.ndof(); ++d)
+    if (m.dof_code[d] != DofCode::Free) du(d) = 0.0;
+  return du;
+}
+
 }  // namespace
 
 SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, const Eigen::VectorXd& load,
@@ -291,6 +304,7 @@ SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, con
       s.ws.factor.analysed = s.ws.factor.valid = false;
     }
   }
+  const Snapshot start = save(s);
   double done = 0.0, step = 1.0;
   int bisections = 0;
   while (done < 1.0) {
@@ -305,6 +319,7 @@ SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, con
     try {
       if (!o.reuse_tangent || !s.ws.factor.valid) predict(m, s, step_load, t);
       else impose_supports(m, s, t);
+      if (o.extrapolate && s.ws.rate.size() == m.ndof()) apply_increment(m, s, (t - s.time) * s.ws.rate);
       ok = newton_load(m, s, step_load, o, &iterations, &f_ext);
     } catch (const std::domain_error&) {
       ok = false;
@@ -326,6 +341,10 @@ SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, con
     step *= 0.5;
   }
   s.newton_iterations = report.iterations;
+  if (o.extrapolate) {
+    if (time > t0) s.ws.rate = free_increment(m, start, s) / (time - t0);
+    else s.ws.rate.resize(0);
+  }
   return report;
 }
 

@@ -18,6 +18,11 @@ struct SolveOptions {
   // iterations and solves (SOM-TA re-forms K_T only at selected steps); re-form when convergence
   // stalls.
   bool reuse_tangent = false;
+  // Start each solve from the last solve's configuration rate extrapolated to the new time (free
+  // DoFs only; the prescribed ones take their values). For a sequence of solves along a smooth
+  // load history (the occupant coupling, every step): the first residual is O(Δt²) instead of
+  // O(Δt), which saves Newton iterations; the equilibrium reached is the same.
+  bool extrapolate = false;
 };
 
 struct SolveReport {

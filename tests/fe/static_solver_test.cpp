@@ -274,6 +274,48 @@ TEST(ConfigurationLoad, FollowerSpringOnACantileverTipMatchesTheClosedForm) {
   }
 }
 
+// The coupling's call pattern: one solve per time step along a smooth load history (here a tip
+// load P(t) = P_max·sin(πt/2T) on a cantilever bent to ≈ L/10, with a follower spring, as a belt on
+// the seat), reusing the tangent. Starting each solve from the last solve's rate extrapolated to
+// the new time must reach the same equilibrium (to the solver's tolerance) in fewer iterations.
+// (CAMI A83-085: 2.6 → 1.6 iterations a step on average.)
+TEST(ConfigurationLoad, ExtrapolatedStartReachesTheSameEquilibriumInFewerIterations) {
+  const double L = 1.0, EI = kSteel.E * kTube.Iy, k_b = 3 * EI / (L * L * L);
+  const int nel = 4, tip_z = 6 * nel + 2;
+  const double P_max = 0.1 * L * k_b, k_s = 0.5 * k_b, T = 0.1;
+  const SeatModel m = build_seat_model(straight_beam({0, 0, 0}, {L, 0, 0}, nel, kTube, kSteel));
+  auto run = [&](bool extrapolate, std::vector<double>& tips) {
+    SeatState s = initial_state(m);
+    double t = 0.0;
+    ConfigurationLoad load{[&](const SeatState& state) {
+                             Eigen::VectorXd f = zero_load(m);
+                             f(tip_z) = -P_max * std::sin(kPi * t / (2 * T)) - k_s * state.node_u_W[nel].z();
+                             return f;
+                           },
+                           {tip_z}};
+    load.tolerance = 1e-6 * P_max;  // the coupling's rule (solver/dynamics.cpp): 1e-6 of the load
+    SolveOptions o;
+    o.reuse_tangent = true;
+    o.extrapolate = extrapolate;
+    int iterations = 0;
+    for (int k = 1; k <= 50; ++k) {
+      t = k * T / 50;
+      iterations += solve_equilibrium(m, s, t, load, o).iterations;
+      tips.push_back(-s.node_u_W[nel].z());
+    }
+    return iterations;
+  };
+  std::vector<double> plain, extrapolated;
+  const int n_plain = run(false, plain), n_extrapolated = run(true, extrapolated);
+  ASSERT_EQ(plain.size(), extrapolated.size());
+  for (size_t k = 0; k < plain.size(); ++k)  // both converged to |r| ≤ 1e-6·P_max: w agrees to ~1e-6
+    EXPECT_NEAR(extrapolated[k], plain[k], 1e-6 * plain.back()) << "solve " << k;
+  EXPECT_GT(plain.back(), 0.05 * L);  // geometrically nonlinear: Newton needs several iterations
+  // Measured 230 against 284 (−19 %): the modified Newton's linear rate, not the start, sets most
+  // of the count here. Without the extrapolation both counts are equal.
+  EXPECT_LT(n_extrapolated, 0.9 * n_plain) << n_extrapolated << " vs " << n_plain;
+}
+
 TEST(ConfigurationLoad, ToleranceAcceptsALoadThatJumps) {
   // A load that switches on by 1 N when the tip passes w = 0.5·w_F0: no configuration satisfies
   // equilibrium to 1e-8, and without a tolerance the solve fails; with tolerance 2 N it converges.
