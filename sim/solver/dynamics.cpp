@@ -280,6 +280,7 @@ void solve_seat(const Model& m, State& s, SledMode mode) {
   const double t_seat = m.seat->warp_time + (mode == SledMode::Pulse ? s.mb.t : 0.0);
   fe::SolveOptions options;
   options.reuse_tangent = true;
+  options.extrapolate = true;  // the occupants' load changes smoothly from step to step
   const Eigen::VectorXd total = seat_load(m, s);
   const Eigen::VectorXd rate_part = total - seat_load(m, s, CushionPart::Elastic);
   std::vector<char> in_range0(m.contacts.size());
@@ -395,6 +396,12 @@ void accept_step(const Model& m, State& s, double dt, SledMode mode, std::option
   if (m.seat) solve_seat(m, s, mode);
   s.work_external += work ? *work : 0.5 * (s.power_prev + s.power) * dt;
   s.power_prev = s.power;
+  // The committed history changes the forces at this very state: leave the workspace as the next
+  // step's first evaluation needs it (the integrator may take s.qdd instead of evaluating again).
+  if (m.seat)
+    fwd_acceleration(m, s, s.mb.q, s.mb.v);  // solve_seat left positions and forces at s.mb
+  else
+    evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
 }
 
 }  // namespace sim::solver

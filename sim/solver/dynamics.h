@@ -21,7 +21,9 @@ void evaluate(const Model& m, State& s, double t, const mb::VecX& q, const mb::V
 // Accepts the state in s.mb after a step of length dt: commits the history of joints, contacts
 // and belts, integrates the external work, and checks for divergence (throws DivergenceError).
 // work: the external work over the step by the integrator's own quadrature (MbState::integral of
-// s.power); without it, the trapezoid of the power at the two step ends.
+// s.power); without it, the trapezoid of the power at the two step ends. On return the workspace
+// (s.data, s.qdd, the contact and belt results...) is the evaluation at s.mb with the committed
+// history: what evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode) would compute.
 void accept_step(const Model& m, State& s, double dt, SledMode mode = SledMode::Pulse,
                  std::optional<double> work = std::nullopt);
 

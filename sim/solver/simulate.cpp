@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "sim/multibody/integrator.h"
 #include "sim/multibody/rnea.h"
@@ -12,19 +13,30 @@
 namespace sim::solver {
 namespace {
 
-// Advances s from s.mb.t to t_next with the deck's integrator, accepting each step.
+// Called with the state s at each channel sample k (t_k = k·Δt_sample).
+using SampleFn = std::function<void(long k)>;
+
+// Integrates s with the deck's integrator and hands each channel sample to a SampleFn.
+//
+// dopri5 steps freely and samples by its continuous extension: a sample inside a step sees the
+// history of the step's start, as the stages did, so the channels show the ODE the integrator
+// solved (the quasi-static seat too, solved at the accepted steps). The fixed-step integrators
+// (rk4, adams) land on every sample instead.
 class Stepper {
  public:
   Stepper(const Model& m, State& s) : m_(m), s_(s) {
     f_ = [this](double t, const mb::VecX& q, const mb::VecX& v, mb::VecX& vdot) {
-      evaluate(m_, s_, t, q, v);
+      if (!(fresh_ && t == s_.mb.t && q == s_.mb.q && v == s_.mb.v)) evaluate(m_, s_, t, q, v);
+      fresh_ = false;
       vdot = s_.qdd;
     };
     accepted_ = [this](const mb::MbState& st) {
+      if (dopri_) emit_samples_inside_step(st.t);
       // The external work by the integrator's quadrature where it has one (rk4, dopri5).
       const std::optional<double> work = adams_ ? std::nullopt : std::optional(st.integral - integral_last_);
       integral_last_ = st.integral;
       accept_step(m_, s_, st.t - t_last_, SledMode::Pulse, work);
+      fresh_ = true;  // accept_step left the evaluation at the accepted state (dynamics.h)
       dt_min_ = std::min(dt_min_, st.t - t_last_);
       dt_max_ = std::max(dt_max_, st.t - t_last_);
       t_last_ = st.t;
@@ -55,18 +67,55 @@ class Stepper {
     integral_last_ = s_.mb.integral;
   }
 
-  void advance_to(double t_next) {
+  // Runs samples 1..n at interval dt, calling on_sample with s at each.
+  void run(long n, double dt, const SampleFn& on_sample) {
+    n_ = n;
+    dt_sample_ = dt;
+    on_sample_ = on_sample;
+    next_ = 1;
     t_last_ = s_.mb.t;
     if (dopri_) {
-      dopri_->advance(f_, s_.mb, t_next, accepted_);
+      dopri_->advance(f_, s_.mb, sample_time(n), accepted_);
       return;
     }
+    for (; next_ <= n; ++next_) {
+      advance_to(sample_time(next_));
+      on_sample(next_);
+    }
+  }
+
+  long steps() const { return dopri_ ? dopri_->stats().accepted : adams_ ? adams_->stats().accepted : steps_; }
+  long rejected() const { return dopri_ ? dopri_->stats().rejected : adams_ ? adams_->stats().rejected : 0; }
+  double dt_min() const { return dt_min_; }
+  double dt_max() const { return dt_max_; }
+
+ private:
+  double sample_time(long k) const { return static_cast<double>(k) * dt_sample_; }
+
+  // The samples in (t_last, t_end] of the step just accepted, before its history is committed.
+  // The external work at a sample is the committed work plus the step's interpolated integral.
+  void emit_samples_inside_step(double t_end) {
+    const double t_eps = 1e-12 * std::max(1.0, t_end);  // a sample k·Δt at the step end by round-off
+    if (next_ > n_ || sample_time(next_) > t_end + t_eps) return;
+    const mb::MbState at_end = s_.mb;
+    const double work_committed = s_.work_external;
+    for (; next_ <= n_ && sample_time(next_) <= t_end + t_eps; ++next_) {
+      dopri_->interpolate(std::min(sample_time(next_), t_end), s_.mb);
+      s_.work_external = work_committed + (s_.mb.integral - integral_last_);
+      on_sample_(next_);
+    }
+    s_.mb = at_end;
+    s_.work_external = work_committed;
+  }
+
+  // Fixed steps (rk4, adams at fixed step): the largest step <= dt that lands on t_next.
+  void advance_to(double t_next) {
+    t_last_ = s_.mb.t;
     if (adams_) {
       adams_->advance(f_, s_.mb, t_next, accepted_);
       s_.mb.t = t_next;  // a fixed step that divides the sample interval lands on it (to round-off)
       return;
     }
-    // Fixed steps (rk4, adams at fixed step): the largest step <= dt that lands on t_next.
     const double span = t_next - s_.mb.t;
     const long n = std::max(1L, static_cast<long>(std::ceil(span / m_.solver.dt - 1e-9)));
     const double h = span / static_cast<double>(n);
@@ -78,12 +127,6 @@ class Stepper {
     steps_ += n;
   }
 
-  long steps() const { return dopri_ ? dopri_->stats().accepted : adams_ ? adams_->stats().accepted : steps_; }
-  long rejected() const { return dopri_ ? dopri_->stats().rejected : adams_ ? adams_->stats().rejected : 0; }
-  double dt_min() const { return dt_min_; }
-  double dt_max() const { return dt_max_; }
-
- private:
   const Model& m_;
   State& s_;
   mb::AccelerationFn f_;
@@ -91,6 +134,10 @@ class Stepper {
   std::optional<mb::DormandPrince45> dopri_;
   std::optional<mb::AdamsMoulton4> adams_;
   std::optional<mb::Rk4Integrator> rk4_;
+  SampleFn on_sample_;
+  long n_ = 0, next_ = 1;  // samples to take, the next one
+  double dt_sample_ = 0.0;
+  bool fresh_ = false;  // the workspace holds the evaluation at s.mb (after accept_step)
   double t_last_ = 0.0, dt_min_ = 1e300, dt_max_ = 0.0;
   double integral_last_ = 0.0;  // MbState::integral at the last accepted step
   long steps_ = 0;
@@ -129,8 +176,7 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
   double energy_scale = std::abs(s.energy0);
   double worst_balance = 0.0;
   try {
-    for (long k = 1; k <= nsample; ++k) {
-      stepper.advance_to(static_cast<double>(k) * dt_sample);
+    stepper.run(nsample, dt_sample, [&](long k) {
       prepare_sample(m, s);
       recorder.sample(m, s);
       if (k % print_every == 0) recorder.snapshot(m, s);
@@ -138,7 +184,7 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
       energy_scale = std::max({energy_scale, std::abs(e), std::abs(s.work_external)});
       worst_balance = std::max(worst_balance, std::abs(e - s.energy0 - s.work_external));
       if (progress && k % 50 == 0) progress(s.mb.t, m.solver.t_end);
-    }
+    });
   } catch (const DivergenceError& e) {
     rec.facts.diverged = true;
     rec.facts.divergence_message = e.what();
