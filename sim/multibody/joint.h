@@ -11,17 +11,20 @@
 //   chart_rate(Δ, v, Δ̇)            Δ̇ of the chart centred at q when the joint moves with velocity v
 #include <variant>
 
+#include "sim/multibody/joint_arc_beam.h"
 #include "sim/multibody/joint_ball.h"
 #include "sim/multibody/joint_cardan.h"
 #include "sim/multibody/joint_fixed.h"
 #include "sim/multibody/joint_flexion_torsion.h"
 #include "sim/multibody/joint_free.h"
 #include "sim/multibody/joint_hinge.h"
+#include "sim/multibody/joint_planar.h"
 #include "sim/multibody/joint_slider.h"
 
 namespace sim::mb {
 
-using Joint = std::variant<JointFixed, JointHinge, JointSlider, JointBall, JointFree, JointCardan, JointFlexionTorsion>;
+using Joint = std::variant<JointFixed, JointHinge, JointSlider, JointBall, JointFree, JointCardan, JointFlexionTorsion,
+                           JointPlanar, JointArcBeam>;
 
 inline int joint_nq(const Joint& j) { return std::visit([](const auto& x) { return x.nq(); }, j); }
 inline int joint_nv(const Joint& j) { return std::visit([](const auto& x) { return x.nv(); }, j); }

@@ -30,18 +30,21 @@ JointResistanceState initial_resistance_state(const mb::Tree& tree, const mb::Tr
   return s;
 }
 
+double coordinate_load(const JointResistanceModel& m, const JointResistanceState& s, size_t i, const mb::VecX& q,
+                       const mb::VecX& v) {
+  const CoordinateResistance& c = m.coordinates[i];
+  const double x = q[c.q_index], x_dot = v[c.v_index];
+  return -std::visit(Overloaded{[&](const mb::LinearSpringDamper& law) { return law.torque(x, x_dot); },
+                                [&](const mb::SomtaDummyJoint& law) { return law.torque(x, x_dot, s.friction_anchor[i]); },
+                                [&](const mb::SomtaHumanJoint& law) { return law.torque(x, x_dot, s.human[i]); },
+                                [&](const mb::TabulatedDof& law) { return law.torque(x, x_dot, s.tabulated[i]); },
+                                [&](const mb::ExponentialSpringDamper& law) { return law.torque(x, x_dot); }},
+                     c.law);
+}
+
 void add_joint_resistance(const mb::Tree& tree, const mb::TreeData& d, const JointResistanceModel& m,
                           const JointResistanceState& s, const mb::VecX& q, const mb::VecX& v, mb::VecX& qfrc) {
-  for (size_t i = 0; i < m.coordinates.size(); ++i) {
-    const CoordinateResistance& c = m.coordinates[i];
-    const double x = q[c.q_index], x_dot = v[c.v_index];
-    qfrc[c.v_index] += std::visit(
-        Overloaded{[&](const mb::LinearSpringDamper& law) { return law.torque(x, x_dot); },
-                   [&](const mb::SomtaDummyJoint& law) { return law.torque(x, x_dot, s.friction_anchor[i]); },
-                   [&](const mb::SomtaHumanJoint& law) { return law.torque(x, x_dot, s.human[i]); },
-                   [&](const mb::TabulatedDof& law) { return law.torque(x, x_dot, s.tabulated[i]); }},
-        c.law);
-  }
+  for (size_t i = 0; i < m.coordinates.size(); ++i) qfrc[m.coordinates[i].v_index] -= coordinate_load(m, s, i, q, v);
   if (m.cone) mb::add_joint_torque(tree, d, m.body, m.cone->torque_on_child_W(tree, d, m.body, s.cone_anchor), qfrc);
   if (m.ball_linear) {
     const Eigen::Quaterniond q_JC(q[m.q_adr], q[m.q_adr + 1], q[m.q_adr + 2], q[m.q_adr + 3]);

@@ -6,6 +6,7 @@
 //                           MADYMO tabulated with friction)
 //   ball                    the SOM-TA bending cone (eqs. 23-24) about k_m × k_n
 //   flexion_torsion         MADYMO bending and torsion tables
+//   arc_beam                SOM-TA's exponential law (eqs. 40-44) on its bending φ and extension δ
 // Limit angles of a hinge with a reference_angle (SOM-TA's flexion coordinates α, 90° seated)
 // are values of that coordinate when they exceed the reference angle (elbow 142°, knee 125°),
 // with the straight limb (α = 0) as the lower stop; otherwise they are excursions from the
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "sim/multibody/joint_resistance_cone.h"
+#include "sim/multibody/joint_resistance_exponential.h"
 #include "sim/multibody/joint_resistance_flexion_torsion.h"
 #include "sim/multibody/joint_resistance_linear.h"
 #include "sim/multibody/joint_resistance_somta_dummy.h"
@@ -25,7 +27,8 @@
 
 namespace sim::solver {
 
-using ScalarLaw = std::variant<mb::LinearSpringDamper, mb::SomtaDummyJoint, mb::SomtaHumanJoint, mb::TabulatedDof>;
+using ScalarLaw =
+    std::variant<mb::LinearSpringDamper, mb::SomtaDummyJoint, mb::SomtaHumanJoint, mb::TabulatedDof, mb::ExponentialSpringDamper>;
 
 struct CoordinateResistance {
   int q_index = 0;  // the coordinate in q
@@ -42,6 +45,9 @@ struct JointResistanceModel {
   std::optional<mb::FlexionTorsionResistance> flexion_torsion;
   // A linear spring-damper on a 3-DOF rotation: τ_C = −k·φ − c·ω, φ the rotation vector of R_JC.
   std::optional<mb::LinearSpringDamper> ball_linear;
+  // A SOM-TA 2-D arc beam (mb::JointArcBeam): coordinates[0] its bending φ, coordinates[1] its
+  // extension δ, each an ExponentialSpringDamper; recorded as its bending moment and axial force.
+  bool arc_beam = false;
 };
 
 // The history some laws keep (muscle tone, hysteresis, where friction is stuck), per joint.
@@ -61,6 +67,12 @@ JointResistanceState initial_resistance_state(const mb::Tree& tree, const mb::Tr
 // Adds the joint's generalized forces to qfrc (nv). Needs forward_kinematics in d.
 void add_joint_resistance(const mb::Tree& tree, const mb::TreeData& d, const JointResistanceModel& m,
                           const JointResistanceState& s, const mb::VecX& q, const mb::VecX& v, mb::VecX& qfrc);
+
+// The load a coordinate's law carries: the generalized force the joint exerts against its own
+// deformation, −τ (an arc beam's axial force, tension positive, and bending moment, flexion
+// positive: SOM-TA 4.4.2.3). Needs coordinate i of m.coordinates.
+double coordinate_load(const JointResistanceModel& m, const JointResistanceState& s, size_t i, const mb::VecX& q,
+                       const mb::VecX& v);
 
 // Accepts a step: advances the history. Needs forward_kinematics of q in d.
 void commit_joint_resistance(const mb::Tree& tree, const mb::TreeData& d, const JointResistanceModel& m,

@@ -1,7 +1,9 @@
 #include "sim/solver/occupant_builder.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "sim/multibody/configuration.h"
 #include "sim/multibody/kinematics.h"
@@ -31,13 +33,54 @@ BodyRegion region_of(const std::string& r) {
 }
 
 mb::Joint make_joint(const JointSpec& j, const std::string& where) {
+  if (j.type == "arc_beam") {
+    if (j.resistance.model != "none")
+      throw InputError({where}, "", "joint '" + j.name + "': an arc_beam's resistance is its beam's axial and bending laws");
+    return mb::JointArcBeam(j.beam->arc_length);
+  }
   if (j.resistance.model == "locked" || j.type == "fixed") return mb::JointFixed{};
   if (j.type == "ball") return mb::JointBall{};
   if (j.type == "hinge") return mb::JointHinge(j.axis);
   if (j.type == "cardan") return mb::JointCardan(3);
   if (j.type == "flexion_torsion") return mb::JointFlexionTorsion{};
-  throw InputError({where}, "", "joint '" + j.name + "': the " + j.type +
-                                    " joint (the SOM-TA 2-D occupant) is not yet supported by the 3-D solver");
+  throw InputError({where}, "", "joint '" + j.name + "': the " + j.type + " joint is not supported by the solver");
+}
+
+// A 2-D occupant (SOM-TA 2.2, `planar: xz`) moves in its segment frames' x-z plane: every joint
+// turns about y (hinges about ±y, arc beams) or is fixed, with joint frames that keep y. Throws
+// the reason otherwise.
+void check_planar_joints(const OccupantModelSpec& om) {
+  const auto keeps_y = [](const Mat3& R) { return (R * Vec3::UnitY() - Vec3::UnitY()).norm() < 1e-9; };
+  for (const SegmentSpec& s : om.segments) {
+    if (!s.joint) continue;
+    const JointSpec& j = *s.joint;
+    const bool in_plane = j.type == "arc_beam" || j.type == "fixed" || j.resistance.model == "locked" ||
+                          (j.type == "hinge" && std::abs(std::abs(j.axis.y()) - 1.0) < 1e-9);
+    if (!in_plane || !keeps_y(j.R_PJp) || !keeps_y(j.R_BJc))
+      throw std::invalid_argument("joint '" + j.name + "' (" + j.type + "): a planar (x-z) occupant needs hinges about y, "
+                                  "arc beams or fixed joints, with joint frames that keep y");
+  }
+}
+
+// The plane stays fixed in W only if the sled never leaves its own x-z plane: no lateral motion,
+// no yaw or roll (a pitch turns about the plane's normal).
+void check_planar_pulse(const pulse::CrashPulseSpec& p) {
+  const auto zero = [](const Table1D& t) {
+    return std::all_of(t.y().begin(), t.y().end(), [](double y) { return y == 0.0; });
+  };
+  if (p.attitude0.roll != 0.0 || p.attitude_rate0[0] != 0.0 || p.attitude_rate0[2] != 0.0 || p.v0_S0.y() != 0.0 ||
+      !zero(p.attitude_accel[0]) || !zero(p.attitude_accel[2]) || !zero(p.linear_accel[1]))
+    throw std::invalid_argument("a planar (x-z) occupant needs a pulse in the sled's x-z plane: no y motion, no yaw or roll");
+}
+
+// The root's joint and its frame: a free body, or for a planar occupant a planar joint in the
+// sled's x-z plane at t = 0 through the occupant's position (its y).
+std::pair<mb::Joint, mb::Transform> root_joint(const OccupantSpec& spec, const Model& m) {
+  if (!spec.model.planar) return {mb::JointFree{}, mb::Transform::Identity()};
+  check_planar_joints(spec.model);
+  check_planar_pulse(m.pulse.spec());
+  const pulse::SledKinematics sled = m.pulse.at(0.0);
+  return {mb::JointPlanar{}, mb::Transform(sled.R_WS, sled.p_WSo_W + sled.R_WS * Vec3(0.0, spec.p_SP.y(), 0.0))};
 }
 
 // Segment frame G -> body frame B = the child frame of its joint.
@@ -74,7 +117,8 @@ void add_occupant(const OccupantSpec& spec, int index, const std::string& deck_f
     const std::string name = spec.name + "." + s.name;
     try {
       if (s.parent < 0) {
-        m.tree.add_body(name, -1, mb::JointFree{}, mb::Transform::Identity(), inertia);
+        const auto [joint, X_WP] = root_joint(spec, m);
+        m.tree.add_body(name, -1, joint, X_WP, inertia);
       } else {
         const BodyFrame& pf = frames[s.parent];
         // Joint frame on the parent, in the parent's body frame: X_BpJp = X_GpBp⁻¹ · X_GpJp.
@@ -128,6 +172,8 @@ void set_joint_rotation(const mb::Joint& joint, const JointSpec& spec, const Mat
   } else if (std::holds_alternative<mb::JointHinge>(joint)) {
     const Eigen::AngleAxisd aa(R);
     q[0] = aa.angle() * aa.axis().dot(spec.axis);
+  } else if (std::holds_alternative<mb::JointArcBeam>(joint)) {
+    q[0] = std::atan2(R(0, 2), R(0, 0));  // the bending about y (R = R_y(φ)); the arc keeps its length
   } else if (std::holds_alternative<mb::JointCardan>(joint)) {
     // R = Rx(φ) Ry(θ) Rz(ψ): R(0,2) = sin θ.
     q[1] = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
@@ -146,8 +192,8 @@ Mat3 joint_rotation(const mb::Joint& joint, const double* q) {
 
 // Deck or posture angles -> the joint's coordinates, composed after what q holds.
 void apply_joint_angles(const mb::Joint& joint, const JointSpec& spec, const Eigen::Vector3d& angles, double* q) {
-  if (std::holds_alternative<mb::JointHinge>(joint)) {
-    q[0] += angles[0];
+  if (std::holds_alternative<mb::JointHinge>(joint) || std::holds_alternative<mb::JointArcBeam>(joint)) {
+    q[0] += angles[0];  // a hinge's angle, an arc beam's bending
   } else if (std::holds_alternative<mb::JointCardan>(joint)) {
     for (int i = 0; i < 3; ++i) q[i] += angles[i];  // cardan angles are the coordinates themselves
   } else if (!std::holds_alternative<mb::JointFixed>(joint)) {
@@ -202,9 +248,29 @@ void initial_configuration(const Model& m, mb::VecX& q, mb::VecX& v) {
     const Mat3 R_WB = sled.R_WS * R_SB;
     const Vec3 p_WB = sled.p_WSo_W + sled.R_WS * p_SB;
     double* q_root = q.data() + tree.body_q_adr[root];
-    mb::free_joint_set_pose(q_root, R_WB, p_WB);
     const Vec3 v_W = sled.v_WSo_W + sled.R_WS * spec.v_SP;
-    mb::free_joint_set_velocity(v.data() + tree.body_v_adr[root], R_WB, Vec3::Zero(), v_W);
+    try {
+      if (std::holds_alternative<mb::JointPlanar>(tree.body_joint[root])) {
+        const mb::Transform& X_WP = tree.body_X_tree[root];
+        mb::planar_joint_set_pose(q_root, X_WP.R().transpose() * R_WB, X_WP.R().transpose() * (p_WB - X_WP.p()));
+      } else {
+        mb::free_joint_set_pose(q_root, R_WB, p_WB);
+      }
+      set_root_velocity(m, static_cast<int>(o), R_WB, v_W, v);
+    } catch (const std::invalid_argument& e) {
+      throw InputError({m.deck_path}, "occupants[" + std::to_string(o) + "]", e.what());
+    }
+  }
+}
+
+void set_root_velocity(const Model& m, int occupant, const Mat3& R_WB, const Vec3& v_W, mb::VecX& v) {
+  const int root = m.occupants[static_cast<size_t>(occupant)].first_body;
+  double* v_root = v.data() + m.tree.body_v_adr[root];
+  if (std::holds_alternative<mb::JointPlanar>(m.tree.body_joint[root])) {
+    const Mat3& R_WP = m.tree.body_X_tree[root].R();
+    mb::planar_joint_set_velocity(v_root, R_WP.transpose() * R_WB, Vec3::Zero(), R_WP.transpose() * v_W);
+  } else {
+    mb::free_joint_set_velocity(v_root, R_WB, Vec3::Zero(), v_W);
   }
 }
 
@@ -242,6 +308,21 @@ Vec3 child_axis(const mb::Tree& tree, int b) {
   return c.normalized();
 }
 
+// SOM-TA 2.5.6: exponential laws (eq. 40, damping eqs. 42-44) on the arc's bending and extension.
+JointResistanceModel arc_beam_resistance(JointResistanceModel jr, const JointSpec& j, const std::string& deck, size_t o) {
+  const auto law = [&](const ExponentialLawSpec& e, const char* which) {
+    try {
+      return mb::ExponentialSpringDamper(e.A, e.b, e.C0);
+    } catch (const std::invalid_argument& x) {
+      throw InputError({deck}, "occupants[" + std::to_string(o) + "]", "joint '" + j.name + "': beam " + which + ": " + x.what());
+    }
+  };
+  jr.arc_beam = true;
+  jr.coordinates.push_back({jr.q_adr, jr.v_adr, law(j.beam->bending, "bending")});
+  jr.coordinates.push_back({jr.q_adr + 1, jr.v_adr + 1, law(j.beam->axial, "axial")});
+  return jr;
+}
+
 }  // namespace
 
 void add_joint_resistances(const mb::VecX& q, Model& m) {
@@ -257,12 +338,16 @@ void add_joint_resistances(const mb::VecX& q, Model& m) {
       const ResistanceSpec& r = s.joint->resistance;
       const int b = occ.first_body + static_cast<int>(i);
       const mb::Joint& joint = tree.body_joint[b];
-      if (r.model == "none" || r.model == "locked" || std::holds_alternative<mb::JointFixed>(joint)) continue;
       JointResistanceModel jr;
       jr.joint = occ.name + "." + s.joint->name;
       jr.body = b;
       jr.q_adr = tree.body_q_adr[b];
       jr.v_adr = tree.body_v_adr[b];
+      if (std::holds_alternative<mb::JointArcBeam>(joint)) {
+        m.resistances.push_back(arc_beam_resistance(std::move(jr), *s.joint, m.deck_path, o));
+        continue;
+      }
+      if (r.model == "none" || r.model == "locked" || std::holds_alternative<mb::JointFixed>(joint)) continue;
       const bool ball = std::holds_alternative<mb::JointBall>(joint);
       const bool hinge = std::holds_alternative<mb::JointHinge>(joint);
       const int ncoord = mb::joint_nv(joint);

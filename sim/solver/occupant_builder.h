@@ -10,12 +10,19 @@
 namespace sim::solver {
 
 // Appends occupant `spec` (index `index`) to m.tree, m.occupants, m.ellipsoids. Throws InputError
-// (at `where`, key `key_path`) for what the solver cannot take (e.g. an arc_beam joint).
+// (at `where`, key `key_path`) for what the solver cannot take. A `planar: xz` occupant (SOM-TA's
+// 2-D model) gets a planar root in the sled's x-z plane and needs joints that move in it; its
+// arc_beam joints become mb::JointArcBeam with SOM-TA's exponential laws (docs/solver.md).
 void add_occupant(const OccupantSpec& spec, int index, const std::string& deck_file, Model& m);
 
 // The initial (q, v) of every occupant: posture, deck joint angles and position in the sled at
 // t = 0, moving with the sled.
 void initial_configuration(const Model& m, mb::VecX& q, mb::VecX& v);
+
+// Sets the root joint's velocity in v (nv) for the root's orientation R_WB and its origin's
+// velocity v_W [m/s], not turning: a free root, or a planar one (throws std::invalid_argument if
+// v_W leaves its plane).
+void set_root_velocity(const Model& m, int occupant, const mb::Mat3& R_WB, const mb::Vec3& v_W, mb::VecX& v);
 
 // Joint resistances of every occupant; the SOM-TA hold torques are sized at configuration q.
 void add_joint_resistances(const mb::VecX& q, Model& m);

@@ -60,6 +60,16 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
           return (s.sled.R_WS.transpose() * (p_W - s.sled.p_WSo_W))[i];
         });
     }
+    for (size_t k = 0; k < m.resistances.size(); ++k) {  // SOM-TA 4.4.2.3: the 2-D spine and neck beams' loads
+      const JointResistanceModel& r = m.resistances[k];
+      if (!r.arc_beam || r.body < occ.first_body || r.body >= occ.first_body + occ.nbody) continue;
+      add(r.joint + ".force.axial", "N", occ.name + "_loads", "force", [k](const Model& m, const State& s) {
+        return coordinate_load(m.resistances[k], s.resistance[k], 1, s.mb.q, s.mb.v);
+      });
+      add(r.joint + ".moment.bending", "N*m", occ.name + "_loads", "moment", [k](const Model& m, const State& s) {
+        return coordinate_load(m.resistances[k], s.resistance[k], 0, s.mb.q, s.mb.v);
+      });
+    }
     for (const LoadCellModel& c : occ.load_cells) {
       const std::string group = occ.name + "_loads";
       for (int i = 0; i < 3; ++i) {

@@ -7,9 +7,9 @@
 #include "sim/core/number_text.h"
 #include "sim/multibody/crba.h"
 #include "sim/multibody/integrator.h"
-#include "sim/multibody/joint_free.h"
 #include "sim/multibody/kinematics.h"
 #include "sim/solver/dynamics.h"
+#include "sim/solver/occupant_builder.h"
 
 namespace sim::solver {
 namespace {
@@ -55,10 +55,8 @@ void give_sled_velocity(const Model& m, State& s) {
   const pulse::SledKinematics sled = m.pulse.at(0.0);
   for (size_t o = 0; o < m.occupants.size(); ++o) {
     const int root = m.occupants[o].first_body;
-    const int va = m.tree.body_v_adr[root];
-    const Eigen::Matrix3d R_WB = s.data.X_WB[root].R();
-    mb::free_joint_set_velocity(s.mb.v.data() + va, R_WB, Eigen::Vector3d::Zero(),
-                                sled.v_WSo_W + sled.R_WS * m.occupant_specs[o].v_SP);
+    set_root_velocity(m, static_cast<int>(o), s.data.X_WB[root].R(), sled.v_WSo_W + sled.R_WS * m.occupant_specs[o].v_SP,
+                      s.mb.v);
   }
   // Relative joint motion is zero once settled.
   for (size_t o = 0; o < m.occupants.size(); ++o) {

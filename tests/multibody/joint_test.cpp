@@ -11,7 +11,7 @@ namespace {
 
 std::vector<Joint> all_joints() {
   return {JointFixed{}, JointHinge(Vec3(0.3, 1, -0.2)), JointSlider(Vec3(1, 2, 3)), JointBall{}, JointFree{},
-          JointCardan(2), JointCardan(3), JointFlexionTorsion{}};
+          JointCardan(2), JointCardan(3), JointFlexionTorsion{}, JointPlanar{}, JointArcBeam(0.3)};
 }
 
 JointVector random_jv(int n, std::mt19937& rng, double scale) {
@@ -31,7 +31,9 @@ TEST(Joint, DifferenceInvertsIntegrate) {
     JointKinematics k;
     const JointVector zero = JointVector::Zero(nv);
     joint_calc(j, q0.data(), zero.data(), k);
-    EXPECT_LT((k.X_J.R() - Mat3::Identity()).norm() + k.X_J.p().norm(), 1e-15) << joint_type_name(j);
+    // The arc beam's child frame is at the end of the straight unloaded arc (joint_arc_beam.h).
+    const Vec3 p0 = std::holds_alternative<JointArcBeam>(j) ? Vec3(0, 0, std::get<JointArcBeam>(j).rest_length) : Vec3::Zero();
+    EXPECT_LT((k.X_J.R() - Mat3::Identity()).norm() + (k.X_J.p() - p0).norm(), 1e-15) << joint_type_name(j);
     const JointVector a = random_jv(nv, rng, 1.0), b = random_jv(nv, rng, 1.0);
     joint_integrate(j, q0.data(), a.data(), q0.data());
     joint_integrate(j, q0.data(), b.data(), q1.data());

@@ -15,6 +15,7 @@
 #include <Eigen/Eigenvalues>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "sim/multibody/rotation.h"
@@ -64,6 +65,12 @@ struct MjcfWriter {
   void joint(const JointHinge& h) { out << "<joint type='hinge' axis='" << h.axis.transpose() << "'/>\n"; }
   void joint(const JointSlider& h) { out << "<joint type='slide' axis='" << h.axis.transpose() << "'/>\n"; }
   void joint(const JointFixed&) {}
+  // MuJoCo's slide x, slide z, hinge y span the same motions (in other coordinates: v here is in C).
+  void joint(const JointPlanar&) {
+    out << "<joint type='slide' axis='1 0 0'/>\n<joint type='slide' axis='0 0 1'/>\n<joint type='hinge' axis='0 1 0'/>\n";
+  }
+  // No MuJoCo joint moves a body along a circular arc of variable length.
+  void joint(const JointArcBeam&) { throw std::logic_error("MjcfWriter: an arc_beam joint has no MJCF equivalent"); }
   void joint(const JointCardan& c) {
     const char* axes[3] = {"1 0 0", "0 1 0", "0 0 1"};
     for (int k = 0; k < c.naxes; ++k) out << "<joint type='hinge' axis='" << axes[k] << "'/>\n";
