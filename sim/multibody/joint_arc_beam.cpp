@@ -9,9 +9,10 @@
 namespace sim::mb {
 namespace {
 
-// Below this |φ| the closed forms lose digits to cancellation (1 − cos φ, φ − sin φ); the series
-// truncated after φ⁶ is then exact to round-off (next term ~φ⁸/10⁶ < 1e-30).
-constexpr double kSeriesBelow = 1e-3;
+// Below this |φ| the closed forms lose digits to cancellation (1 − cos φ and φ − sin φ over φ³ in
+// the derivatives: ~1e-16/φ³ absolute, 2e-7 at φ = 1e-3); at 0.05 that is ~2e-12, and the series
+// below, truncated after the φ⁹ terms, are exact there to round-off (next terms < 1e-20).
+constexpr double kSeriesBelow = 0.05;
 
 struct ArcFunctions {
   double h1, h2;    // (1 − cos φ)/φ², (φ − sin φ)/φ²
@@ -21,8 +22,12 @@ struct ArcFunctions {
 ArcFunctions arc_functions(double phi) {
   const double p2 = phi * phi;
   if (std::abs(phi) < kSeriesBelow) {
-    return {0.5 - p2 / 24.0 + p2 * p2 / 720.0, phi / 6.0 - phi * p2 / 120.0 + phi * p2 * p2 / 5040.0,
-            -phi / 12.0 + phi * p2 / 180.0, 1.0 / 6.0 - p2 / 40.0 + p2 * p2 / 1008.0};
+    // h1 = Σ (−1)^k φ^{2k}/(2k+2)!, h2 = Σ (−1)^k φ^{2k+1}/(2k+3)!
+    const double p4 = p2 * p2, p6 = p4 * p2, p8 = p4 * p4;
+    return {0.5 - p2 / 24.0 + p4 / 720.0 - p6 / 40320.0 + p8 / 3628800.0,
+            phi * (1.0 / 6.0 - p2 / 120.0 + p4 / 5040.0 - p6 / 362880.0 + p8 / 39916800.0),
+            phi * (-1.0 / 12.0 + p2 / 180.0 - 6.0 * p4 / 40320.0 + 8.0 * p6 / 3628800.0),
+            1.0 / 6.0 - 3.0 * p2 / 120.0 + 5.0 * p4 / 5040.0 - 7.0 * p6 / 362880.0 + 9.0 * p8 / 39916800.0};
   }
   const double c = std::cos(phi), s = std::sin(phi), p3 = p2 * phi;
   const double h1 = (1.0 - c) / p2, h2 = (phi - s) / p2;

@@ -9,7 +9,7 @@
 // The joint frame J sits at the arc's start, tangent z; the child frame C at its end, turned by φ:
 //   X_J = (R_y(φ), p),  p = s·(f(φ), 0, g(φ)),  f = (1 − cos φ)/φ,  g = sin φ/φ     (SOM-TA eq. 22
 //   with θ1 = 0, θ2 = φ: x2 − x1 = S(cos θ1 − cos θ2)/(θ2 − θ1), z2 − z1 = S(sin θ2 − sin θ1)/(θ2 − θ1))
-// In C, with h1 = (1 − cos φ)/φ², h2 = (φ − sin φ)/φ² (series below |φ| = 1e-3):
+// In C, with h1 = (1 − cos φ)/φ², h2 = (φ − sin φ)/φ² (series below |φ| = 0.05):
 //   S = [ (ŷ, s·(h1, 0, h2)),  (0, (−φ h1, 0, 1 − φ h2)) ]     (columns for φ̇, δ̇)
 //   cJ = (0, φ̇ (s φ̇ − φ δ̇)·(h1′, 0, h2′))                     (Ṡ v, components in C)
 // The second column is the unit tangent at the arc's midpoint scaled by chord/s, so the generalized

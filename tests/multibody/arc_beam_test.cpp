@@ -42,17 +42,17 @@ TEST(ArcBeam, EndPositionIsSomtaEquation22) {
   }
 }
 
-// The series below |φ| = 1e-3 joins the closed forms: S and cJ agree across the switch to the
-// closed forms' own cancellation error (~1e-16/φ² · φ³ for h2 ≈ 1e-13 at φ = 1e-3).
+// The series below |φ| = 0.05 joins the closed forms: S and cJ agree across the switch to the
+// closed forms' own cancellation error there (~1e-16/φ³ ≈ 1e-12 in h1′, h2′; S ~1e-14).
 TEST(ArcBeam, SeriesJoinsClosedForm) {
   const JointArcBeam j(0.3);
   const double v[2] = {2.0, -0.5};
   JointKinematics below, above;
-  const double qb[2] = {1e-3 * (1 - 1e-12), 0.01}, qa[2] = {1e-3 * (1 + 1e-12), 0.01};
+  const double qb[2] = {0.05 * (1 - 1e-12), 0.01}, qa[2] = {0.05 * (1 + 1e-12), 0.01};
   j.calc(qb, v, below);
   j.calc(qa, v, above);
   EXPECT_LT((Eigen::MatrixXd(below.S) - Eigen::MatrixXd(above.S)).norm(), 1e-12);
-  EXPECT_LT((below.cJ.vector() - above.cJ.vector()).norm(), 1e-10);
+  EXPECT_LT((below.cJ.vector() - above.cJ.vector()).norm(), 1e-11);
   // At φ = 0: the end straight ahead, the first column the rotation about y with the end moving
   // forward at s/2 per radian, the second the unit tangent.
   const double q0[2] = {0.0, 0.0};
