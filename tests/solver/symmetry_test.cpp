@@ -17,15 +17,13 @@ std::string mirror_name(std::string n) {
 }
 
 // The SOM-TA Part 572 occupant is mirror-symmetric by construction. The MADYMO Hybrid III database
-// is not: it uses one shoulder-φ and one hip-φ characteristic (functions 8 and 1) on both sides,
-// where a mirror image would need f(x) → −f(−x), so its left and right arms and legs resist
-// differently and it drifts off the plane by ~1e-5 m in 30 ms even in free fall (measured).
-std::string deck(double pan_z, double back_x, double floor_z, double t_end) {
+// is too, but for its head's inertia axes (hybrid3_mirror_test.cpp): see Hybrid3... below.
+std::string deck(double pan_z, double back_x, double floor_z, double t_end, const std::string& model = "somta-part572-50th-3d") {
   const std::string pan = std::to_string(pan_z), back = std::to_string(back_x), floor = std::to_string(floor_z);
   return R"(title: symmetry
 occupants:
   - name: occ
-    model: somta-part572-50th-3d
+    model: )" + model + R"(
     position: {pelvis: [0, 0, 0.5]}
     seating: {method: none}
 seat:
@@ -55,10 +53,12 @@ criteria: {regulation: none}
 )";
 }
 
-TEST(Symmetry, SymmetricOccupantUnderSymmetricPulseStaysSymmetric) {
+// Runs the symmetric seat, belt and pulse with occupant `model` placed on the seat; returns the
+// largest mirror mismatch of the mass centres over the run [m].
+double largest_mirror_mismatch(const std::string& name, const std::string& model) {
   // Where the occupant is: its seat goes 5 mm into the lowest ellipsoid of the pelvis, the floor
   // under the feet, the back behind the torso.
-  const sim::Recording probe = run_deck_text("symmetry_probe", deck(0.0, -1.0, -1.0, 1e-3));
+  const sim::Recording probe = run_deck_text(name + "_probe", deck(0.0, -1.0, -1.0, 1e-3, model));
   const sim::Snapshot& s0 = probe.snapshots.front();
   const auto has = [](const char* part) { return [part](const std::string& n) { return n.find(part) != std::string::npos; }; };
   const double pan_z = lowest_z(s0, [](const std::string& n) { return n == "lower_torso" || n.rfind("upper_leg", 0) == 0; }) + 0.005;
@@ -66,10 +66,10 @@ TEST(Symmetry, SymmetricOccupantUnderSymmetricPulseStaysSymmetric) {
   double back_x = 1e300;
   for (const sim::SnapEllipsoid& e : s0.ellipsoids)
     if (e.name.find("torso") != std::string::npos) back_x = std::min(back_x, -extent(e, Vector3d(-1, 0, 0)));
-  const sim::Recording rec = run_deck_text("symmetry", deck(pan_z, back_x - 0.01, floor_z, 0.2));
-  ASSERT_FALSE(rec.facts.diverged) << rec.facts.divergence_message;
-  ASSERT_GT(max_abs(channel(rec, "belt.lap.lap.force")), 1000.0);  // the belt takes the pulse
-  ASSERT_GE(rec.snapshots.size(), 20u);
+  const sim::Recording rec = run_deck_text(name, deck(pan_z, back_x - 0.01, floor_z, 0.2, model));
+  EXPECT_FALSE(rec.facts.diverged) << rec.facts.divergence_message;
+  EXPECT_GT(max_abs(channel(rec, "belt.lap.lap.force")), 1000.0);  // the belt takes the pulse
+  EXPECT_GE(rec.snapshots.size(), 20u);
   int pairs = 0;
   double worst = 0.0, travel = 0.0;
   for (const sim::Snapshot& s : rec.snapshots) {
@@ -78,12 +78,7 @@ TEST(Symmetry, SymmetricOccupantUnderSymmetricPulseStaysSymmetric) {
       travel = std::max(travel, (p - in_sled(rec.snapshots[0], body(rec.snapshots[0], b.name).p_WBcm)).norm());
       const std::string m = mirror_name(b.name);
       const Vector3d q = in_sled(s, body(s, m).p_WBcm);
-      // Round-off of a symmetric computation done in an asymmetric order (left before right)
-      // grows slowly in a damped impact; 1e-9 m is the issue's bound and a thousandth of a
-      // micrometre: an asymmetric force of 1e-6 N would already exceed it.
-      const double d = (p - Vector3d(q.x(), -q.y(), q.z())).norm();
-      worst = std::max(worst, d);
-      EXPECT_LT(d, 1e-9) << b.name << " / " << m << " at t = " << s.time;
+      worst = std::max(worst, (p - Vector3d(q.x(), -q.y(), q.z())).norm());
       if (m != b.name) ++pairs;
     }
   }
@@ -94,7 +89,35 @@ TEST(Symmetry, SymmetricOccupantUnderSymmetricPulseStaysSymmetric) {
     if (const sim::Channel* c = rec.find(a)) {
       EXPECT_LT(max_abs(*c), 1e-6) << a;  // against peaks of ~100 m/s² in x and z
     }
-  std::cout << "largest mirror mismatch " << worst << " m\n";
+  std::cout << model << ": largest mirror mismatch " << worst << " m\n";
+  return worst;
+}
+
+// Round-off of a symmetric computation done in an asymmetric order (left before right) grows
+// slowly in a damped impact; 1e-9 m is the issue's bound and a thousandth of a micrometre: an
+// asymmetric force of 1e-6 N would already exceed it.
+constexpr double kMirrorBound = 1e-9;
+
+TEST(Symmetry, SymmetricOccupantUnderSymmetricPulseStaysSymmetric) {
+  EXPECT_LT(largest_mirror_mismatch("symmetry", "somta-part572-50th-3d"), kMirrorBound);
+}
+
+// The Hybrid III 50th's only asymmetry is its head's printed inertia cosine matrix (4 decimals,
+// with 1e-4..6e-4 in the entries that couple y to x and z; hybrid3_mirror_test.cpp finds it and
+// nothing else). With that matrix made exactly symmetric (the y axis kept, the x-z rotation of
+// the printed entries: atan2(0.4475, 0.8943)) the dummy stays symmetric to round-off; as printed,
+// the products of inertia (~4e-6 kg·m²) push it off the plane measurably.
+TEST(Symmetry, Hybrid3SymmetrisedHeadStaysSymmetric) {
+  const fs::path dir = fresh_dir("hybrid3_symmetric");
+  std::string text = read_text(fs::path(SEATSIM_SOURCE_DIR) / "data" / "occupants" / "hybrid3-50th.yaml");
+  const std::string printed = "matrix: [[0.8943, 0.0002, 0.4475], [-0.0001, -1.0000, 0.0006], [0.4475, -0.0006, -0.8943]]";
+  const size_t at = text.find(printed);
+  ASSERT_NE(at, std::string::npos) << "the head's inertia_frame changed in data/occupants/hybrid3-50th.yaml";
+  const double a = std::atan2(0.4475, 0.8943), c = std::cos(a), s = std::sin(a);
+  text.replace(at, printed.size(), "matrix: [[" + num(c) + ", 0, " + num(s) + "], [0, -1, 0], [" + num(s) + ", 0, " + num(-c) + "]]");
+  const fs::path file = write_text(dir / "hybrid3-50th-symmetric.yaml", text);
+  EXPECT_LT(largest_mirror_mismatch("hybrid3_symmetric", file.string()), kMirrorBound);
+  EXPECT_GT(largest_mirror_mismatch("hybrid3_printed", "hybrid3-50th"), 10 * kMirrorBound);  // the diagnosis
 }
 
 }  // namespace
