@@ -50,7 +50,7 @@ TEST(Hybrid3Mirror, DataIsSymmetricButTheHeadInertiaAxes) {
 occupants: [{name: occ, model: hybrid3-50th, position: {pelvis: [0, 0, 0.5]}, seating: {method: none}}]
 pulse: {initial_velocity: [0, 0, 0]}
 solver: {t_end: 0.001}
-output: {frames: false, animation: false, report: false}
+output: {print_interval: 0.001, frames: false, animation: false, report: false}
 criteria: {regulation: none}
 )"));
   const sim::OccupantModelSpec& om = deck.occupants.at(0).model;

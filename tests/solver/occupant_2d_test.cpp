@@ -24,20 +24,20 @@ double static_axial_force(double W, double theta1, double theta2) {
   return -W * sinc * std::cos(theta1 + half);
 }
 
-struct Run {
+struct VerticalRun {
   sim::solver::Model model;
   sim::Recording rec;
 };
 
-Run run_vertical() {
+VerticalRun run_vertical() {
   const fs::path deck = fs::path(SEATSIM_TEST_DATA_DIR) / "solver" / "somta2d_vertical.yaml";
-  Run r{sim::solver::build_model(sim::load_deck(deck)), {}};
+  VerticalRun r{sim::solver::build_model(sim::load_deck(deck)), {}};
   r.rec = sim::solver::simulate(r.model);
   return r;
 }
 
 TEST(Occupant2D, SeatedUnderVerticalPulse) {
-  const Run r = run_vertical();
+  const VerticalRun r = run_vertical();
   const sim::Recording& rec = r.rec;
   ASSERT_FALSE(rec.facts.diverged) << rec.facts.divergence_message;
   ASSERT_NEAR(rec.time.back(), 0.15, 1e-9);  // completes
@@ -56,7 +56,8 @@ TEST(Occupant2D, SeatedUnderVerticalPulse) {
   const double g = tree.gravity_W.norm();
   const double W_lumbar = g * sim::mb::subtree_mass(tree, tree.body("occ.upper_torso"));
   const double W_neck = g * sim::mb::subtree_mass(tree, tree.body("occ.head"));
-  ASSERT_NEAR(W_lumbar, 67.35 * sim::kPoundForce, 1e-6);  // upper torso, head and arms of the file (lbf)
+  // Upper torso, head and arms: 67.35 lbf in the file, whose masses are weights over SOM-TA's g = 386 in/s².
+  ASSERT_NEAR(W_lumbar, 67.35 * sim::kPoundForce * g / sim::kEnglishGravity, 1e-9);
   ASSERT_FALSE(rec.snapshots.empty());
   const sim::Snapshot& s0 = rec.snapshots.front();
   ASSERT_NEAR(s0.time, 0.0, 1e-12);
