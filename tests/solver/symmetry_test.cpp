@@ -55,7 +55,8 @@ criteria: {regulation: none}
 
 // Runs the symmetric seat, belt and pulse with occupant `model` placed on the seat; returns the
 // largest mirror mismatch of the mass centres over the run [m].
-double largest_mirror_mismatch(const std::string& name, const std::string& model) {
+// With `symmetric`, the accelerometers on the plane must also read no lateral acceleration.
+double largest_mirror_mismatch(const std::string& name, const std::string& model, bool symmetric = true) {
   // Where the occupant is: its seat goes 5 mm into the lowest ellipsoid of the pelvis, the floor
   // under the feet, the back behind the torso.
   const sim::Recording probe = run_deck_text(name + "_probe", deck(0.0, -1.0, -1.0, 1e-3, model));
@@ -86,7 +87,7 @@ double largest_mirror_mismatch(const std::string& name, const std::string& model
   EXPECT_GT(travel, 0.05);  // the occupant really moves in the sled
   // Accelerometers on the plane of symmetry read no lateral acceleration.
   for (const char* a : {"occ.head.accel.y", "occ.chest.accel.y", "occ.pelvis.accel.y"})
-    if (const sim::Channel* c = rec.find(a)) {
+    if (const sim::Channel* c = rec.find(a); c && symmetric) {
       EXPECT_LT(max_abs(*c), 1e-6) << a;  // against peaks of ~100 m/s² in x and z
     }
   std::cout << model << ": largest mirror mismatch " << worst << " m\n";
@@ -108,7 +109,7 @@ TEST(Symmetry, SymmetricOccupantUnderSymmetricPulseStaysSymmetric) {
 // the printed entries: atan2(0.4475, 0.8943)) the dummy stays symmetric to round-off; as printed,
 // the products of inertia (~4e-6 kg·m²) push it off the plane measurably.
 TEST(Symmetry, Hybrid3SymmetrisedHeadStaysSymmetric) {
-  const fs::path dir = fresh_dir("hybrid3_symmetric");
+  const fs::path dir = fresh_dir("hybrid3_symmetric_model");  // not a run's folder: run_deck_text empties those
   std::string text = read_text(fs::path(SEATSIM_SOURCE_DIR) / "data" / "occupants" / "hybrid3-50th.yaml");
   const std::string printed = "matrix: [[0.8943, 0.0002, 0.4475], [-0.0001, -1.0000, 0.0006], [0.4475, -0.0006, -0.8943]]";
   const size_t at = text.find(printed);
@@ -117,7 +118,7 @@ TEST(Symmetry, Hybrid3SymmetrisedHeadStaysSymmetric) {
   text.replace(at, printed.size(), "matrix: [[" + num(c) + ", 0, " + num(s) + "], [0, -1, 0], [" + num(s) + ", 0, " + num(-c) + "]]");
   const fs::path file = write_text(dir / "hybrid3-50th-symmetric.yaml", text);
   EXPECT_LT(largest_mirror_mismatch("hybrid3_symmetric", file.string()), kMirrorBound);
-  EXPECT_GT(largest_mirror_mismatch("hybrid3_printed", "hybrid3-50th"), 10 * kMirrorBound);  // the diagnosis
+  EXPECT_GT(largest_mirror_mismatch("hybrid3_printed", "hybrid3-50th", false), 10 * kMirrorBound);  // the diagnosis (1.4e-6 m measured)
 }
 
 }  // namespace
