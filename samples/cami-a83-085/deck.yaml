@@ -224,7 +224,10 @@ solver:
   t_end: 0.3
   integrator: dopri5
   dt: 1.0e-4
-  dt_max: 5.0e-4
+  # The FE seat is solved at the accepted steps and stands still in between: a lag of one step
+  # that the error estimate does not see. 0.1 ms (SOM-TA's smallest step) converges it
+  # (docs/solver.md, "Seat coupling and the step"); 0.5 ms moves the strokes by 9 %.
+  dt_max: 1.0e-4
 
 output:
   # Figure 43 asks for 8 frames at 0, 0.04, ..., 0.24, 0.30 s (40 ms apart, not 10 ms; the

@@ -211,7 +211,10 @@ solver:
   t_end: 0.3
   integrator: dopri5
   dt: 1.0e-4
-  dt_max: 5.0e-4
+  # The FE seat is solved at the accepted steps and stands still in between: a lag of one step
+  # that the error estimate does not see. 0.1 ms (SOM-TA's smallest step) converges it
+  # (docs/solver.md, "Seat coupling and the step"); 0.5 ms moves the strokes by 9 %.
+  dt_max: 1.0e-4
 
 output:
   print_interval: 0.01

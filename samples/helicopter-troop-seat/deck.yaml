@@ -43,6 +43,9 @@ seat:
   type: fe
   name: Stroking troop seat (after Simula PM 1047W-1), ASSUMED dimensions
   coupling: quasi_static    # massless seat: its 6 kg (83 kg seat + occupant - 77 kg) is neglected as in SOM-TA
+  # The stroking tube (0.05 % hardening) leaves the massless seat nearly a mechanism, and the
+  # result depends on the step (issue 7 note): the extrapolated solve start fails at 0.035 s.
+  solve_start: last
   materials:
     # Thesis App. A.2 equivalent in-plane E, 1600 kg/m^3, elastic. ASSUMED G = E/2.6: the beam
     # material is isotropic (nu = E/2G - 1 must lie in (-1, 0.5)); the laminate G values of the
@@ -158,6 +161,10 @@ solver:
   t_end: 0.15
   integrator: dopri5
   dt: 1.0e-4
+  # The FE seat is solved at the accepted steps and stands still in between: a lag of one step
+  # that the error estimate does not see. 0.1 ms (SOM-TA's smallest step) converges it
+  # (docs/solver.md, "Seat coupling and the step"); 0.5 ms moves the strokes by 9 %.
+  dt_max: 1.0e-4
 
 output:
   print_interval: 0.01

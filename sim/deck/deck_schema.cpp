@@ -515,6 +515,10 @@ const Schema& seat_schema() {
           list("loads", seat_load_schema(), "fe: nodal loads against time."),
           enm("coupling", {"quasi_static", "dynamic"}, "fe: quasi-static solve each step (SOM-TA) or "
               "explicit dynamics with lumped masses.").def("quasi_static"),
+          enm("solve_start", {"extrapolated", "last"}, "fe, quasi_static: where each step's seat solve "
+              "starts: the last solve's rate extrapolated to the new time (fewer Newton iterations), or "
+              "the last solution (SOM-TA). The equilibrium reached is the same to the solver's tolerance.")
+              .def("extrapolated"),
       }};
   return s;
 }

@@ -64,6 +64,7 @@ SeatSpec read_seat(const Value& v) {
   seat.type = v["type"].choice();
   seat.name = v["name"].available() ? v["name"].text() : "";
   seat.coupling = v["coupling"].choice();
+  seat.solve_start = v["solve_start"].choice();
   if (seat.type == "rigid") {
     if (!v["places"].present()) v.fail("a rigid seat needs 'places'");
     for (const Value& p : v["places"].items()) {

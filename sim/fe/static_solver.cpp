@@ -336,6 +336,7 @@ SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, con
     }
     restore(snap, s);
     s.ws.factor.valid = false;
+    s.ws.rate.resize(0);  // retry from the converged configuration: an extrapolated start may be the trouble
     if (++bisections > o.max_bisections)
       throw DivergenceError(t, "seat FE", "equilibrium residual after bisections", static_cast<double>(bisections));
     step *= 0.5;

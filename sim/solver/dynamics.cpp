@@ -280,7 +280,7 @@ void solve_seat(const Model& m, State& s, SledMode mode) {
   const double t_seat = m.seat->warp_time + (mode == SledMode::Pulse ? s.mb.t : 0.0);
   fe::SolveOptions options;
   options.reuse_tangent = true;
-  options.extrapolate = true;  // the occupants' load changes smoothly from step to step
+  options.extrapolate = m.seat->extrapolate;  // the occupants' load changes smoothly from step to step
   const Eigen::VectorXd total = seat_load(m, s);
   const Eigen::VectorXd rate_part = total - seat_load(m, s, CushionPart::Elastic);
   std::vector<char> in_range0(m.contacts.size());

@@ -159,6 +159,7 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
     throw InputError({deck_file}, "seat", e.what());
   }
   m.warp_time = warp_time;
+  m.extrapolate = seat.solve_start == "extrapolated";
   for (const SupportSpec& s : seat.supports) {
     m.support_id.push_back(s.node);
     m.support_node.push_back(m.fe.node_index(s.node));

@@ -23,6 +23,7 @@ struct SeatCouplingModel {
   std::vector<int> support_node;     // (nsupport) node indices, for the reaction channels
   std::vector<int> support_id;       // (nsupport) node ids
   std::vector<int> load_dofs;        // DoFs the occupants' load on the seat depends on (build_model)
+  bool extrapolate = true;           // each solve starts from the last rate extrapolated (fe::SolveOptions)
 };
 
 // Deck seat (SI, sled frame) -> FE seat model. Throws InputError naming the element or node.

@@ -252,6 +252,7 @@ struct SeatSpec {
   std::vector<AbsorberSpec> absorbers;
   std::vector<SeatLoadSpec> loads;
   std::string coupling = "quasi_static";
+  std::string solve_start = "extrapolated";  // extrapolated | last
 };
 
 struct SurfaceSpec {
