@@ -8,6 +8,9 @@
 #include <filesystem>
 
 #include "render/render_recording.h"
+#include "sim/deck/load_deck.h"
+#include "sim/solver/build_model.h"
+#include "sim/solver/simulate.h"
 #include "tests/render/synthetic_scene.h"
 
 namespace {
@@ -72,7 +75,7 @@ void BM_BuildDrawList(benchmark::State& state) {
   Fixture& f = fixture();
   for (auto _ : state) {
     auto list = render::frame_draw_list(f.plan, f.rec, 10, f.scales, f.options.style);
-    benchmark::DoNotOptimize(list.opaque.vertices.data());
+    benchmark::DoNotOptimize(list.solid.vertices.data());
   }
 }
 
@@ -111,6 +114,104 @@ void BM_RenderFrameAndWritePng(benchmark::State& state) {
   }
 }
 
+// ---- the real scene of issue 5: the CAMI A83-085 sample simulated with a 5 ms print interval ----
+// (61 snapshots, docs/performance.md). The simulation (a few seconds) runs once, on first use.
+
+struct CamiFixture {
+  sim::Recording rec;
+  std::vector<render::ViewPlan> plans;
+  render::EventScales scales;
+  render::RenderOptions options;
+  std::unique_ptr<render::GlRenderer> gl;
+  CamiFixture() {
+    sim::DeckSpec deck = sim::load_deck(std::string(SEATSIM_SOURCE_DIR) + "/samples/cami-a83-085/deck.yaml");
+    deck.output.print_interval = 0.005;
+    rec = sim::solver::simulate(sim::solver::build_model(deck));
+    for (const char* preset : {"left", "oblique"}) {
+      sim::ViewSpec v;
+      v.name = v.preset = preset;
+      plans.push_back(render::plan_view(v, rec));
+    }
+    scales = render::event_scales(rec, render::BeamColouring::Stress);
+    if (const char* e = std::getenv("RS_STACKS")) options.style.ellipsoid_stacks = std::atoi(e);
+    if (const char* e = std::getenv("RS_SLICES")) options.style.ellipsoid_slices = std::atoi(e);
+    if (std::getenv("RS_NOJOINTS")) options.style.joints = false;
+    int msaa = std::getenv("RS_MSAA") ? std::atoi(std::getenv("RS_MSAA")) : 4;
+    std::string why;
+    gl = render::GlRenderer::create(msaa, &why);
+  }
+};
+
+CamiFixture& cami() {
+  static CamiFixture f;
+  return f;
+}
+
+// range(0): the view (0 left, 1 oblique).
+void BM_CamiDrawList(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty()) return state.SkipWithError("no snapshots");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  size_t triangles = 0;
+  for (auto _ : state) {
+    auto list = render::frame_draw_list(plan, f.rec, mid, f.scales, f.options.style);
+    triangles = list.solid.triangle_count() + list.opaque.triangle_count() + list.translucent.triangle_count();
+    benchmark::DoNotOptimize(list.solid.vertices.data());
+  }
+  state.counters["triangles"] = static_cast<double>(triangles);
+}
+
+void BM_CamiGlDraw(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty() || !f.gl) return state.SkipWithError("no GL");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  const auto list = render::frame_draw_list(plan, f.rec, mid, f.scales, f.options.style);
+  const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
+  for (auto _ : state) {
+    auto im = f.gl->draw(list, camera, {255, 255, 255, 255});
+    benchmark::DoNotOptimize(im.rgba.data());
+  }
+}
+
+void BM_CamiOverlay(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty()) return state.SkipWithError("no snapshots");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
+  render::Image im(camera.width, camera.height);
+  for (auto _ : state) {
+    render::draw_overlay(im, render::frame_overlay(plan, f.rec, mid, camera, f.scales, "0.1.0"));
+    benchmark::DoNotOptimize(im.rgba.data());
+  }
+}
+
+void BM_CamiPng(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty() || !f.gl) return state.SkipWithError("no GL");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  const auto px = render::render_frame(*f.gl, plan, f.rec, mid, f.scales, f.options);
+  const auto path = std::filesystem::temp_directory_path() / "seatsim_render_bench_cami.png";
+  for (auto _ : state) render::write_png(px.annotated, path, f.options.png_compression);
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
+}
+
+void BM_CamiFrameAndPng(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty() || !f.gl) return state.SkipWithError("no GL");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const auto path = std::filesystem::temp_directory_path() / "seatsim_render_bench_cami.png";
+  size_t frame = 0;
+  for (auto _ : state) {
+    auto px = render::render_frame(*f.gl, plan, f.rec, frame, f.scales, f.options);
+    render::write_png(px.annotated, path, f.options.png_compression);
+    frame = (frame + 1) % f.rec.snapshots.size();
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_BuildDrawList)->Unit(benchmark::kMillisecond);
@@ -118,4 +219,9 @@ BENCHMARK(BM_GlDraw)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Overlay)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_RenderFrameAndWritePng)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CamiDrawList)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CamiGlDraw)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CamiOverlay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CamiPng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CamiFrameAndPng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_MAIN();

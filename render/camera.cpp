@@ -61,6 +61,12 @@ double Camera::pixels_per_metre() const {
   return height / (2.0 * distance * std::tan(0.5 * fov_y));
 }
 
+double Camera::pixels_per_metre_at(const Eigen::Vector3d& p) const {
+  if (!perspective) return height / ortho_height;
+  const double depth = std::max((p - eye).dot(forward()), near_clip);
+  return height / (2.0 * depth * std::tan(0.5 * fov_y));
+}
+
 Eigen::Vector3d preset_direction(std::string_view preset) {
   if (preset == "left") return {0, 1, 0};
   if (preset == "right") return {0, -1, 0};

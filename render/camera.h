@@ -37,6 +37,9 @@ struct Camera {
   Eigen::Vector3d project(const Eigen::Vector3d& p) const;
   // Image scale at the target's depth, px/m (exact everywhere for orthographic cameras).
   double pixels_per_metre() const;
+  // Image scale at point p, px/m: pixels_per_metre() when orthographic; at p's depth along the
+  // view direction when perspective (depth taken no smaller than near_clip).
+  double pixels_per_metre_at(const Eigen::Vector3d& p) const;
 };
 
 // Where the text bands go: fitted framing keeps the scene inside the image minus these.

@@ -55,6 +55,13 @@ void ring_strip(TriangleBatch& b, const std::vector<Eigen::Vector3d>& centres, c
 
 }  // namespace
 
+int silhouette_slices(double radius_px, int min_slices, int max_slices) {
+  const double r = std::max(radius_px, kSilhouetteTolerancePx);
+  const double n = sim::kPi / std::acos(1.0 - kSilhouetteTolerancePx / r);
+  const int even = 2 * static_cast<int>(std::ceil(0.5 * n));
+  return std::clamp(even, min_slices, max_slices);
+}
+
 void add_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
                    const Eigen::Vector3d& semi_axes, Rgba colour, int stacks, int slices) {
   const Eigen::Matrix3d M = R * semi_axes.asDiagonal();
@@ -97,8 +104,9 @@ void add_tube(TriangleBatch& batch, const std::vector<Eigen::Vector3d>& path, do
     t_prev = t_next;
   }
   ring_strip(batch, path, e1, e2, radii, colour, sides);
-  add_ellipsoid(batch, path.front(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(radius), colour, 6, sides);
-  add_ellipsoid(batch, path.back(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(radius), colour, 6, sides);
+  const int stacks = std::max(2, sides / 2);
+  add_ellipsoid(batch, path.front(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(radius), colour, stacks, sides);
+  add_ellipsoid(batch, path.back(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(radius), colour, stacks, sides);
 }
 
 void add_ribbon(TriangleBatch& batch, const std::vector<Eigen::Vector3d>& path, double width, Rgba colour,

@@ -23,15 +23,25 @@ struct TriangleBatch {
 };
 
 struct DrawList {
-  TriangleBatch opaque;       // occupant, belts, beams, joints, arrows
+  // Closed surfaces wound counter-clockwise seen from outside (ellipsoids, joint hints, tubes with
+  // their round ends): drawn with back faces culled, half their triangles never rasterised.
+  TriangleBatch solid;
+  TriangleBatch opaque;       // two-sided: belts, force arrows
   TriangleBatch translucent;  // cushions, floors, planes, meshes: drawn after, without depth writes
   std::vector<Vertex> lines;  // pairs of vertices: grid, surface outlines
 };
 
 // ---- tessellation: each appends to a batch -----------------------------------------------------
 
+// Slices round a silhouette of radius `radius_px` (px) so that the chord between two vertices
+// departs from the true outline by at most kSilhouetteTolerancePx: the sagitta
+// r·(1 − cos(π/n)) ≤ ε, i.e. n ≥ π / acos(1 − ε/r). Even, within [min_slices, max_slices].
+constexpr double kSilhouetteTolerancePx = 0.25;
+int silhouette_slices(double radius_px, int min_slices, int max_slices);
+
 // x = p + R·diag(semi_axes)·u over the unit sphere u, with `stacks` x `slices` quads.
-// Normals are R·diag(1/semi_axes)·u normalised (the ellipsoid's true normals).
+// Normals are R·diag(1/semi_axes)·u normalised (the ellipsoid's true normals). Triangles are
+// counter-clockwise seen from outside, as are those of add_tube.
 void add_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
                    const Eigen::Vector3d& semi_axes, Rgba colour, int stacks = 16, int slices = 32);
 

@@ -166,7 +166,8 @@ DrawList frame_draw_list(const ViewPlan& plan, const sim::Recording& rec, size_t
   const sim::Snapshot& snap = rec.snapshots.at(frame);
   SceneStyle s = style;
   s.force_arrows = style.force_arrows || plan.spec.force_arrows;
-  DrawList list = build_draw_list(snap, rec.scene, scales, s);
+  const Camera camera = frame_camera(plan, snap);
+  DrawList list = build_draw_list(snap, rec.scene, scales, s, &camera);
   if (plan.spec.grid) {
     if (plan.rig.ride_on_sled) add_grid(list, plan.grid, snap.R_WS, snap.p_WS);
     else add_grid(list, plan.grid, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());

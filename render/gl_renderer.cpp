@@ -249,6 +249,11 @@ Image GlRenderer::draw(const DrawList& list, const Camera& camera, Rgba backgrou
   glUniform1i(g.u_lit, 0);
   g.draw_lines(list.lines);
   glUniform1i(g.u_lit, 1);
+  glEnable(GL_CULL_FACE);  // closed and wound counter-clockwise from outside (draw_list.h)
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  g.draw_triangles(list.solid);
+  glDisable(GL_CULL_FACE);
   g.draw_triangles(list.opaque);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

@@ -24,7 +24,8 @@ class GlRenderer {
   GlRenderer& operator=(const GlRenderer&) = delete;
 
   // (draw list, camera) -> camera.width x camera.height image, rows top-down, alpha 255.
-  // Grid lines first, then opaque triangles, then translucent ones blended without depth writes.
+  // Grid lines first, then solids (back faces culled), two-sided opaque triangles, then
+  // translucent ones blended without depth writes.
   // Throws std::runtime_error on a GL failure.
   Image draw(const DrawList& list, const Camera& camera, Rgba background);
 

@@ -6,14 +6,27 @@ namespace render {
 
 namespace {
 
-void add_occupants(DrawList& list, const sim::Snapshot& snap, const SceneStyle& style) {
-  for (const auto& e : snap.ellipsoids)
-    add_ellipsoid(list.opaque, e.p_WE, e.R_WE, e.semi_axes, region_colour(e.region), style.ellipsoid_stacks,
-                  style.ellipsoid_slices);
+// Slices for a round shape of `radius` (m) about p: its silhouette's radius in px at its side
+// nearest the eye; `fixed` without a camera.
+int slices_for(const Camera* camera, const Eigen::Vector3d& p, double radius, int min_slices, int max_slices, int fixed) {
+  if (!camera) return fixed;
+  const double px = radius * camera->pixels_per_metre_at(p - radius * camera->forward());
+  return silhouette_slices(px, min_slices, max_slices);
+}
+
+void add_occupants(DrawList& list, const sim::Snapshot& snap, const SceneStyle& style, const Camera* camera) {
+  for (const auto& e : snap.ellipsoids) {
+    const int slices = slices_for(camera, e.p_WE, e.semi_axes.maxCoeff(), 12, 64, style.ellipsoid_slices);
+    const int stacks = camera ? slices / 2 : style.ellipsoid_stacks;
+    add_ellipsoid(list.solid, e.p_WE, e.R_WE, e.semi_axes, region_colour(e.region), stacks, slices);
+  }
   if (!style.joints) return;
+  constexpr double kJointRadius = 0.012;  // m
   for (const auto& b : snap.bodies) {
     if (b.parent < 0) continue;  // the root's "joint" is its mass centre: nothing to hint
-    add_ellipsoid(list.opaque, b.p_WJ, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(0.012), kJointColour, 6, 12);
+    const int slices = slices_for(camera, b.p_WJ, kJointRadius, 8, 12, 12);
+    add_ellipsoid(list.solid, b.p_WJ, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(kJointRadius), kJointColour,
+                  slices / 2, slices);
   }
 }
 
@@ -23,10 +36,16 @@ void add_belts(DrawList& list, const sim::Snapshot& snap, const EventScales& sca
                snap.R_WS.col(2));  // a straight belt lies with its width along the sled's z
 }
 
-void add_beams(DrawList& list, const sim::Snapshot& snap, const EventScales& scales) {
+void add_beams(DrawList& list, const sim::Snapshot& snap, const EventScales& scales, const Camera* camera) {
   for (const auto& beam : snap.beams) {
+    if (beam.centerline_W.empty()) continue;
     const double v = scales.beam_colouring == BeamColouring::Stress ? std::abs(beam.stress) : beam.plastic_strain;
-    add_tube(list.opaque, beam.centerline_W, beam.radius, colour_map(v / scales.beam.max_si));
+    // The end nearer the eye sets the sides (a beam is short beside its distance from the eye).
+    const Eigen::Vector3d& a = beam.centerline_W.front();
+    const Eigen::Vector3d& b = beam.centerline_W.back();
+    const bool a_nearer = !camera || (a - camera->eye).dot(camera->forward()) <= (b - camera->eye).dot(camera->forward());
+    const int sides = slices_for(camera, a_nearer ? a : b, beam.radius, 8, 12, 12);
+    add_tube(list.solid, beam.centerline_W, beam.radius, colour_map(v / scales.beam.max_si), sides);
   }
 }
 
@@ -60,11 +79,11 @@ void add_force_arrows(DrawList& list, const sim::Snapshot& snap, const EventScal
 }  // namespace
 
 DrawList build_draw_list(const sim::Snapshot& snap, const sim::SceneInfo& scene, const EventScales& scales,
-                         const SceneStyle& style) {
+                         const SceneStyle& style, const Camera* camera) {
   DrawList list;
-  add_occupants(list, snap, style);
+  add_occupants(list, snap, style, camera);
   add_belts(list, snap, scales);
-  add_beams(list, snap, scales);
+  add_beams(list, snap, scales, camera);
   add_surroundings(list, snap, scene);
   if (style.force_arrows) add_force_arrows(list, snap, scales, style);
   return list;
