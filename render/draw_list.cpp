@@ -62,12 +62,16 @@ int silhouette_slices(double radius_px, int min_slices, int max_slices) {
   return std::clamp(even, min_slices, max_slices);
 }
 
-void add_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
-                   const Eigen::Vector3d& semi_axes, Rgba colour, int stacks, int slices) {
+namespace {
+
+// Rows i = 0..rows of the ellipsoid x = p + M·u, u at polar angle π·i/stacks from R's +z pole;
+// quads between rows, single triangles at a pole row (i = 0 or i = stacks).
+void add_ellipsoid_rows(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                        const Eigen::Vector3d& semi_axes, Rgba colour, int stacks, int rows, int slices) {
   const Eigen::Matrix3d M = R * semi_axes.asDiagonal();
   const Eigen::Matrix3d N = R * semi_axes.cwiseInverse().asDiagonal();
   const uint32_t first = static_cast<uint32_t>(batch.vertices.size());
-  for (int i = 0; i <= stacks; ++i) {
+  for (int i = 0; i <= rows; ++i) {
     const double theta = sim::kPi * i / stacks;  // from the +z pole
     for (int j = 0; j <= slices; ++j) {
       const double phi = 2.0 * sim::kPi * j / slices;
@@ -76,13 +80,33 @@ void add_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::
     }
   }
   const uint32_t row = static_cast<uint32_t>(slices + 1);
-  for (int i = 0; i < stacks; ++i) {
+  for (int i = 0; i < rows; ++i) {
     for (int j = 0; j < slices; ++j) {
       const uint32_t a = first + i * row + j, b = a + row;
       if (i > 0) tri(batch, a, b, a + 1);
       if (i + 1 < stacks) tri(batch, a + 1, b, b + 1);
     }
   }
+}
+
+// The round end of a tube at `centre`, whose end segment points out of the tube along
+// `end_segment`: the half-sphere beyond the end when that segment is at least `radius` long (the
+// tube then holds the other half), else the whole sphere.
+void add_tube_end(TriangleBatch& batch, const Eigen::Vector3d& centre, const Eigen::Vector3d& end_segment, double radius,
+                  Rgba colour, int sides) {
+  const int half = std::max(1, (sides + 3) / 4);  // rows from the pole to the equator
+  const double length = end_segment.norm();
+  const Eigen::Vector3d outward = length > 0 ? Eigen::Vector3d(end_segment / length) : Eigen::Vector3d::UnitZ();
+  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), outward).toRotationMatrix();
+  const int rows = length >= radius ? half : 2 * half;
+  add_ellipsoid_rows(batch, centre, R, Eigen::Vector3d::Constant(radius), colour, 2 * half, rows, sides);
+}
+
+}  // namespace
+
+void add_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                   const Eigen::Vector3d& semi_axes, Rgba colour, int stacks, int slices) {
+  add_ellipsoid_rows(batch, p, R, semi_axes, colour, stacks, stacks, slices);
 }
 
 void add_tube(TriangleBatch& batch, const std::vector<Eigen::Vector3d>& path, double radius, Rgba colour, int sides) {
@@ -104,9 +128,9 @@ void add_tube(TriangleBatch& batch, const std::vector<Eigen::Vector3d>& path, do
     t_prev = t_next;
   }
   ring_strip(batch, path, e1, e2, radii, colour, sides);
-  const int stacks = std::max(2, sides / 2);
-  add_ellipsoid(batch, path.front(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(radius), colour, stacks, sides);
-  add_ellipsoid(batch, path.back(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(radius), colour, stacks, sides);
+  const Eigen::Vector3d first_segment = path[1] - path[0], last_segment = path[n - 1] - path[n - 2];
+  add_tube_end(batch, path.front(), -first_segment, radius, colour, sides);
+  add_tube_end(batch, path.back(), last_segment, radius, colour, sides);
 }
 
 void add_ribbon(TriangleBatch& batch, const std::vector<Eigen::Vector3d>& path, double width, Rgba colour,

@@ -46,7 +46,9 @@ void add_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::
                    const Eigen::Vector3d& semi_axes, Rgba colour, int stacks = 16, int slices = 32);
 
 // A tube of `radius` along the polyline (rotation-minimising frames), with round joints at its
-// ends so that consecutive beam elements meet without gaps.
+// ends so that consecutive beam elements meet without gaps: a half-sphere beyond each end (the
+// tube itself holds the other half when its end segment is at least `radius` long; a shorter
+// one gets the whole sphere).
 void add_tube(TriangleBatch& batch, const std::vector<Eigen::Vector3d>& path, double radius, Rgba colour, int sides = 12);
 
 // A flat ribbon of `width` along the polyline. The width direction at a bend is the bend's

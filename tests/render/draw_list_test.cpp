@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "render/draw_list.h"
@@ -97,3 +98,72 @@ TEST(Grid, SpacingFollowsTheDeckUnitsAndScreenScale) {
 }
 
 }  // namespace
+
+// The solids are drawn with back faces culled (gl_renderer.cpp): every triangle must be wound
+// counter-clockwise seen from outside, i.e. its face normal along its vertices' outward normals.
+void expect_wound_outwards(const render::TriangleBatch& b) {
+  ASSERT_EQ(b.indices.size() % 3, 0u);
+  for (size_t t = 0; t < b.indices.size(); t += 3) {
+    const auto& v0 = b.vertices[b.indices[t]];
+    const auto& v1 = b.vertices[b.indices[t + 1]];
+    const auto& v2 = b.vertices[b.indices[t + 2]];
+    const Eigen::Vector3d face = (pos(v1) - pos(v0)).cross(pos(v2) - pos(v0));
+    ASSERT_GT(face.norm(), 0.0) << "degenerate triangle " << t / 3;
+    EXPECT_GT(face.normalized().dot((nrm(v0) + nrm(v1) + nrm(v2)).normalized()), 0.5) << "triangle " << t / 3;
+  }
+}
+
+TEST(DrawList, EllipsoidTrianglesFaceOutwards) {
+  render::TriangleBatch b;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  render::add_ellipsoid(b, {0.1, -0.2, 0.3}, R, {0.12, 0.05, 0.08}, {1, 2, 3, 255}, 7, 14);
+  expect_wound_outwards(b);
+}
+
+TEST(DrawList, TubeTrianglesFaceOutwardsAndItsEndsAreRound) {
+  const std::vector<Eigen::Vector3d> line{{0, 0, 0}, {0, 0, 0.2}, {0.05, 0, 0.4}};
+  for (int sides : {8, 10, 12}) {
+    render::TriangleBatch b;
+    render::add_tube(b, line, 0.01, {1, 2, 3, 255}, sides);
+    expect_wound_outwards(b);
+    // Past each end the tube is a half-sphere: nothing further than the radius from the end
+    // point, and its pole exactly the radius beyond it along the end segment.
+    const Eigen::Vector3d out_front = (line[0] - line[1]).normalized(), out_back = (line[2] - line[1]).normalized();
+    double front_reach = 0, back_reach = 0;
+    for (const auto& v : b.vertices) {
+      const Eigen::Vector3d p = pos(v);
+      const double beyond_front = (p - line[0]).dot(out_front), beyond_back = (p - line[2]).dot(out_back);
+      if (beyond_front > 1e-9) EXPECT_LE((p - line[0]).norm(), 0.01 + 1e-6);
+      if (beyond_back > 1e-9) EXPECT_LE((p - line[2]).norm(), 0.01 + 1e-6);
+      front_reach = std::max(front_reach, beyond_front), back_reach = std::max(back_reach, beyond_back);
+    }
+    EXPECT_NEAR(front_reach, 0.01, 1e-6) << sides;  // float positions: ~1e-7 m
+    EXPECT_NEAR(back_reach, 0.01, 1e-6) << sides;
+  }
+}
+
+TEST(DrawList, ATubeShorterThanItsRadiusKeepsWholeSpheresAtItsEnds) {
+  const std::vector<Eigen::Vector3d> stub{{0, 0, 0}, {0, 0, 0.005}};
+  render::TriangleBatch b;
+  render::add_tube(b, stub, 0.01, {1, 2, 3, 255}, 12);
+  expect_wound_outwards(b);
+  // The top end's whole sphere has its far pole the radius below that end, inside the stub.
+  bool far_pole = false;
+  for (const auto& v : b.vertices) far_pole = far_pole || (pos(v) - Eigen::Vector3d(0, 0, -0.005)).norm() < 1e-6;
+  EXPECT_TRUE(far_pole);
+}
+
+TEST(DrawList, SilhouetteSlicesKeepTheOutlineWithinTheTolerance) {
+  const double eps = render::kSilhouetteTolerancePx;
+  for (double r : {3.0, 10.0, 40.0, 80.0, 150.0}) {
+    const int n = render::silhouette_slices(r, 4, 200);
+    EXPECT_EQ(n % 2, 0) << r;
+    EXPECT_LE(r * (1 - std::cos(sim::kPi / n)), eps) << r;        // within the tolerance
+    EXPECT_GT(r * (1 - std::cos(sim::kPi / (n - 2))), eps) << r;  // and no more slices than that needs
+  }
+  EXPECT_EQ(render::silhouette_slices(0.1, 12, 64), 12);   // clamped below
+  EXPECT_EQ(render::silhouette_slices(1e4, 12, 64), 64);   // and above
+  // The fixed 32 slices of before hold the tolerance up to r = 0.25 / (1 − cos(π/32)) = 51.9 px.
+  EXPECT_EQ(render::silhouette_slices(51.0, 12, 64), 32);
+  EXPECT_EQ(render::silhouette_slices(53.0, 12, 64), 34);
+}
