@@ -36,6 +36,8 @@ struct DrawList {
 // Slices round a silhouette of radius `radius_px` (px) so that the chord between two vertices
 // departs from the true outline by at most kSilhouetteTolerancePx: the sagitta
 // r·(1 − cos(π/n)) ≤ ε, i.e. n ≥ π / acos(1 − ε/r). Even, within [min_slices, max_slices].
+// It holds for an ellipse of largest semi-axis r stepped by the same parametric angle too: a
+// chord departs from the curve by at most (Δt²/8)·max|x''| and x'' = −x there, |x| ≤ r.
 constexpr double kSilhouetteTolerancePx = 0.25;
 int silhouette_slices(double radius_px, int min_slices, int max_slices);
 

@@ -6,18 +6,27 @@ namespace render {
 
 namespace {
 
-// Slices for a round shape of `radius` (m) about p: its silhouette's radius in px at its side
-// nearest the eye; `fixed` without a camera.
+// Image scale of a shape reaching `reach` (m) from p, at its side nearest the eye, px/m.
+double nearest_scale(const Camera& camera, const Eigen::Vector3d& p, double reach) {
+  return camera.pixels_per_metre_at(p - reach * camera.forward());
+}
+
+// Slices for a round shape of `radius` (m) about p; `fixed` without a camera.
 int slices_for(const Camera* camera, const Eigen::Vector3d& p, double radius, int min_slices, int max_slices, int fixed) {
   if (!camera) return fixed;
-  const double px = radius * camera->pixels_per_metre_at(p - radius * camera->forward());
-  return silhouette_slices(px, min_slices, max_slices);
+  return silhouette_slices(radius * nearest_scale(*camera, p, radius), min_slices, max_slices);
 }
 
 void add_occupants(DrawList& list, const sim::Snapshot& snap, const SceneStyle& style, const Camera* camera) {
   for (const auto& e : snap.ellipsoids) {
-    const int slices = slices_for(camera, e.p_WE, e.semi_axes.maxCoeff(), 12, 64, style.ellipsoid_slices);
-    const int stacks = camera ? slices / 2 : style.ellipsoid_stacks;
+    int stacks = style.ellipsoid_stacks, slices = style.ellipsoid_slices;
+    if (camera) {
+      // Parallels are ellipses of the x and y semi-axes only; meridians span z too
+      // (silhouette_slices holds for an ellipse by its largest semi-axis).
+      const double scale = nearest_scale(*camera, e.p_WE, e.semi_axes.maxCoeff());
+      slices = silhouette_slices(e.semi_axes.head<2>().maxCoeff() * scale, 12, 64);
+      stacks = silhouette_slices(e.semi_axes.maxCoeff() * scale, 12, 64) / 2;
+    }
     add_ellipsoid(list.solid, e.p_WE, e.R_WE, e.semi_axes, region_colour(e.region), stacks, slices);
   }
   if (!style.joints) return;
