@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <set>
 #include <stdexcept>
@@ -39,6 +40,15 @@ void remove_old_frames(const std::filesystem::path& folder) {
 int thread_count(const RenderOptions& options, size_t tasks) {
   int n = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return static_cast<int>(std::min<size_t>(static_cast<size_t>(n), std::max<size_t>(tasks, 1)));
+}
+
+// llvmpipe gives every context its own rasteriser threads, one per core unless LP_NUM_THREADS
+// says otherwise, read once when the first context of the process is made. With a render thread
+// per core already busy they only add hand-offs: measured on the CAMI A83-085 frames, 0 (raster
+// on the calling thread) costs 5-10 % less CPU (docs/rendering.md). A user's setting is kept.
+void prefer_inline_rasteriser(int render_threads) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (static_cast<unsigned>(render_threads) >= cores) setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
 }
 
 struct Task {
@@ -129,6 +139,7 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
   const int n_threads = thread_count(options, tasks.size());
 
   // Contexts made here, used on the workers (a context may move between threads).
+  prefer_inline_rasteriser(n_threads);
   std::vector<std::unique_ptr<GlRenderer>> contexts;
   for (int t = 0; t < n_threads; ++t) {
     std::string why_not;
