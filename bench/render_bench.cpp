@@ -1,7 +1,11 @@
-// ms per frame at 800 x 600 with 4x MSAA for a two-occupant, 30-ellipsoid scene (the synthetic
-// seated occupant of tests/render, twice), with and without the PNG write.
-// Target (docs/rendering.md): <= 30 ms a frame including PNG at level 1.
-//   render_bench [--benchmark_...]   SEATSIM_RENDER_BENCH_OUT=dir also writes the frames there.
+// ms per frame at 800 x 600 with 4x MSAA, with and without the PNG write, and its stages: for a
+// two-occupant, 30-ellipsoid scene (the synthetic seated occupant of tests/render, twice), and
+// (BM_Cami*) for issue 5's scene, the CAMI A83-085 sample at a 5 ms print interval.
+// Target (docs/performance.md): <= 30 ms a frame including PNG at level 1.
+//   LP_NUM_THREADS=0 render_bench [--benchmark_...]
+// LP_NUM_THREADS=0 keeps llvmpipe's rasterising on the calling thread, so that the CPU column is
+// the whole cost of a frame (as render_recording runs it with a render thread per core).
+// SEATSIM_RENDER_BENCH_OUT=dir also writes the frames there.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -122,7 +126,7 @@ struct CamiFixture {
   std::vector<render::ViewPlan> plans;
   render::EventScales scales;
   render::RenderOptions options;
-  std::unique_ptr<render::GlRenderer> gl;
+  std::unique_ptr<render::GlRenderer> gl, no_msaa;
   CamiFixture() {
     sim::DeckSpec deck = sim::load_deck(std::string(SEATSIM_SOURCE_DIR) + "/samples/cami-a83-085/deck.yaml");
     deck.output.print_interval = 0.005;
@@ -133,12 +137,9 @@ struct CamiFixture {
       plans.push_back(render::plan_view(v, rec));
     }
     scales = render::event_scales(rec, render::BeamColouring::Stress);
-    if (const char* e = std::getenv("RS_STACKS")) options.style.ellipsoid_stacks = std::atoi(e);
-    if (const char* e = std::getenv("RS_SLICES")) options.style.ellipsoid_slices = std::atoi(e);
-    if (std::getenv("RS_NOJOINTS")) options.style.joints = false;
-    int msaa = std::getenv("RS_MSAA") ? std::atoi(std::getenv("RS_MSAA")) : 4;
     std::string why;
-    gl = render::GlRenderer::create(msaa, &why);
+    gl = render::GlRenderer::create(4, &why);
+    no_msaa = render::GlRenderer::create(0, &why);
   }
 };
 
@@ -162,15 +163,19 @@ void BM_CamiDrawList(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(triangles);
 }
 
+// range(0): the view; range(1): 4 (MSAA, as frames are drawn) or 0 (none: what MSAA costs);
+// range(2): 1 the frame's draw list, 0 an empty one (clear, resolve and read-back alone).
 void BM_CamiGlDraw(benchmark::State& state) {
   CamiFixture& f = cami();
-  if (f.rec.snapshots.empty() || !f.gl) return state.SkipWithError("no GL");
+  render::GlRenderer* gl = state.range(1) == 4 ? f.gl.get() : f.no_msaa.get();
+  if (f.rec.snapshots.empty() || !gl) return state.SkipWithError("no GL");
   const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
   const size_t mid = f.rec.snapshots.size() / 2;
-  const auto list = render::frame_draw_list(plan, f.rec, mid, f.scales, f.options.style);
+  render::DrawList list;
+  if (state.range(2)) list = render::frame_draw_list(plan, f.rec, mid, f.scales, f.options.style);
   const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
   for (auto _ : state) {
-    auto im = f.gl->draw(list, camera, {255, 255, 255, 255});
+    auto im = gl->draw(list, camera, {255, 255, 255, 255});
     benchmark::DoNotOptimize(im.rgba.data());
   }
 }
@@ -220,7 +225,13 @@ BENCHMARK(BM_Overlay)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_RenderFrameAndWritePng)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_CamiDrawList)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CamiGlDraw)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CamiGlDraw)
+    ->Args({0, 4, 1})
+    ->Args({1, 4, 1})
+    ->Args({0, 0, 1})
+    ->Args({0, 4, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 BENCHMARK(BM_CamiOverlay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CamiPng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CamiFrameAndPng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);

@@ -73,8 +73,8 @@ Image downscale_half(const Image& src) {
 
 namespace {
 
-// (rgb rows, file) -> PNG stream; returns false on a libpng error.
-bool encode_png(FILE* file, const uint8_t* rgb, int width, int height, int level) {
+// (rgba rows, file) -> opaque RGB PNG stream; returns false on a libpng error.
+bool encode_png(FILE* file, const uint8_t* rgba, int width, int height, int level) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -90,7 +90,8 @@ bool encode_png(FILE* file, const uint8_t* rgb, int width, int height, int level
   // that zlib level 1 packs well, at a fraction of the cost of the adaptive filter search.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_write_info(png, info);
-  for (int y = 0; y < height; ++y) png_write_row(png, const_cast<png_bytep>(rgb + static_cast<size_t>(y) * width * 3));
+  png_set_filler(png, 0, PNG_FILLER_AFTER);  // the rows are RGBA: libpng drops each alpha byte
+  for (int y = 0; y < height; ++y) png_write_row(png, const_cast<png_bytep>(rgba + static_cast<size_t>(y) * width * 4));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return true;
@@ -126,17 +127,11 @@ bool decode_png(FILE* file, Image* out) {
 void write_png(const Image& image, const std::filesystem::path& path, int compression_level) {
   if (compression_level < 0 || compression_level > 9)
     throw std::invalid_argument("write_png: compression_level must be 0..9, got " + std::to_string(compression_level));
-  std::vector<uint8_t> rgb(static_cast<size_t>(image.width) * image.height * 3);
-  for (size_t i = 0, j = 0; j < rgb.size(); i += 4, j += 3) {
-    rgb[j] = image.rgba[i];
-    rgb[j + 1] = image.rgba[i + 1];
-    rgb[j + 2] = image.rgba[i + 2];
-  }
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   const std::filesystem::path tmp = sim::temporary_path_for(path);
   FILE* file = std::fopen(tmp.c_str(), "wb");
   if (!file) throw std::runtime_error("cannot write " + tmp.string());
-  const bool ok = encode_png(file, rgb.data(), image.width, image.height, compression_level);
+  const bool ok = encode_png(file, image.rgba.data(), image.width, image.height, compression_level);
   const bool closed = std::fclose(file) == 0;
   if (!ok || !closed) {
     std::filesystem::remove(tmp);
