@@ -89,7 +89,7 @@ GLuint compile(GLenum kind, const char* source) {
 
 struct GlRenderer::Impl {
   OSMesaContext context = nullptr;
-  std::vector<uint8_t> buffer;  // the OSMesa colour buffer, bottom-up RGBA
+  std::vector<uint8_t> buffer;  // an OSMesa colour buffer for when no frame is drawn (create, renderer_name)
   int width = 0, height = 0;
   int samples = 4;
   GLuint program = 0, vao = 0, vbo = 0, ebo = 0;
@@ -110,10 +110,11 @@ struct GlRenderer::Impl {
     OSMesaDestroyContext(context);
   }
 
-  void make_current(int w, int h) {
+  // Current on this thread, drawing into `target` (w x h RGBA) or, without one, into `buffer`.
+  void make_current(int w, int h, uint8_t* target = nullptr) {
     const bool resized = w != width || h != height;
     if (resized) buffer.assign(static_cast<size_t>(w) * h * 4, 0);
-    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, w, h))
+    if (!OSMesaMakeCurrent(context, target ? target : buffer.data(), GL_UNSIGNED_BYTE, w, h))
       throw std::runtime_error("GlRenderer: OSMesaMakeCurrent failed");
     width = w, height = h;
     if (resized && samples > 1) make_multisampled_target();
@@ -221,7 +222,11 @@ std::string GlRenderer::renderer_name() const {
 Image GlRenderer::draw(const DrawList& list, const Camera& camera, Rgba background) {
   Impl& g = *impl_;
   const int w = camera.width, h = camera.height;
-  g.make_current(w, h);
+  // OSMesa copies the finished frame into the image itself, row 0 at the top (OSMESA_Y_UP = 0):
+  // no buffer of our own to copy and flip.
+  Image image(w, h);
+  g.make_current(w, h, image.rgba.data());
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, g.samples > 1 ? g.fbo : 0);
   glViewport(0, 0, w, h);
   glClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 1.0f);
@@ -273,14 +278,7 @@ Image GlRenderer::draw(const DrawList& list, const Camera& camera, Rgba backgrou
   Impl::release();
   if (err != GL_NO_ERROR) throw std::runtime_error("GlRenderer::draw: GL error " + std::to_string(err));
 
-  Image image(w, h);
-  const size_t row = static_cast<size_t>(w) * 4;
-  for (int y = 0; y < h; ++y) {  // the OSMesa buffer is bottom-up
-    const uint8_t* src = g.buffer.data() + static_cast<size_t>(h - 1 - y) * row;
-    uint8_t* dst = image.rgba.data() + static_cast<size_t>(y) * row;
-    std::copy(src, src + row, dst);
-    for (size_t i = 3; i < row; i += 4) dst[i] = 255;
-  }
+  for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
   return image;
 }
 

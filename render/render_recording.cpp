@@ -98,11 +98,11 @@ std::string frame_skip_reason(const sim::Recording& rec, const RenderOptions& op
 }
 
 FramePixels render_frame(GlRenderer& gl, const ViewPlan& plan, const sim::Recording& rec, size_t frame,
-                         const EventScales& scales, const RenderOptions& options) {
+                         const EventScales& scales, const RenderOptions& options, bool keep_scene) {
   const Camera camera = frame_camera(plan, rec.snapshots.at(frame));
   FramePixels px;
-  px.scene = gl.draw(frame_draw_list(plan, rec, frame, scales, options.style), camera, kBackground);
-  px.annotated = px.scene;
+  px.annotated = gl.draw(frame_draw_list(plan, rec, frame, scales, options.style), camera, kBackground);
+  if (keep_scene) px.scene = px.annotated;
   const std::string version = options.program_version.empty() ? seatsim::kVersion : options.program_version;
   draw_overlay(px.annotated, frame_overlay(plan, rec, frame, camera, scales, version));
   return px;
@@ -173,7 +173,7 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
         const Task& task = tasks[i];
         const ViewPlan& plan = plans[task.view];
         if (!options.frames && !keep[task.frame]) continue;
-        FramePixels px = render_frame(*contexts[t], plan, rec, task.frame, scales, options);
+        FramePixels px = render_frame(*contexts[t], plan, rec, task.frame, scales, options, keep[task.frame] != 0);
         if (options.frames)
           write_png(px.annotated, out_dir / "frames" / plan.spec.name / frame_file_name(task.frame), options.png_compression);
         if (keep[task.frame]) kept[task.view][task.frame] = std::move(px.scene);

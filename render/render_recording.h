@@ -60,13 +60,13 @@ std::vector<sim::ViewSpec> resolve_views(const sim::Recording& rec, const Render
 // decision is testable in every build.
 std::string frame_skip_reason(const sim::Recording& rec, const RenderOptions& options, bool gl_compiled);
 
-// One frame as drawn (before the overlay) and as written (after it).
+// One frame as drawn (before the overlay; empty unless `keep_scene`) and as written (after it).
 struct FramePixels {
   Image scene;
   Image annotated;
 };
 FramePixels render_frame(GlRenderer& gl, const ViewPlan& plan, const sim::Recording& rec, size_t frame,
-                         const EventScales& scales, const RenderOptions& options);
+                         const EventScales& scales, const RenderOptions& options, bool keep_scene = true);
 
 // One line for the CLI: "rendered 22 frames in 2 view(s): left, oblique (llvmpipe ...); wrote
 // animation.glb", or the skip reason, plus any warnings.
