@@ -1,13 +1,20 @@
-// ms per frame at 800 x 600 with 4x MSAA for a two-occupant, 30-ellipsoid scene (the synthetic
-// seated occupant of tests/render, twice), with and without the PNG write.
-// Target (docs/rendering.md): <= 30 ms a frame including PNG at level 1.
-//   render_bench [--benchmark_...]   SEATSIM_RENDER_BENCH_OUT=dir also writes the frames there.
+// ms per frame at 800 x 600 with 4x MSAA, with and without the PNG write, and its stages: for a
+// two-occupant, 30-ellipsoid scene (the synthetic seated occupant of tests/render, twice), and
+// (BM_Cami*) for issue 5's scene, the CAMI A83-085 sample at a 5 ms print interval.
+// Target (docs/performance.md): <= 30 ms a frame including PNG at level 1.
+//   LP_NUM_THREADS=0 render_bench [--benchmark_...]
+// LP_NUM_THREADS=0 keeps llvmpipe's rasterising on the calling thread, so that the CPU column is
+// the whole cost of a frame (as render_recording runs it with a render thread per core).
+// SEATSIM_RENDER_BENCH_OUT=dir also writes the frames there.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
 #include <filesystem>
 
 #include "render/render_recording.h"
+#include "sim/deck/load_deck.h"
+#include "sim/solver/build_model.h"
+#include "sim/solver/simulate.h"
 #include "tests/render/synthetic_scene.h"
 
 namespace {
@@ -72,7 +79,7 @@ void BM_BuildDrawList(benchmark::State& state) {
   Fixture& f = fixture();
   for (auto _ : state) {
     auto list = render::frame_draw_list(f.plan, f.rec, 10, f.scales, f.options.style);
-    benchmark::DoNotOptimize(list.opaque.vertices.data());
+    benchmark::DoNotOptimize(list.solid.vertices.data());
   }
 }
 
@@ -111,6 +118,105 @@ void BM_RenderFrameAndWritePng(benchmark::State& state) {
   }
 }
 
+// ---- the real scene of issue 5: the CAMI A83-085 sample simulated with a 5 ms print interval ----
+// (61 snapshots, docs/performance.md). The simulation (a few seconds) runs once, on first use.
+
+struct CamiFixture {
+  sim::Recording rec;
+  std::vector<render::ViewPlan> plans;
+  render::EventScales scales;
+  render::RenderOptions options;
+  std::unique_ptr<render::GlRenderer> gl, no_msaa;
+  CamiFixture() {
+    sim::DeckSpec deck = sim::load_deck(std::string(SEATSIM_SOURCE_DIR) + "/samples/cami-a83-085/deck.yaml");
+    deck.output.print_interval = 0.005;
+    rec = sim::solver::simulate(sim::solver::build_model(deck));
+    for (const char* preset : {"left", "oblique"}) {
+      sim::ViewSpec v;
+      v.name = v.preset = preset;
+      plans.push_back(render::plan_view(v, rec));
+    }
+    scales = render::event_scales(rec, render::BeamColouring::Stress);
+    std::string why;
+    gl = render::GlRenderer::create(4, &why);
+    no_msaa = render::GlRenderer::create(0, &why);
+  }
+};
+
+CamiFixture& cami() {
+  static CamiFixture f;
+  return f;
+}
+
+// range(0): the view (0 left, 1 oblique).
+void BM_CamiDrawList(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty()) return state.SkipWithError("no snapshots");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  size_t triangles = 0;
+  for (auto _ : state) {
+    auto list = render::frame_draw_list(plan, f.rec, mid, f.scales, f.options.style);
+    triangles = list.solid.triangle_count() + list.opaque.triangle_count() + list.translucent.triangle_count();
+    benchmark::DoNotOptimize(list.solid.vertices.data());
+  }
+  state.counters["triangles"] = static_cast<double>(triangles);
+}
+
+// range(0): the view; range(1): 4 (MSAA, as frames are drawn) or 0 (none: what MSAA costs);
+// range(2): 1 the frame's draw list, 0 an empty one (clear, resolve and read-back alone).
+void BM_CamiGlDraw(benchmark::State& state) {
+  CamiFixture& f = cami();
+  render::GlRenderer* gl = state.range(1) == 4 ? f.gl.get() : f.no_msaa.get();
+  if (f.rec.snapshots.empty() || !gl) return state.SkipWithError("no GL");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  render::DrawList list;
+  if (state.range(2)) list = render::frame_draw_list(plan, f.rec, mid, f.scales, f.options.style);
+  const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
+  for (auto _ : state) {
+    auto im = gl->draw(list, camera, {255, 255, 255, 255});
+    benchmark::DoNotOptimize(im.rgba.data());
+  }
+}
+
+void BM_CamiOverlay(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty()) return state.SkipWithError("no snapshots");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
+  render::Image im(camera.width, camera.height);
+  for (auto _ : state) {
+    render::draw_overlay(im, render::frame_overlay(plan, f.rec, mid, camera, f.scales, "0.1.0"));
+    benchmark::DoNotOptimize(im.rgba.data());
+  }
+}
+
+void BM_CamiPng(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty() || !f.gl) return state.SkipWithError("no GL");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  const auto px = render::render_frame(*f.gl, plan, f.rec, mid, f.scales, f.options);
+  const auto path = std::filesystem::temp_directory_path() / "seatsim_render_bench_cami.png";
+  for (auto _ : state) render::write_png(px.annotated, path, f.options.png_compression);
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
+}
+
+void BM_CamiFrameAndPng(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty() || !f.gl) return state.SkipWithError("no GL");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const auto path = std::filesystem::temp_directory_path() / "seatsim_render_bench_cami.png";
+  size_t frame = 0;
+  for (auto _ : state) {
+    auto px = render::render_frame(*f.gl, plan, f.rec, frame, f.scales, f.options);
+    render::write_png(px.annotated, path, f.options.png_compression);
+    frame = (frame + 1) % f.rec.snapshots.size();
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_BuildDrawList)->Unit(benchmark::kMillisecond);
@@ -118,4 +224,15 @@ BENCHMARK(BM_GlDraw)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Overlay)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_RenderFrameAndWritePng)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CamiDrawList)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CamiGlDraw)
+    ->Args({0, 4, 1})
+    ->Args({1, 4, 1})
+    ->Args({0, 0, 1})
+    ->Args({0, 4, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+BENCHMARK(BM_CamiOverlay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CamiPng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CamiFrameAndPng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_MAIN();

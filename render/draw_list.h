@@ -23,20 +23,34 @@ struct TriangleBatch {
 };
 
 struct DrawList {
-  TriangleBatch opaque;       // occupant, belts, beams, joints, arrows
+  // Closed surfaces wound counter-clockwise seen from outside (ellipsoids, joint hints, tubes with
+  // their round ends): drawn with back faces culled, half their triangles never rasterised.
+  TriangleBatch solid;
+  TriangleBatch opaque;       // two-sided: belts, force arrows
   TriangleBatch translucent;  // cushions, floors, planes, meshes: drawn after, without depth writes
   std::vector<Vertex> lines;  // pairs of vertices: grid, surface outlines
 };
 
 // ---- tessellation: each appends to a batch -----------------------------------------------------
 
+// Slices round a silhouette of radius `radius_px` (px) so that the chord between two vertices
+// departs from the true outline by at most kSilhouetteTolerancePx: the sagitta
+// r·(1 − cos(π/n)) ≤ ε, i.e. n ≥ π / acos(1 − ε/r). Even, within [min_slices, max_slices].
+// It holds for an ellipse of largest semi-axis r stepped by the same parametric angle too: a
+// chord departs from the curve by at most (Δt²/8)·max|x''| and x'' = −x there, |x| ≤ r.
+constexpr double kSilhouetteTolerancePx = 0.25;
+int silhouette_slices(double radius_px, int min_slices, int max_slices);
+
 // x = p + R·diag(semi_axes)·u over the unit sphere u, with `stacks` x `slices` quads.
-// Normals are R·diag(1/semi_axes)·u normalised (the ellipsoid's true normals).
+// Normals are R·diag(1/semi_axes)·u normalised (the ellipsoid's true normals). Triangles are
+// counter-clockwise seen from outside, as are those of add_tube.
 void add_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
                    const Eigen::Vector3d& semi_axes, Rgba colour, int stacks = 16, int slices = 32);
 
 // A tube of `radius` along the polyline (rotation-minimising frames), with round joints at its
-// ends so that consecutive beam elements meet without gaps.
+// ends so that consecutive beam elements meet without gaps: a half-sphere beyond each end (the
+// tube itself holds the other half when its end segment is at least `radius` long; a shorter
+// one gets the whole sphere).
 void add_tube(TriangleBatch& batch, const std::vector<Eigen::Vector3d>& path, double radius, Rgba colour, int sides = 12);
 
 // A flat ribbon of `width` along the polyline. The width direction at a bend is the bend's

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <set>
 #include <stdexcept>
@@ -39,6 +40,15 @@ void remove_old_frames(const std::filesystem::path& folder) {
 int thread_count(const RenderOptions& options, size_t tasks) {
   int n = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return static_cast<int>(std::min<size_t>(static_cast<size_t>(n), std::max<size_t>(tasks, 1)));
+}
+
+// llvmpipe gives every context its own rasteriser threads, one per core unless LP_NUM_THREADS
+// says otherwise, read once when the first context of the process is made. With a render thread
+// per core already busy they only add hand-offs: measured on the CAMI A83-085 frames, 0 (raster
+// on the calling thread) costs 5-10 % less CPU (docs/rendering.md). A user's setting is kept.
+void prefer_inline_rasteriser(int render_threads) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (static_cast<unsigned>(render_threads) >= cores) setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
 }
 
 struct Task {
@@ -88,11 +98,11 @@ std::string frame_skip_reason(const sim::Recording& rec, const RenderOptions& op
 }
 
 FramePixels render_frame(GlRenderer& gl, const ViewPlan& plan, const sim::Recording& rec, size_t frame,
-                         const EventScales& scales, const RenderOptions& options) {
+                         const EventScales& scales, const RenderOptions& options, bool keep_scene) {
   const Camera camera = frame_camera(plan, rec.snapshots.at(frame));
   FramePixels px;
-  px.scene = gl.draw(frame_draw_list(plan, rec, frame, scales, options.style), camera, kBackground);
-  px.annotated = px.scene;
+  px.annotated = gl.draw(frame_draw_list(plan, rec, frame, scales, options.style), camera, kBackground);
+  if (keep_scene) px.scene = px.annotated;
   const std::string version = options.program_version.empty() ? seatsim::kVersion : options.program_version;
   draw_overlay(px.annotated, frame_overlay(plan, rec, frame, camera, scales, version));
   return px;
@@ -129,6 +139,7 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
   const int n_threads = thread_count(options, tasks.size());
 
   // Contexts made here, used on the workers (a context may move between threads).
+  prefer_inline_rasteriser(n_threads);
   std::vector<std::unique_ptr<GlRenderer>> contexts;
   for (int t = 0; t < n_threads; ++t) {
     std::string why_not;
@@ -162,7 +173,7 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
         const Task& task = tasks[i];
         const ViewPlan& plan = plans[task.view];
         if (!options.frames && !keep[task.frame]) continue;
-        FramePixels px = render_frame(*contexts[t], plan, rec, task.frame, scales, options);
+        FramePixels px = render_frame(*contexts[t], plan, rec, task.frame, scales, options, keep[task.frame] != 0);
         if (options.frames)
           write_png(px.annotated, out_dir / "frames" / plan.spec.name / frame_file_name(task.frame), options.png_compression);
         if (keep[task.frame]) kept[task.view][task.frame] = std::move(px.scene);
