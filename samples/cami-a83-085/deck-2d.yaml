@@ -28,11 +28,7 @@ occupants:
   # 0 in the figure-2 reference posture, negative reclined.
   # * gamma1 = gamma2 = -16: lower and upper torso reclined 16 deg, parallel to the 16.0 deg seat
   #   back (nodes 3 -> 4): root pitch -16, lumbar spine straight (no bending).
-  # * gamma3 = +7 (head forward 7 deg) is NOT applied: the deck reader refuses posture angles for an
-  #   arc_beam joint (sim/deck/read_occupant.cpp, joint_angles: "joint 'neck' (arc_beam) takes no
-  #   angles"), although the solver's posture code bends an arc beam by them. The neck is left
-  #   straight, the head at -16 deg with the torso (23 deg further back than SOM-TA's);
-  #   docs/validation-cami-2d.md gives the effect.
+  # * gamma3 = +7: head forward 7 deg, i.e. the neck arc bent 7 - (-16) = 23 deg (neck: 23).
   # * gamma4 = -16: upper arms parallel to the torso (shoulders 0).
   # * gamma5 = 60: elbow included angle 60 deg (90 in the reference posture): elbows -30, as deck.yaml.
   # * X_H = 32 in: SOM-TA 4.2 step 3 solves the hip-knee-heel triangle with the heel (foot) sphere
@@ -64,6 +60,7 @@ occupants:
         knee_right: -22.35
         elbow_left: -30
         elbow_right: -30
+        neck: 23
     seating: {method: settle, duration: 0.5}
   - name: center
     model: somta-part572-50th-2d
@@ -78,6 +75,7 @@ occupants:
         knee_right: -22.35
         elbow_left: -30
         elbow_right: -30
+        neck: 23
     seating: {method: settle, duration: 0.5}
   - name: window
     model: somta-part572-50th-2d
@@ -92,6 +90,7 @@ occupants:
         knee_right: -22.35
         elbow_left: -30
         elbow_right: -30
+        neck: 23
     seating: {method: settle, duration: 0.5}
 
 seat: !include ../seats/cami-a83-085-seat.yaml
@@ -245,7 +244,10 @@ solver:
   t_end: 0.3
   integrator: dopri5
   dt: 1.0e-4
-  dt_max: 5.0e-4
+  # The FE seat is solved at the accepted steps and stands still in between: a lag of one step
+  # that the error estimate does not see. 0.1 ms (SOM-TA's smallest step) converges it
+  # (docs/solver.md, "Seat coupling and the step"); 0.5 ms moves the strokes by 9 %.
+  dt_max: 1.0e-4
 
 output:
   # Figure 43 asks for 8 frames at 0, 0.04, ..., 0.24, 0.30 s (40 ms apart, not 10 ms; the

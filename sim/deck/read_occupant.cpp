@@ -170,14 +170,16 @@ SegmentSpec read_segment(const Value& v, const std::vector<SegmentSpec>& earlier
   return s;
 }
 
-// A stored posture's joint angles: a hinge takes one angle, 3-DOF joints [φ, θ, ψ].
+// A stored posture's joint angles: a hinge and an arc beam (its bending) take one angle, 3-DOF
+// joints [φ, θ, ψ].
 Eigen::Vector3d joint_angles(const Value& v, const JointSpec& joint) {
   const YAML::Node& n = v.node();
-  const bool one = joint.type == "hinge";
+  const bool one = joint.type == "hinge" || joint.type == "arc_beam";
   const bool three = joint.type == "ball" || joint.type == "cardan" || joint.type == "flexion_torsion";
   if (!one && !three) v.fail("joint '" + joint.name + "' (" + joint.type + ") takes no angles");
   if (one) {
-    if (!n.IsScalar()) v.fail("hinge '" + joint.name + "' takes one angle, found " + (n.IsSequence() ? "a list" : "a mapping"));
+    if (!n.IsScalar())
+      v.fail(joint.type + " '" + joint.name + "' takes one angle, found " + (n.IsSequence() ? "a list" : "a mapping"));
     return {v.child_quantity(n, sim::Quantity::Angle), 0.0, 0.0};
   }
   if (!n.IsSequence() || n.size() != 3) v.fail("joint '" + joint.name + "' takes [φ, θ, ψ]");

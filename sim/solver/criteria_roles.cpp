@@ -11,6 +11,10 @@ const std::pair<const char*, Body> kAccelerometers[] = {{"head", Body::Head}, {"
 const std::pair<const char*, Body> kLoadCells[] = {
     {"lumbar", Body::Lumbar}, {"neck", Body::UpperNeck}, {"femur_left", Body::FemurLeft}, {"femur_right", Body::FemurRight}};
 const std::pair<const char*, Axis> kAxes[] = {{"x", Axis::X}, {"y", Axis::Y}, {"z", Axis::Z}};
+// The 2-D occupant's spine and neck are arc beams, not load cells (SOM-TA 2.2): their axial force
+// (tension positive, as a load cell's z) and bending moment (flexion positive, as its y) play
+// the load cell's part.
+const std::pair<const char*, Body> kArcBeams[] = {{"lumbar_spine", Body::Lumbar}, {"lumbar", Body::Lumbar}, {"neck", Body::UpperNeck}};
 
 ChannelRole role(std::string channel, std::string occupant, Body body, Kind kind, Axis axis, std::string instance = "") {
   ChannelRole r;
@@ -42,6 +46,14 @@ CriteriaMapping criteria_mapping(const Model& m) {
             map.roles.push_back(role(c.channel + ".force." + axis_name, occ.name, body, Kind::Force, axis));
             map.roles.push_back(role(c.channel + ".moment." + axis_name, occ.name, body, Kind::Moment, axis));
           }
+    for (const JointResistanceModel& r : m.resistances) {
+      if (!r.arc_beam || r.body < occ.first_body || r.body >= occ.first_body + occ.nbody) continue;
+      for (const auto& [name, body] : kArcBeams)
+        if (r.joint == occ.name + "." + name) {
+          map.roles.push_back(role(r.joint + ".force.axial", occ.name, body, Kind::Force, Axis::Z));
+          map.roles.push_back(role(r.joint + ".moment.bending", occ.name, body, Kind::Moment, Axis::Y));
+        }
+    }
   }
   for (const BeltModel& b : m.belts) {
     const std::string occupant = m.occupants[b.occupant].name;

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "sim/multibody/energy.h"
+#include "sim/solver/criteria_roles.h"
+#include "sim/solver/dynamics.h"
 #include "solver_test_util.h"
 
 namespace {
@@ -97,6 +101,47 @@ TEST(Occupant2D, SeatedUnderVerticalPulse) {
   EXPECT_GT(lumbar_m.values[peak], 0.0);
   std::cout << "peak lumbar " << lumbar.values[peak] << " N at t = " << rec.time[peak] << " s, moment " << lumbar_m.values[peak]
             << " N*m; largest out-of-plane " << worst << "\n";
+}
+
+// A deck bends an arc beam like a hinge: `joints: {neck: 23}` (SOM-TA figure 43's head forward
+// of the torso) turns the head 23° from the upper torso about +y at t = 0, before any settling.
+TEST(Occupant2D, DeckBendsAnArcBeamByItsAngle) {
+  const fs::path source = fs::path(SEATSIM_TEST_DATA_DIR) / "solver" / "somta2d_vertical.yaml";
+  const fs::path dir = fs::temp_directory_path() / "seatsim_occupant2d_angle";
+  fs::create_directories(dir);
+  std::ifstream in(source);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string plain = "position: {pelvis: [0, 0, 0.7]}";
+  ASSERT_NE(text.find(plain), std::string::npos);
+  text.replace(text.find(plain), plain.size(), "position: {pelvis: [0, 0, 0.7], joints: {neck: 23}}");
+  const fs::path deck = dir / "deck.yaml";
+  std::ofstream(deck) << text;
+  const sim::solver::Model m = sim::solver::build_model(sim::load_deck(deck));
+  const sim::solver::State s = sim::solver::initial_state(m);
+  const auto angle_about_y = [&](const char* name) {
+    const Eigen::Matrix3d R = s.data.X_WB[m.tree.body(name)].R();
+    return std::atan2(R(0, 2), R(0, 0));
+  };
+  // 1e-12 rad: the arc beam's bending coordinate is the relative angle itself.
+  EXPECT_NEAR(angle_about_y("occ.head") - angle_about_y("occ.upper_torso"), 23.0 * sim::kPi / 180.0, 1e-12);
+  fs::remove_all(dir);
+}
+
+// The criteria see the arc beams as the spine's and neck's load cells: the lumbar criterion of
+// 14 CFR 25.562 (compression) reads the lumbar spine's axial force, Nij the neck's force and moment.
+TEST(Occupant2D, ArcBeamLoadsHaveTheLoadCellRoles) {
+  const fs::path deck = fs::path(SEATSIM_TEST_DATA_DIR) / "solver" / "somta2d_vertical.yaml";
+  const sim::solver::Model m = sim::solver::build_model(sim::load_deck(deck));
+  const sim::CriteriaMapping map = sim::solver::criteria_mapping(m);
+  auto has = [&](const std::string& channel, sim::Body body, sim::Kind kind, sim::Axis axis) {
+    for (const sim::ChannelRole& r : map.roles)
+      if (r.channel == channel) return r.occupant == "occ" && r.body == body && r.kind == kind && r.axis == axis;
+    return false;
+  };
+  EXPECT_TRUE(has("occ.lumbar_spine.force.axial", sim::Body::Lumbar, sim::Kind::Force, sim::Axis::Z));
+  EXPECT_TRUE(has("occ.lumbar_spine.moment.bending", sim::Body::Lumbar, sim::Kind::Moment, sim::Axis::Y));
+  EXPECT_TRUE(has("occ.neck.force.axial", sim::Body::UpperNeck, sim::Kind::Force, sim::Axis::Z));
+  EXPECT_TRUE(has("occ.neck.moment.bending", sim::Body::UpperNeck, sim::Kind::Moment, sim::Axis::Y));
 }
 
 }  // namespace
