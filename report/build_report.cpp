@@ -101,6 +101,17 @@ Table impacts_table(const std::vector<sim::RunFacts::Impact>& impacts, sim::Unit
   return t;
 }
 
+// A seat-only static analysis: the limit load and where the path reached it.
+Table static_collapse_table(const sim::RunFacts::StaticCollapse& c, sim::UnitSystem units) {
+  return key_value_table("Static analysis to collapse (displacement control)", {
+      {"Driven", c.control},
+      {"Limit load", display_value(c.limit_load, "N", units)},
+      {"Limit load factor", format_number(c.limit_load_factor, 4)},
+      {"Displacement at the limit", display_value(c.control_at_limit, "m", units)},
+      {"Limit point", c.limit_passed ? "passed (the load fell after it)" : "not passed: the load still rose at the end"},
+  });
+}
+
 std::string owner_title(const std::string& occupant) { return occupant.empty() ? "Seat" : "Occupant " + occupant; }
 
 // ---------------------------------------------------------------------------------------------
@@ -197,6 +208,7 @@ Section manifest_section(const sim::Recording& rec, const ReportOptions& opt) {
   }));
   if (!f.initial_loads.empty()) s.blocks.push_back(initial_loads_table(f.initial_loads, units));
   if (!f.impacts.empty()) s.blocks.push_back(impacts_table(f.impacts, units));
+  if (f.static_collapse) s.blocks.push_back(static_collapse_table(*f.static_collapse, units));
   return s;
 }
 

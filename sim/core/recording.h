@@ -4,6 +4,7 @@
 // render/ and report/ read only this (and the types it includes).
 #include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -74,6 +75,15 @@ struct RunFacts {
     double speed = 0.0;   // m/s, approach speed at first contact
   };
   std::vector<Impact> impacts;  // impact prediction (SOM-TA seat in front), earliest first
+  // A seat-only static analysis to collapse (seat.static_collapse), when the deck ran one.
+  struct StaticCollapse {
+    std::string control;              // the driven DoF, e.g. "node 12 x"
+    double limit_load_factor = 0.0;   // largest load factor λ on the path, 1
+    double limit_load = 0.0;          // N, λ_max times the resultant of the reference forces
+    double control_at_limit = 0.0;    // m, the driven DoF's displacement at λ_max
+    bool limit_passed = false;        // λ fell after its maximum: the limit point was passed
+  };
+  std::optional<StaticCollapse> static_collapse;
 };
 
 struct Recording {

@@ -37,6 +37,11 @@ void check_references(const Value& deck, const DeckSpec& spec) {
   if (!spec.pulse.standard && spec.pulse.acceleration.empty() && spec.pulse.v0_S.norm() == 0.0 &&
       spec.pulse.attitude_rate0.norm() == 0.0 && spec.occupants.empty() && spec.seat.type.empty())
     deck["pulse"].fail("nothing to simulate: no occupant, no seat and no motion");
+  if (spec.seat.static_collapse) {
+    const Value at = deck["seat"]["static_collapse"];
+    if (spec.seat.type != "fe") at.fail("a static analysis needs an fe seat, found type '" + spec.seat.type + "'");
+    if (!spec.occupants.empty()) at.fail("a static analysis loads the seat alone; the deck has occupants (remove them or the analysis)");
+  }
 
   const std::vector<Value> surfaces = deck["surfaces"].items();
   for (size_t i = 0; i < spec.surfaces.size(); ++i) {

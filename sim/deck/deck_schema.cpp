@@ -468,6 +468,32 @@ const Schema& seat_load_schema() {
   return s;
 }
 
+const Schema& static_load_schema() {
+  static const Schema s{"static_load", "A reference load of a static analysis (its value at load factor 1).",
+      {
+          integer("node", "Node number.").req(),
+          enm("direction", {"x", "y", "z"}, "Seat axis of the force, or of the moment's vector.").req(),
+          qty("force", Q::Force, "Force (give force or moment)."),
+          qty("moment", Q::Moment, "Moment (give force or moment)."),
+      }};
+  return s;
+}
+
+const Schema& static_collapse_schema() {
+  static const Schema s{"static_collapse", "Seat-only static analysis to collapse: the loads scaled by a load "
+                        "factor found while one node is pushed along an axis (displacement control, past the "
+                        "limit point); reports the limit load (14 CFR 25.561 body-block loads). The path is recorded against "
+                        "a pseudo-time from 0 to solver.t_end, one sample per increment.",
+      {
+          list("loads", static_load_schema(), "Reference loads (at load factor 1).").req(),
+          integer("node", "The driven node.").req(),
+          enm("direction", {"x", "y", "z"}, "Seat axis along which the node is driven.").req(),
+          qty("to", Q::Length, "Final displacement of the driven node along the axis (signed).").req(),
+          integer("steps", "Equal displacement increments.").def("50").range(1, 100000),
+      }};
+  return s;
+}
+
 const Schema& absorber_schema() {
   static const Schema s{"absorber", "Energy absorber between two nodes: strokes at a set load.",
       {
@@ -515,6 +541,8 @@ const Schema& seat_schema() {
           list("loads", seat_load_schema(), "fe: nodal loads against time."),
           enm("coupling", {"quasi_static", "dynamic"}, "fe: quasi-static solve each step (SOM-TA) or "
               "explicit dynamics with lumped masses.").def("quasi_static"),
+          map("static_collapse", static_collapse_schema(), "fe: a static analysis to collapse instead of the "
+              "time history (no occupants)."),
           enm("solve_start", {"extrapolated", "last"}, "fe, quasi_static: where each step's seat solve "
               "starts: the last solve's rate extrapolated to the new time (fewer Newton iterations), or "
               "the last solution (SOM-TA). The equilibrium reached is the same to the solver's tolerance.")

@@ -145,6 +145,28 @@ SeatSpec read_seat(const Value& v) {
     load.value = l[force ? "force" : "moment"].table(Table1D::Outside::Hold);
     seat.loads.push_back(load);
   }
+  if (v["static_collapse"].present()) {
+    const Value c = v["static_collapse"];
+    StaticCollapseSpec sc;
+    for (const Value& l : c["loads"].items()) {
+      StaticCollapseSpec::Load load;
+      load.node = check_node(l["node"], l["node"].integer());
+      const bool force = l["force"].present(), moment = l["moment"].present();
+      if (force == moment) l.fail("a load needs 'force' or 'moment' (one of them)");
+      const std::string axis = l["direction"].choice();
+      load.dof = (axis == "x" ? 0 : axis == "y" ? 1 : 2) + (moment ? 3 : 0);
+      load.value = l[force ? "force" : "moment"].quantity();
+      sc.loads.push_back(load);
+    }
+    if (sc.loads.empty()) c["loads"].fail("expected at least one load");
+    sc.control_node = check_node(c["node"], c["node"].integer());
+    const std::string axis = c["direction"].choice();
+    sc.control_dof = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+    sc.to = c["to"].quantity();
+    if (sc.to == 0.0) c["to"].fail("expected a non-zero displacement, found 0");
+    sc.steps = static_cast<int>(c["steps"].integer());
+    seat.static_collapse = sc;
+  }
   for (const Value& a : v["absorbers"].items()) {
     AbsorberSpec ab;
     ab.element = static_cast<int>(a["element"].integer());

@@ -173,12 +173,17 @@ SceneInfo scene_from_json(const json& j) {
 }
 
 json to_json(const RunFacts& f) {
-  return {{"deck_path", f.deck_path}, {"deck_hash", f.deck_hash}, {"program_version", f.program_version},
+  json j{{"deck_path", f.deck_path}, {"deck_hash", f.deck_hash}, {"program_version", f.program_version},
           {"steps", f.steps}, {"rejected_steps", f.rejected_steps}, {"dt_min", f.dt_min}, {"dt_max", f.dt_max},
           {"t_end", f.t_end}, {"energy_error", f.energy_error}, {"seat_lagged_solves", f.seat_lagged_solves},
           {"diverged", f.diverged},
           {"divergence_message", f.divergence_message}, {"pulse", f.pulse}, {"initial_loads", f.initial_loads},
           {"impacts", impacts_json(f.impacts)}};
+  if (const auto& c = f.static_collapse)
+    j["static_collapse"] = {{"control", c->control}, {"limit_load_factor", c->limit_load_factor},
+                            {"limit_load", c->limit_load}, {"control_at_limit", c->control_at_limit},
+                            {"limit_passed", c->limit_passed}};
+  return j;
 }
 
 RunFacts facts_from_json(const json& j) {
@@ -199,6 +204,11 @@ RunFacts facts_from_json(const json& j) {
   f.initial_loads = j.at("initial_loads").get<std::map<std::string, double>>();
   for (const json& i : j.value("impacts", json::array()))
     f.impacts.push_back({i.at("contact"), i.at("time"), i.at("speed")});
+  if (j.contains("static_collapse")) {
+    const json& c = j.at("static_collapse");
+    f.static_collapse = RunFacts::StaticCollapse{c.at("control"), c.at("limit_load_factor"), c.at("limit_load"),
+                                                 c.at("control_at_limit"), c.at("limit_passed")};
+  }
   return f;
 }
 

@@ -1,6 +1,7 @@
 #include "sim/solver/recorder.h"
 
 #include "sim/fe/queries.h"
+#include "sim/fe/static_solver.h"
 #include "sim/multibody/accelerometer.h"
 #include "sim/multibody/energy.h"
 #include "sim/multibody/point_kinematics.h"
@@ -135,6 +136,14 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
       add(prefix + ".force", "N", "seat", "force", [a](const Model&, const State& s) { return fe::absorber_force(*s.seat, a); });
       add(prefix + ".bottomed", "1", "seat", "dimensionless",
           [a](const Model& m, const State& s) { return fe::absorber_bottomed(m.seat->fe, *s.seat, a) ? 1.0 : 0.0; });
+    }
+    if (const auto& c = m.seat->static_collapse) {  // the load path of a static analysis
+      add("seat.static.load_factor", "1", "seat", "dimensionless", [](const Model&, const State& s) { return s.static_load_factor; });
+      add("seat.static.load", "N", "seat", "force",
+          [](const Model& m, const State& s) { return s.static_load_factor * m.seat->static_collapse->reference_force; });
+      add("seat.static.displacement", "m", "seat", "length", [dof = c->control_dof](const Model& m, const State& s) {
+        return fe::dof_value(m.seat->fe, *s.seat, dof);
+      });
     }
   }
   add("energy.kinetic", "J", "energy", "energy", [](const Model& m, const State& s) { return mb::kinetic_energy(m.tree, s.data); });

@@ -160,6 +160,24 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
   }
   m.warp_time = warp_time;
   m.extrapolate = seat.solve_start == "extrapolated";
+  if (const auto& sc = seat.static_collapse) {
+    SeatCouplingModel::StaticCollapse c;
+    c.reference_load = fe::zero_load(m.fe);
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    for (const StaticCollapseSpec::Load& l : sc->loads) {
+      c.reference_load(6 * m.fe.node_index(l.node) + l.dof) += l.value;
+      if (l.dof < 3) force(l.dof) += l.value;
+    }
+    c.reference_force = force.norm();
+    c.control_dof = 6 * m.fe.node_index(sc->control_node) + sc->control_dof;
+    if (m.fe.dof_code[c.control_dof] != fe::DofCode::Free)
+      throw InputError({deck_file}, "seat.static_collapse.node",
+                       "node " + std::to_string(sc->control_node) + " is supported along that axis; drive a free DoF");
+    c.control = "node " + std::to_string(sc->control_node) + " " + std::string(1, "xyz"[sc->control_dof]);
+    c.to = sc->to;
+    c.steps = sc->steps;
+    m.static_collapse = c;
+  }
   for (const SupportSpec& s : seat.supports) {
     m.support_id.push_back(s.node);
     m.support_node.push_back(m.fe.node_index(s.node));

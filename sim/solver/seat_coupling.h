@@ -24,6 +24,16 @@ struct SeatCouplingModel {
   std::vector<int> support_id;       // (nsupport) node ids
   std::vector<int> load_dofs;        // DoFs the occupants' load on the seat depends on (build_model)
   bool extrapolate = true;           // each solve starts from the last rate extrapolated (fe::SolveOptions)
+  // seat.static_collapse: the reference loads (6·nnode, N and N·m in S at λ = 1) and the driven DoF.
+  struct StaticCollapse {
+    Eigen::VectorXd reference_load;
+    double reference_force = 0.0;  // N, resultant of the reference forces (the load at λ = 1)
+    int control_dof = 0;           // 6·node index + axis
+    std::string control;           // "node 12 x"
+    double to = 0.0;               // m, final displacement of the driven DoF from where the warp left it
+    int steps = 0;
+  };
+  std::optional<StaticCollapse> static_collapse;
 };
 
 // Deck seat (SI, sled frame) -> FE seat model. Throws InputError naming the element or node.

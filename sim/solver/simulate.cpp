@@ -9,6 +9,7 @@
 #include "sim/solver/dynamics.h"
 #include "sim/solver/recorder.h"
 #include "sim/solver/seating.h"
+#include "sim/solver/static_collapse.h"
 
 namespace sim::solver {
 namespace {
@@ -152,6 +153,7 @@ void prepare_sample(const Model& m, State& s) {
 }  // namespace
 
 Recording simulate(const Model& m, const ProgressFn& progress) {
+  if (m.seat && m.seat->static_collapse) return simulate_static_collapse(m, progress);
   const auto wall_start = std::chrono::steady_clock::now();
   Recording rec;
   Recorder recorder(m, rec);

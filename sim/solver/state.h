@@ -41,6 +41,7 @@ struct State {
   double work_external = 0.0;                       // J, ∫ power of contacts, belts, joints
   double power_prev = 0.0;                          // W, at the last accepted step
   double energy0 = 0.0;                             // J, kinetic + potential at t = 0
+  double static_load_factor = 0.0;                  // λ of a static analysis (seat.static_collapse)
 
   // ---- computed by evaluate() (dynamics.h) for the last (t, q, v) ----
   mb::TreeData data;                                // kinematics, ABA scratch

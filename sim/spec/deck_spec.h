@@ -224,6 +224,22 @@ struct SeatLoadSpec {
   Table1D value;  // N or N·m against the run's time t (s); held before the first point
 };
 
+// A seat-only static analysis to collapse (14 CFR 25.561 ultimate loads through a body block):
+// the reference loads scaled by an unknown factor λ while one DoF is driven to `to` in `steps`
+// equal increments (displacement control, which passes the limit point).
+struct StaticCollapseSpec {
+  struct Load {
+    int node = 0;
+    int dof = 0;         // 0..2 force along x y z, 3..5 moment about x y z (seat axes)
+    double value = 0.0;  // N or N·m at λ = 1
+  };
+  std::vector<Load> loads;
+  int control_node = 0;
+  int control_dof = 0;   // 0..2: translation along x y z
+  double to = 0.0;       // m, the control DoF's final displacement
+  int steps = 50;
+};
+
 struct AbsorberSpec {
   int element = 0;
   std::string type = "constant";
@@ -253,6 +269,7 @@ struct SeatSpec {
   std::vector<SeatLoadSpec> loads;
   std::string coupling = "quasi_static";
   std::string solve_start = "extrapolated";  // extrapolated | last
+  std::optional<StaticCollapseSpec> static_collapse;  // a static analysis instead of the time history
 };
 
 struct SurfaceSpec {

@@ -1,0 +1,64 @@
+#include "sim/solver/static_collapse.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "sim/fe/static_solver.h"
+#include "sim/solver/dynamics.h"
+#include "sim/solver/recorder.h"
+
+namespace sim::solver {
+
+Recording simulate_static_collapse(const Model& m, const ProgressFn& progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const SeatCouplingModel::StaticCollapse& c = *m.seat->static_collapse;
+  Recording rec;
+  Recorder recorder(m, rec);
+  State s = initial_state(m);  // the floor warp is applied here
+  rec.facts.deck_path = m.deck_path;
+  rec.facts.deck_hash = m.deck_hash;
+  const double dt = m.solver.t_end / c.steps;  // pseudo-time per increment
+  const long print_every = std::max(1L, std::lround(m.output.print_interval / dt));
+  const double start = fe::dof_value(m.seat->fe, *s.seat, c.control_dof);
+  RunFacts::StaticCollapse result;
+  result.control = c.control;
+  result.limit_load_factor = -std::numeric_limits<double>::infinity();
+  auto record = [&](int k) {
+    s.mb.t = k * dt;
+    evaluate(m, s, s.mb.t, s.mb.q, s.mb.v);
+    recorder.sample(m, s);
+    if (k % print_every == 0 || k == c.steps) recorder.snapshot(m, s);
+  };
+  record(0);
+  fe::SolveOptions options;
+  try {
+    for (int k = 1; k <= c.steps; ++k) {
+      const double target = start + c.to * k / c.steps;
+      const fe::LoadPath path = fe::solve_displacement_control(m.seat->fe, *s.seat, c.reference_load, c.control_dof,
+                                                               {target}, options);
+      s.static_load_factor = path.points.back().load_factor;
+      if (s.static_load_factor > result.limit_load_factor) {
+        result.limit_load_factor = s.static_load_factor;
+        result.control_at_limit = target;
+      } else if (s.static_load_factor < result.limit_load_factor * (1.0 - 1e-6)) {
+        result.limit_passed = true;
+      }
+      record(k);
+      if (progress) progress(k * dt, m.solver.t_end);
+    }
+  } catch (const DivergenceError& e) {
+    rec.facts.diverged = true;
+    rec.facts.divergence_message = std::string("static analysis: ") + e.what();
+  }
+  if (!std::isfinite(result.limit_load_factor)) result.limit_load_factor = 0.0;
+  result.limit_load = result.limit_load_factor * c.reference_force;
+  rec.facts.static_collapse = result;
+  rec.facts.steps = static_cast<long>(rec.time.size()) - 1;
+  rec.facts.t_end = s.mb.t;
+  rec.facts.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return rec;
+}
+
+}  // namespace sim::solver

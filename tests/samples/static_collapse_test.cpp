@@ -1,0 +1,96 @@
+// A seat-only static analysis to collapse from a deck (seat.static_collapse, issue 7 item 10):
+// tests/data/samples/static_portal_collapse.yaml, a fixed-base steel portal pushed sideways by
+// displacement control, through `seatsim run` to summary.json and the recording.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "fe_run_util.h"
+#include "sim/io/recording_io.h"
+
+namespace {
+
+using namespace fe_samples;
+namespace fs = std::filesystem;
+
+struct PortalRun {
+  CommandResult result;
+  nlohmann::json summary;
+  sim::Recording recording;
+};
+
+PortalRun run_portal(const std::string& extra = "") {
+  const fs::path out = fs::temp_directory_path() / ("seatsim_portal_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string deck = (fs::path(SEATSIM_TEST_DATA_DIR) / "samples" / "static_portal_collapse.yaml").string();
+  PortalRun r;
+  r.result = run_seatsim("--quiet run " + quoted(deck) + " -o " + quoted(out.string()) + " --no-frames " + extra);
+  if (fs::exists(out / "summary.json")) r.summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  if (fs::exists(out / "recording.json")) r.recording = sim::read_recording(out);
+  fs::remove_all(out);
+  return r;
+}
+
+// The sway mechanism of hand calculation: four plastic hinges, H_c = 4·M_p/h with
+// M_p = σ_y·b·d²/4 = 250 MPa · 0.04 m · (0.08 m)² / 4 = 16 kN·m and h = 2 m: 32 kN. A rectangular
+// section reaches M_p only asymptotically and each Hermite hinge spreads over an element: at 25×
+// the first-yield sway the load is within ~1 % of H_c (tests/fe PortalFrame: 0.7 %); 2 % is the
+// brief's hand-calculation tolerance and still rejects the weak-axis answer (H = 16 kN).
+TEST(StaticCollapseRun, PortalFrameCollapsesAtTheHandCalculatedLoad) {
+  const PortalRun r = run_portal();
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.output;
+  ASSERT_TRUE(r.summary.contains("static_collapse")) << r.summary.dump(2);
+  const nlohmann::json& c = r.summary["static_collapse"];
+  const double Hc = 4 * 250e6 * 0.04 * 0.08 * 0.08 / 4 / 2.0;
+  EXPECT_NEAR(c["limit_load_N"].get<double>(), Hc, 0.02 * Hc);
+  EXPECT_NEAR(c["limit_load_factor"].get<double>(), Hc / 1000.0, 0.02 * Hc / 1000.0);  // reference load 1 kN
+  EXPECT_EQ(c["control"], "node 9 x");
+  EXPECT_FALSE(r.recording.facts.diverged) << r.recording.facts.divergence_message;
+  ASSERT_TRUE(r.recording.facts.static_collapse.has_value());  // and it survives the recording's round trip
+  EXPECT_DOUBLE_EQ(r.recording.facts.static_collapse->limit_load, c["limit_load_N"].get<double>());
+}
+
+// Statics along the whole path: the two feet's horizontal reactions carry the applied load λ·1 kN
+// at every point (to the solver's residual, 1e-8 of the forces), and the driven node's channel
+// follows the increments 0.15 m / 60.
+TEST(StaticCollapseRun, ReactionsBalanceTheLoadAlongThePath) {
+  const PortalRun r = run_portal("--no-report");
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.output;
+  const sim::Recording& rec = r.recording;
+  const sim::Channel* load = rec.find("seat.static.load");
+  const sim::Channel* u = rec.find("seat.static.displacement");
+  const sim::Channel* left = rec.find("seat.reaction.n1.force.x");
+  const sim::Channel* right = rec.find("seat.reaction.n25.force.x");
+  ASSERT_TRUE(load && u && left && right);
+  ASSERT_EQ(load->values.size(), 61u);  // the start and 60 increments
+  for (size_t k = 0; k < load->values.size(); ++k) {
+    EXPECT_NEAR(left->values[k] + right->values[k], -load->values[k], 1e-6 * 32e3 + 1e-3) << "point " << k;
+    EXPECT_NEAR(u->values[k], 0.15 * static_cast<double>(k) / 60.0, 1e-9) << "point " << k;
+  }
+  EXPECT_GT(load->values.back(), 0.9 * 32e3);  // it did load the frame to near collapse
+}
+
+// Bad input loses nothing and says where: driving a supported node is refused with the key.
+TEST(StaticCollapseRun, DrivingASupportedNodeIsAnInputError) {
+  const fs::path dir = fs::temp_directory_path() / ("seatsim_portal_bad_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::ifstream in(fs::path(SEATSIM_TEST_DATA_DIR) / "samples" / "static_portal_collapse.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string driven = "    node: 9\n";
+  ASSERT_NE(text.find(driven), std::string::npos);
+  text.replace(text.find(driven), driven.size(), "    node: 1\n");
+  std::ofstream(dir / "deck.yaml") << text;
+  const CommandResult r = run_seatsim("run " + quoted((dir / "deck.yaml").string()) + " -o " + quoted((dir / "out").string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("seat.static_collapse.node"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
