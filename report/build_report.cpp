@@ -126,6 +126,12 @@ Section summary_section(const sim::Recording& rec, const ReportOptions& opt) {
     s.blocks.push_back(Paragraph{"DIVERGED: the solution diverged at t = " + ms(rec.facts.t_end) + ". " +
                                      rec.facts.divergence_message + " Results below cover the run up to that time.",
                                  Style::Fail});
+  } else if (const auto& c = rec.facts.static_collapse) {
+    s.blocks.push_back(Paragraph{"Static analysis to collapse, " + std::to_string(rec.facts.steps) + " load increments: limit load " +
+                                     display_value(c->limit_load, "N", units_of(rec, opt)) + " (load factor " +
+                                     format_number(c->limit_load_factor, 4) + ")" +
+                                     (c->limit_passed ? ", limit point passed." : "; the load still rose at the end."),
+                                 Style::Normal});
   } else {
     s.blocks.push_back(Paragraph{"The run completed to t = " + ms(rec.facts.t_end) + " in " + std::to_string(rec.facts.steps) +
                                      " steps.", Style::Normal});
@@ -197,7 +203,13 @@ Section manifest_section(const sim::Recording& rec, const ReportOptions& opt) {
     for (const auto& [k, v] : f.pulse) rows.emplace_back(pulse_fact_name(k), pulse_fact_value(v, units));
     s.blocks.push_back(key_value_table("Crash pulse", rows));
   }
-  s.blocks.push_back(key_value_table("Solver", {
+  if (f.static_collapse) {  // a static analysis has load increments, not time steps
+    s.blocks.push_back(key_value_table("Solver", {
+        {"Load increments", std::to_string(f.steps)},
+        {"Seat solver", "displacement control (Batoz-Dhatt), Newton"},
+        {"Outcome", f.diverged ? "diverged: " + f.divergence_message : "completed"},
+    }));
+  } else s.blocks.push_back(key_value_table("Solver", {
       {"Accepted steps", std::to_string(f.steps)},
       {"Rejected steps", std::to_string(f.rejected_steps)},
       {"Seat steps under lagged loads", std::to_string(f.seat_lagged_solves)},

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fe_run_util.h"
+#include "sim/core/units.h"
 #include "sim/io/recording_io.h"
 
 namespace {
@@ -91,6 +92,36 @@ TEST(StaticCollapseRun, DrivingASupportedNodeIsAnInputError) {
   EXPECT_NE(r.output.find("seat.static_collapse.node"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
   fs::remove_all(dir);
+}
+
+// samples/far25-561-static-forward: the CAMI triple seat under the 14 CFR 25.561 forward 9 g
+// ultimate loads of three 170 lb occupants (the reference loads are the ultimate loads). The EAs
+// must start stroking at their set loads (2 %: one 0.05 in increment of load change, as the
+// dynamic CAMI check), which the ultimate load exceeds (4,590 lbf against 1,400 + 2,800 in the EA
+// diagonals), and the stroking seat must still carry the ultimate load (λ ≥ 1) within 3 in.
+TEST(StaticCollapseRun, TripleSeatCarriesTheForwardUltimateLoadWhileItsAbsorbersStroke) {
+  const fs::path out = fs::temp_directory_path() / ("seatsim_561_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const CommandResult r = run_seatsim("--quiet run " + quoted(sample_deck("far25-561-static-forward")) + " -o " +
+                                      quoted(out.string()) + " --no-frames --no-report");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const sim::Recording rec = sim::read_recording(out);
+  fs::remove_all(out);
+  ASSERT_FALSE(rec.facts.diverged) << rec.facts.divergence_message;
+  ASSERT_TRUE(rec.facts.static_collapse.has_value());
+  EXPECT_GE(rec.facts.static_collapse->limit_load_factor, 1.0);
+  const sim::Channel* lambda = rec.find("seat.static.load_factor");
+  ASSERT_NE(lambda, nullptr);
+  for (const auto& [element, set_load] : {std::pair{"e21", 1400.0}, std::pair{"e24", 2800.0}}) {
+    const sim::Channel* stroke = rec.find(std::string("seat.absorber.") + element + ".stroke");
+    const sim::Channel* force = rec.find(std::string("seat.absorber.") + element + ".force");
+    ASSERT_TRUE(stroke && force) << element;
+    size_t k = 0;
+    while (k < stroke->values.size() && stroke->values[k] <= 1e-5) ++k;
+    ASSERT_LT(k, stroke->values.size()) << element << " never strokes";
+    EXPECT_NEAR(std::abs(force->values[k]), set_load * sim::kPoundForce, 0.02 * set_load * sim::kPoundForce) << element;
+    EXPECT_LT(lambda->values[k], 1.0) << element << " strokes only above the ultimate load";
+  }
 }
 
 }  // namespace
