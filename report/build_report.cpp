@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <regex>
 #include <set>
@@ -354,9 +355,14 @@ Section time_history_section(const sim::Recording& rec, const ReportOptions& opt
     t.widths = {2.8, 1.1, 0.9, 0.9};
     t.numeric = {false, false, true, true};
     for (const sim::Channel* ch : rest) {
+      // NaN marks samples without a value (an impact-prediction gap out of range): not a peak.
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (double v : ch->values)
+        if (!std::isnan(v)) lo = std::min(lo, v), hi = std::max(hi, v);
       if (ch->values.empty()) continue;
-      const auto [lo, hi] = std::minmax_element(ch->values.begin(), ch->values.end());
-      t.rows.push_back({{ch->name}, {ch->group}, {display_value(*lo, ch->unit, units)}, {display_value(*hi, ch->unit, units)}});
+      const bool none = !(lo <= hi);  // every sample NaN
+      t.rows.push_back({{ch->name}, {ch->group}, {none ? "—" : display_value(lo, ch->unit, units)},
+                        {none ? "—" : display_value(hi, ch->unit, units)}});
       t.row_fail.push_back(false);
     }
     if (!t.rows.empty()) s.blocks.push_back(t);

@@ -1,5 +1,7 @@
 #include "sim/solver/recorder.h"
 
+#include <limits>
+
 #include "sim/fe/queries.h"
 #include "sim/multibody/accelerometer.h"
 #include "sim/multibody/energy.h"
@@ -27,6 +29,21 @@ std::pair<Vector3d, Vector3d> load_cell(const State& s, const LoadCellModel& c) 
   if (c.mount_is_child) F_W = -F_W, M_W = -M_W;  // the child (mount) acts on the parent
   const Eigen::Matrix3d R_WL = s.data.X_WB[c.mount_body].R() * c.R_BL;
   return {R_WL.transpose() * F_W, R_WL.transpose() * M_W};
+}
+
+// The signed gap g = −δ of a contact's closest points (m: > 0 apart, < 0 in contact), the gap
+// ImpactTracker sees. NaN where the pair has no closest point (ContactPoint::in_range false: off a
+// finite plane's edge, behind it, or two ellipsoids beyond their bounding spheres): a value there
+// would be a distance to nothing the body can hit.
+double impact_gap(const ContactResult& r) {
+  return r.point.in_range ? -r.point.penetration : std::numeric_limits<double>::quiet_NaN();
+}
+
+// ġ = −δ̇ = n·(v_A(C) − v_B(C)) (m/s, < 0 approaching), NaN where impact_gap is: −ġ at the
+// sign change is the approach speed SOM-TA prints.
+double impact_gap_rate(const ContactResult& r) {
+  if (!r.point.in_range) return std::numeric_limits<double>::quiet_NaN();
+  return -contact::contact_velocity(r.point, r.a, r.b).penetration_rate;
 }
 
 }  // namespace
@@ -88,6 +105,11 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
       const contact::ContactPoint& p = s.contact_result[k].point;
       return p.touching() ? p.penetration : 0.0;
     });
+    if (!c.predict_impact) continue;
+    // Impact prediction (SOM-TA 4.4.1): the history the first-contact time and speed come from.
+    add(c.channel + ".gap", "m", group, "length", [k](const Model&, const State& s) { return impact_gap(s.contact_result[k]); });
+    add(c.channel + ".gap_rate", "m/s", group, "velocity",
+        [k](const Model&, const State& s) { return impact_gap_rate(s.contact_result[k]); });
   }
   for (size_t k = 0; k < m.belts.size(); ++k) {
     const BeltModel& b = m.belts[k];

@@ -7,6 +7,9 @@
 //   <occ>.<accelerometer>.position.{x,y,z}      the point in S (m)
 //   <occ>.<load cell>.force.{x,y,z}, .moment.{x,y,z}   SAE J211 signs: Fz positive in tension (N, N·m)
 //   <occ>.cushion.<ellipsoid>_<surface>.force  and  <occ>.contact.<...>.force   normal force (N)
+//   <contact>.penetration                        δ while touching, else 0 (m)
+//   <contact>.gap, .gap_rate    predict_impact pairs only: signed gap −δ (m, > 0 apart) and its
+//                               rate (m/s, < 0 approaching); NaN while the pair is out of range
 //   belt.<name>.{lap,shoulder_left,shoulder_right}.{force,strain}
 //   energy.{kinetic,potential,external_work,balance_error}                 (J)
 #include <functional>
