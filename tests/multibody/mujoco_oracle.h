@@ -7,7 +7,7 @@
 // MjcfWriter writes a Tree as MJCF: free -> freejoint, ball and flexion-torsion -> ball, cardan ->
 // hinges x, y', z'' in one body (MuJoCo composes a body's joints intrinsically), hinge/slider as
 // such, fixed -> no joint. Bodies must be in pre-order (true for the sample trees).
-// to_mujoco / from_mujoco_qacc convert the state: only the free joint differs (MuJoCo's qvel is
+// to_mujoco / from_mujoco / from_mujoco_qacc convert the state: only the free joint differs (MuJoCo's qvel is
 // (world linear velocity, local angular velocity)).
 #include <dlfcn.h>
 #include <mujoco/mujoco.h>
@@ -32,7 +32,8 @@ struct MuJoCo {
   decltype(&mj_step) step = lib ? reinterpret_cast<decltype(&mj_step)>(dlsym(lib, "mj_step")) : nullptr;
   decltype(&mj_deleteData) deleteData = lib ? reinterpret_cast<decltype(&mj_deleteData)>(dlsym(lib, "mj_deleteData")) : nullptr;
   decltype(&mj_deleteModel) deleteModel = lib ? reinterpret_cast<decltype(&mj_deleteModel)>(dlsym(lib, "mj_deleteModel")) : nullptr;
-  bool ok() const { return loadXML && makeData && forward && step && deleteData && deleteModel; }
+  decltype(&mj_name2id) name2id = lib ? reinterpret_cast<decltype(&mj_name2id)>(dlsym(lib, "mj_name2id")) : nullptr;
+  bool ok() const { return loadXML && makeData && forward && step && deleteData && deleteModel && name2id; }
 };
 
 struct MjcfWriter {
@@ -96,6 +97,21 @@ inline void to_mujoco(const Tree& t, const VecX& q, const VecX& v, mjData* d) {
     const Mat3 R = quat_from(q.data() + t.body_q_adr[b] + 3).normalized().toRotationMatrix();
     const Vec3 vw = R * v.segment<3>(a + 3);
     for (int k = 0; k < 3; ++k) { d->qvel[a + k] = vw[k]; d->qvel[a + 3 + k] = v[a + k]; }
+  }
+}
+// MuJoCo (qpos, qvel) -> seatsim (q, v), the inverse of to_mujoco.
+inline void from_mujoco(const Tree& t, const mjData* d, VecX& q, VecX& v) {
+  q.resize(t.nq);
+  v.resize(t.nv);
+  for (int i = 0; i < t.nq; ++i) q[i] = d->qpos[i];
+  for (int i = 0; i < t.nv; ++i) v[i] = d->qvel[i];
+  for (int b = 0; b < t.nbody; ++b) {
+    if (!std::holds_alternative<JointFree>(t.body_joint[b])) continue;
+    const int a = t.body_v_adr[b];
+    const Mat3 R = quat_from(q.data() + t.body_q_adr[b] + 3).normalized().toRotationMatrix();
+    const Vec3 vw(d->qvel[a], d->qvel[a + 1], d->qvel[a + 2]);
+    v.segment<3>(a) = Vec3(d->qvel[a + 3], d->qvel[a + 4], d->qvel[a + 5]);
+    v.segment<3>(a + 3) = R.transpose() * vw;
   }
 }
 inline VecX from_mujoco_qacc(const Tree& t, const VecX& q, const VecX& v, const mjData* d) {
