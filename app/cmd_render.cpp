@@ -1,9 +1,23 @@
 // seatsim render OUT: draw frames again from a finished run's recorded snapshots.
+#include <future>
+#include <iostream>
+
 #include "app/command.h"
 #include "app/outputs.h"
 #include "sim/io/recording_io.h"
 
 namespace app {
+namespace {
+
+// animation.glb is a function of recording.json alone: one written after it is kept.
+bool animation_up_to_date(const std::filesystem::path& out_dir) {
+  std::error_code ec_glb, ec_json;
+  const auto glb = std::filesystem::last_write_time(out_dir / "animation.glb", ec_glb);
+  const auto json = std::filesystem::last_write_time(out_dir / "recording.json", ec_json);
+  return !ec_glb && !ec_json && glb >= json;
+}
+
+}  // namespace
 
 void add_render_command(CLI::App& root, const GlobalOptions& global, int& exit_code) {
   struct Args {
@@ -21,13 +35,19 @@ void add_render_command(CLI::App& root, const GlobalOptions& global, int& exit_c
   cmd->add_option("--threads", a->threads, "Render threads (0: one per core)");
   cmd->callback([a, &global, &exit_code] {
     exit_code = guarded([&] {
-      const sim::Recording rec = sim::read_recording(a->out);
       OutputOptions o;
       o.report = false;
       o.threads = a->threads;
       o.width = a->width;
       o.height = a->height;
       o.quiet = global.quiet;
+      o.animation = !animation_up_to_date(a->out);
+      // The GL contexts (and their shader compiling) need no recording: made on another core
+      // while this one reads it.
+      const render::RenderOptions wanted = render_options(o);
+      std::future<render::RenderContexts> contexts =
+          std::async(std::launch::async, [wanted] { return render::make_render_contexts(wanted); });
+      const sim::Recording rec = sim::read_recording(a->out, {.channels = false});  // frames need no channels
       for (const std::string& name : a->views) {
         sim::ViewSpec v;
         bool found = false;
@@ -36,7 +56,9 @@ void add_render_command(CLI::App& root, const GlobalOptions& global, int& exit_c
         if (!found) v.name = name, v.preset = name;
         o.views.push_back(v);
       }
-      write_products(rec, a->out, o);
+      render::RenderContexts ready = contexts.get();
+      write_products(rec, a->out, o, &ready);
+      if (!o.animation && !o.quiet) std::cerr << "seatsim: kept animation.glb (newer than recording.json)\n";
       return kExitOk;
     });
   });

@@ -3,13 +3,12 @@
 #include <iostream>
 
 #include "app/minimum_pulse.h"
-#include "render/render_recording.h"
 #include "report/report.h"
 #include "seatsim/version.h"
 
 namespace app {
 
-void write_products(const sim::Recording& rec, const std::filesystem::path& out_dir, const OutputOptions& o) {
+render::RenderOptions render_options(const OutputOptions& o) {
   render::RenderOptions ro;
   ro.threads = o.threads;
   ro.views = o.views;
@@ -19,7 +18,12 @@ void write_products(const sim::Recording& rec, const std::filesystem::path& out_
   ro.strips = o.frames;
   ro.gltf = o.animation;
   ro.program_version = seatsim::kVersion;
-  const render::RenderResult rr = render::render_recording(rec, out_dir, ro);
+  return ro;
+}
+
+void write_products(const sim::Recording& rec, const std::filesystem::path& out_dir, const OutputOptions& o,
+                    render::RenderContexts* contexts) {
+  const render::RenderResult rr = render::render_recording(rec, out_dir, render_options(o), contexts);
   if (!o.quiet) std::cerr << "seatsim: " << render::describe(rr) << "\n";
   if (!o.report) return;
   report::ReportOptions po;

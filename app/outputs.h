@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "render/render_recording.h"
 #include "sim/core/recording.h"
 #include "sim/core/view.h"
 
@@ -21,8 +22,13 @@ struct OutputOptions {
   bool quiet = false;
 };
 
-// Renders and reports into out_dir; prints one line per product unless quiet.
-void write_products(const sim::Recording& rec, const std::filesystem::path& out_dir, const OutputOptions& options);
+// What render/ is asked for by these options.
+render::RenderOptions render_options(const OutputOptions& options);
+
+// Renders and reports into out_dir; prints one line per product unless quiet. `contexts`: GL
+// contexts made ahead by render::make_render_contexts(render_options(options)), or nullptr.
+void write_products(const sim::Recording& rec, const std::filesystem::path& out_dir, const OutputOptions& options,
+                    render::RenderContexts* contexts = nullptr);
 
 // Number of failed criteria of a Recording.
 int failed_criteria(const sim::Recording& rec);

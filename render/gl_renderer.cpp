@@ -85,6 +85,30 @@ GLuint compile(GLenum kind, const char* source) {
   return s;
 }
 
+// One line and one triangle of each batch: drawn once by create() so that llvmpipe compiles the
+// shader variants of every state a frame uses (about 80 ms a context, measured on the CAMI
+// frames) there, where a caller may overlap it with other work, and not in the first frame.
+DrawList warm_up_list() {
+  DrawList list;
+  const Eigen::Vector3d a(-2, 0, -2), b(2, 0, -2), c(-2, 0, 2), d(2, 0, 2);  // covers the view: whole tiles too
+  const Eigen::Vector3d corners[4] = {a, b, d, c}, reversed[4] = {a, c, d, b};  // one of them faces the camera
+  add_quad(list.solid, corners, Rgba{200, 0, 0, 255});
+  add_quad(list.solid, reversed, Rgba{200, 0, 0, 255});
+  add_quad(list.opaque, corners, Rgba{0, 200, 0, 255});
+  add_quad(list.translucent, corners, Rgba{0, 0, 200, 100});
+  add_line(list.lines, a, d, Rgba{90, 90, 90, 255});
+  return list;
+}
+
+Camera warm_up_camera() {
+  Camera camera;
+  camera.eye = Eigen::Vector3d(0.3, 3, 0.2);
+  camera.target = Eigen::Vector3d(0.3, 0, 0.2);
+  camera.width = 128;  // more than one 64 x 64 llvmpipe tile each way: a smaller one compiles other variants
+  camera.height = 128;
+  return camera;
+}
+
 }  // namespace
 
 struct GlRenderer::Impl {
@@ -208,7 +232,9 @@ std::unique_ptr<GlRenderer> GlRenderer::create(int samples, std::string* why_not
   }
   impl->build_pipeline();
   Impl::release();
-  return std::unique_ptr<GlRenderer>(new GlRenderer(std::move(impl)));
+  std::unique_ptr<GlRenderer> gl(new GlRenderer(std::move(impl)));
+  gl->draw(warm_up_list(), warm_up_camera(), Rgba{});
+  return gl;
 }
 
 std::string GlRenderer::renderer_name() const {

@@ -18,6 +18,8 @@ bool gl_compiled_in();
 class GlRenderer {
  public:
   // samples: 0 or 1 for none, else 2 or 4. nullptr, with `why_not` set, when GL is unavailable.
+  // Draws one small frame of every kind of primitive, so that llvmpipe's shader compiling is done
+  // here and not in the first real frame.
   static std::unique_ptr<GlRenderer> create(int samples, std::string* why_not);
   ~GlRenderer();
   GlRenderer(const GlRenderer&) = delete;

@@ -37,9 +37,12 @@ void remove_old_frames(const std::filesystem::path& folder) {
   for (const auto& p : old) std::filesystem::remove(p, ec);
 }
 
+int requested_threads(const RenderOptions& options) {
+  return options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 int thread_count(const RenderOptions& options, size_t tasks) {
-  int n = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return static_cast<int>(std::min<size_t>(static_cast<size_t>(n), std::max<size_t>(tasks, 1)));
+  return static_cast<int>(std::min<size_t>(static_cast<size_t>(requested_threads(options)), std::max<size_t>(tasks, 1)));
 }
 
 // llvmpipe gives every context its own rasteriser threads, one per core unless LP_NUM_THREADS
@@ -56,7 +59,27 @@ struct Task {
   size_t frame;
 };
 
+// n contexts, or none and why not.
+RenderContexts create_contexts(int n, int msaa_samples) {
+  prefer_inline_rasteriser(n);
+  RenderContexts made;
+  for (int t = 0; t < n; ++t) {
+    auto gl = GlRenderer::create(msaa_samples, &made.why_not);
+    if (!gl) {
+      made.gl.clear();
+      return made;
+    }
+    made.gl.push_back(std::move(gl));
+  }
+  return made;
+}
+
 }  // namespace
+
+RenderContexts make_render_contexts(const RenderOptions& options) {
+  if ((!options.frames && !options.strips) || !options.use_gl || !gl_compiled_in()) return {};
+  return create_contexts(requested_threads(options), options.msaa_samples);
+}
 
 std::vector<sim::ViewSpec> resolve_views(const sim::Recording& rec, const RenderOptions& options) {
   std::vector<sim::ViewSpec> views = !options.views.empty() ? options.views : rec.scene.views;
@@ -109,7 +132,7 @@ FramePixels render_frame(GlRenderer& gl, const ViewPlan& plan, const sim::Record
 }
 
 RenderResult render_recording(const sim::Recording& rec, const std::filesystem::path& out_dir,
-                              const RenderOptions& options) {
+                              const RenderOptions& options, RenderContexts* ready) {
   RenderResult result;
   // The animation holds the occupants' ellipsoids and the surfaces (not yet the seat beams): a
   // seat-only run has nothing for it.
@@ -136,21 +159,19 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
   std::vector<Task> tasks;
   for (size_t v = 0; v < plans.size(); ++v)
     for (size_t f = 0; f < n_frames; ++f) tasks.push_back({v, f});
-  const int n_threads = thread_count(options, tasks.size());
 
-  // Contexts made here, used on the workers (a context may move between threads).
-  prefer_inline_rasteriser(n_threads);
-  std::vector<std::unique_ptr<GlRenderer>> contexts;
-  for (int t = 0; t < n_threads; ++t) {
-    std::string why_not;
-    auto gl = GlRenderer::create(options.msaa_samples, &why_not);
-    if (!gl) {
-      result.frames_skipped = true;
-      result.skip_reason = "frames skipped: " + why_not;
-      return result;
-    }
-    contexts.push_back(std::move(gl));
+  // Contexts made here or by the caller, used on the workers (a context may move between threads).
+  const bool given = ready && (!ready->gl.empty() || !ready->why_not.empty());
+  RenderContexts made;
+  if (!given) made = create_contexts(thread_count(options, tasks.size()), options.msaa_samples);
+  RenderContexts& available = given ? *ready : made;
+  if (available.gl.empty()) {
+    result.frames_skipped = true;
+    result.skip_reason = "frames skipped: " + available.why_not;
+    return result;
   }
+  std::vector<std::unique_ptr<GlRenderer>>& contexts = available.gl;
+  const int n_threads = static_cast<int>(std::min<size_t>(contexts.size(), std::max<size_t>(tasks.size(), 1)));
   result.renderer = contexts.front()->renderer_name();
 
   for (const auto& p : plans) {

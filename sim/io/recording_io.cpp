@@ -90,7 +90,7 @@ void write_recording(const Recording& r, const std::filesystem::path& out_dir) {
   write_file_atomic(out_dir / "recording.json", j.dump(1) + "\n");
 }
 
-Recording read_recording(const std::filesystem::path& out_dir) {
+Recording read_recording(const std::filesystem::path& out_dir, const RecordingParts& parts) {
   const std::filesystem::path json_path = out_dir / "recording.json";
   std::ifstream in(json_path);
   if (!in) throw InputError({json_path.string()}, "", "cannot open (is " + out_dir.string() + " the output of `seatsim run`?)");
@@ -107,6 +107,7 @@ Recording read_recording(const std::filesystem::path& out_dir) {
   } catch (const std::exception& e) {
     throw InputError({json_path.string()}, "", std::string("cannot read the recording: ") + e.what());
   }
+  if (!parts.channels) return r;
   for (const auto& g : j.at("channel_groups")) {
     const std::string group = g.at("group");
     const std::filesystem::path csv = out_dir / "channels" / (group + ".csv");
