@@ -1,5 +1,7 @@
 #include "app/outputs.h"
 
+#include <malloc.h>
+
 #include <iostream>
 
 #include "app/minimum_pulse.h"
@@ -21,8 +23,23 @@ render::RenderOptions render_options(const OutputOptions& o) {
   return ro;
 }
 
+namespace {
+
+// A frame's buffers (image, Cairo surface, zlib state: 0.3-2 MB each, at 800 x 600) are freed
+// after every frame. By default glibc hands blocks that large back to the kernel and the next frame
+// faults them in again: 70,000 page faults and 0.3 s of system time for the 122 CAMI frames.
+// Kept in the heap it is 32,000 and 0.1 s (docs/performance.md). The process holds a few frames'
+// worth of memory more.
+void keep_freed_frame_buffers() {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest; bigger blocks are still mapped
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
+
+}  // namespace
+
 void write_products(const sim::Recording& rec, const std::filesystem::path& out_dir, const OutputOptions& o,
                     render::RenderContexts* contexts) {
+  keep_freed_frame_buffers();
   const render::RenderResult rr = render::render_recording(rec, out_dir, render_options(o), contexts);
   if (!o.quiet) std::cerr << "seatsim: " << render::describe(rr) << "\n";
   if (!o.report) return;
