@@ -2,6 +2,8 @@
 // counts, the skip path without GL, and a plausible picture (not black, not empty, not cropped).
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "image_checks.h"
 #include "render/palette.h"
 #include "render/render_recording.h"
@@ -162,6 +164,52 @@ TEST_F(WithGl, TwoRunsAreByteIdenticalAndThreadCountDoesNotMatter) {
     ++compared;
   }
   EXPECT_EQ(compared, 2u * (6 + 1) + 1);  // frames and a strip per view, and the animation
+}
+
+// `seatsim render` makes its contexts on another thread while it reads the recording, one per
+// requested thread whatever the number of frames: the files are the same as with contexts made
+// inside render_recording.
+TEST_F(WithGl, ContextsMadeAheadOnAnotherThreadGiveTheSameFiles) {
+  sim::Recording rec = render_test::seated_recording(3);
+  rec.scene.views = two_views();
+  render::RenderOptions options = small_options();
+  options.threads = 2;
+  const fs::path inside = output_dir("ahead_inside"), ahead = output_dir("ahead_made");
+  render::render_recording(rec, inside, options);
+  render::RenderContexts made;
+  std::thread maker([&] { made = render::make_render_contexts(options); });
+  maker.join();
+  ASSERT_EQ(made.gl.size(), 2u) << made.why_not;
+  const render::RenderResult r = render::render_recording(rec, ahead, options, &made);
+  EXPECT_FALSE(r.frames_skipped) << r.skip_reason;
+  EXPECT_TRUE(made.gl.empty());  // destroyed once the frames are drawn, before any child process
+  size_t compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(inside)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), inside);
+    EXPECT_EQ(file_bytes(e.path()), file_bytes(ahead / rel)) << rel;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 2u * (3 + 1) + 1);
+
+  // More contexts than frames: the spare ones stay unused.
+  rec.snapshots.resize(1);
+  rec.scene.views.resize(1);
+  options.threads = 3;
+  made = render::make_render_contexts(options);
+  ASSERT_EQ(made.gl.size(), 3u);
+  EXPECT_EQ(render::render_recording(rec, output_dir("ahead_spare"), options, &made).frames_written, 1u);
+}
+
+TEST(RenderRecording, NoContextsAreMadeAheadWhenNoFramesAreWanted) {
+  render::RenderOptions options = small_options();
+  options.frames = options.strips = false;
+  const render::RenderContexts none = render::make_render_contexts(options);
+  EXPECT_TRUE(none.gl.empty());
+  EXPECT_TRUE(none.why_not.empty());
+  options = small_options();
+  options.use_gl = false;
+  EXPECT_TRUE(render::make_render_contexts(options).gl.empty());
 }
 
 TEST_F(WithGl, FramesChangeAsTheOccupantMoves) {
