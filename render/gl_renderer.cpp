@@ -30,6 +30,8 @@ Image GlRenderer::draw(const DrawList&, const Camera&, Rgba) {
 
 std::string GlRenderer::renderer_name() const { return "none"; }
 
+void GlRenderer::prepare(int, int) {}
+
 #else
 
 bool gl_compiled_in() { return true; }
@@ -85,9 +87,8 @@ GLuint compile(GLenum kind, const char* source) {
   return s;
 }
 
-// One line and one triangle of each batch: drawn once by create() so that llvmpipe compiles the
-// shader variants of every state a frame uses (about 80 ms a context, measured on the CAMI
-// frames) there, where a caller may overlap it with other work, and not in the first frame.
+// One line and one triangle of each batch, drawn by prepare() so that llvmpipe compiles the
+// shader variants of every state a frame uses.
 DrawList warm_up_list() {
   DrawList list;
   const Eigen::Vector3d a(-2, 0, -2), b(2, 0, -2), c(-2, 0, 2), d(2, 0, 2);  // covers the view: whole tiles too
@@ -104,8 +105,6 @@ Camera warm_up_camera() {
   Camera camera;
   camera.eye = Eigen::Vector3d(0.3, 3, 0.2);
   camera.target = Eigen::Vector3d(0.3, 0, 0.2);
-  camera.width = 128;  // more than one 64 x 64 llvmpipe tile each way: a smaller one compiles other variants
-  camera.height = 128;
   return camera;
 }
 
@@ -232,9 +231,14 @@ std::unique_ptr<GlRenderer> GlRenderer::create(int samples, std::string* why_not
   }
   impl->build_pipeline();
   Impl::release();
-  std::unique_ptr<GlRenderer> gl(new GlRenderer(std::move(impl)));
-  gl->draw(warm_up_list(), warm_up_camera(), Rgba{});
-  return gl;
+  return std::unique_ptr<GlRenderer>(new GlRenderer(std::move(impl)));
+}
+
+void GlRenderer::prepare(int width, int height) {
+  Camera camera = warm_up_camera();
+  camera.width = width;
+  camera.height = height;
+  draw(warm_up_list(), camera, Rgba{});
 }
 
 std::string GlRenderer::renderer_name() const {

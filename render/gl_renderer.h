@@ -18,9 +18,13 @@ bool gl_compiled_in();
 class GlRenderer {
  public:
   // samples: 0 or 1 for none, else 2 or 4. nullptr, with `why_not` set, when GL is unavailable.
-  // Draws one small frame of every kind of primitive, so that llvmpipe's shader compiling is done
-  // here and not in the first real frame.
   static std::unique_ptr<GlRenderer> create(int samples, std::string* why_not);
+
+  // Draws a frame of every kind of primitive at width x height, so that what llvmpipe does once
+  // (compiling the shader variants: about 60 ms; and the first frame of a size: 20 ms at
+  // 80 x 60, 60-90 ms at 800 x 600) is done now, not in the first real frame. A caller may do it
+  // while it does something else (seatsim render: while it reads the recording).
+  void prepare(int width, int height);
   ~GlRenderer();
   GlRenderer(const GlRenderer&) = delete;
   GlRenderer& operator=(const GlRenderer&) = delete;

@@ -78,7 +78,24 @@ RenderContexts create_contexts(int n, int msaa_samples) {
 
 RenderContexts make_render_contexts(const RenderOptions& options) {
   if ((!options.frames && !options.strips) || !options.use_gl || !gl_compiled_in()) return {};
-  return create_contexts(requested_threads(options), options.msaa_samples);
+  RenderContexts made = create_contexts(requested_threads(options), options.msaa_samples);
+  // Prepared side by side, one thread a context (a context is used by one thread at a time).
+  const sim::ViewSpec default_view;
+  const int width = options.width.value_or(default_view.width), height = options.height.value_or(default_view.height_px);
+  std::vector<std::exception_ptr> errors(made.gl.size());
+  std::vector<std::thread> preparing;
+  for (size_t t = 0; t < made.gl.size(); ++t)
+    preparing.emplace_back([&, t] {
+      try {
+        made.gl[t]->prepare(width, height);
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    });
+  for (auto& th : preparing) th.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return made;
 }
 
 std::vector<sim::ViewSpec> resolve_views(const sim::Recording& rec, const RenderOptions& options) {

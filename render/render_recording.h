@@ -72,16 +72,20 @@ FramePixels render_frame(GlRenderer& gl, const ViewPlan& plan, const sim::Record
 // animation.glb", or the skip reason, plus any warnings.
 std::string describe(const RenderResult& result);
 
-// GL contexts made before the Recording is at hand, so that a caller can make them (about 50 ms
-// each, shader compiling included) on another thread while it reads the recording.
+// GL contexts made before the Recording is at hand, so that a caller can make them (about 150 ms
+// of CPU each at 800 x 600, llvmpipe's one-time work included) on another thread while it reads
+// the recording.
 struct RenderContexts {
   std::vector<std::unique_ptr<GlRenderer>> gl;  // one per render thread
   std::string why_not;                          // why none could be made (frames are then skipped)
 };
 
 // The contexts render_recording would make for `options`: one per render thread (threads resolved
-// as render_recording does, before the number of frames is known). None, and no why_not, when no
-// frames are wanted or this build has no GL: render_recording then decides as without them.
+// as render_recording does, before the number of frames is known), each prepared
+// (GlRenderer::prepare) for frames of options.width x options.height, or ViewSpec's default
+// 800 x 600 where not set: frames of another size pay llvmpipe's first frame of a size again.
+// None, and no why_not, when no frames are wanted or this build has no GL: render_recording then
+// decides as without them.
 RenderContexts make_render_contexts(const RenderOptions& options);
 
 // `contexts`: made by make_render_contexts for these options, or nullptr to make them here.
