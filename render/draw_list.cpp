@@ -109,6 +109,42 @@ void add_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::
   add_ellipsoid_rows(batch, p, R, semi_axes, colour, stacks, stacks, slices);
 }
 
+void add_ellipsoid_fitted(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                          const Eigen::Vector3d& semi_axes, Rgba colour, int stacks, double equator_radius_px,
+                          int min_slices, int max_slices) {
+  const Eigen::Matrix3d M = R * semi_axes.asDiagonal();
+  const Eigen::Matrix3d N = R * semi_axes.cwiseInverse().asDiagonal();
+  // Parallel i: its first vertex and its slice count (0 at a pole: one vertex). Each parallel
+  // repeats its first vertex at phi = 2 pi, so the stitching below never wraps.
+  std::vector<uint32_t> first(stacks + 1);
+  std::vector<int> slices(stacks + 1);
+  for (int i = 0; i <= stacks; ++i) {
+    const double theta = sim::kPi * i / stacks;  // from the +z pole
+    const bool pole = i == 0 || i == stacks;
+    slices[i] = pole ? 0 : silhouette_slices(equator_radius_px * std::sin(theta), min_slices, max_slices);
+    first[i] = static_cast<uint32_t>(batch.vertices.size());
+    for (int j = 0; j <= slices[i]; ++j) {
+      const double phi = pole ? 0.0 : 2.0 * sim::kPi * j / slices[i];
+      const Eigen::Vector3d u(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      push(batch, p + M * u, (N * u).normalized(), colour);
+    }
+  }
+  // Between parallels A (nearer the +z pole) and B: walk both by increasing phi, each step a
+  // triangle to the next vertex of the parallel whose next vertex comes first (ties: A's), wound
+  // as add_ellipsoid_rows's: (A_j, B_k, A_j+1) or (A_j, B_k, B_k+1).
+  for (int i = 0; i < stacks; ++i) {
+    const long na = slices[i], nb = slices[i + 1];
+    long ja = 0, jb = 0;
+    while (ja < na || jb < nb) {
+      const uint32_t a = first[i] + static_cast<uint32_t>(ja), b = first[i + 1] + static_cast<uint32_t>(jb);
+      // A's next phi (ja + 1)/na against B's (jb + 1)/nb, compared exactly in integers.
+      const bool advance_a = jb == nb || (ja < na && (ja + 1) * nb <= (jb + 1) * na);
+      if (advance_a) tri(batch, a, b, a + 1), ++ja;
+      else tri(batch, a, b, b + 1), ++jb;
+    }
+  }
+}
+
 void add_tube(TriangleBatch& batch, const std::vector<Eigen::Vector3d>& path, double radius, Rgba colour, int sides) {
   if (path.size() < 2) return;
   const size_t n = path.size();

@@ -47,6 +47,16 @@ int silhouette_slices(double radius_px, int min_slices, int max_slices);
 void add_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
                    const Eigen::Vector3d& semi_axes, Rgba colour, int stacks = 16, int slices = 32);
 
+// The same ellipsoid with each parallel stepped for its own size: parallel i (polar angle
+// θ = π·i/stacks) is an ellipse of semi-axes a·sinθ, b·sinθ, so it gets
+// silhouette_slices(equator_radius_px·sinθ, min_slices, max_slices) slices and its chords depart
+// from it by at most kSilhouetteTolerancePx, as the equator's do: fewer than the equator's near
+// the poles. Neighbouring parallels are stitched in order of longitude. Same vertices' form,
+// normals and winding as add_ellipsoid; `equator_radius_px` is max(a, b) in pixels.
+void add_ellipsoid_fitted(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                          const Eigen::Vector3d& semi_axes, Rgba colour, int stacks, double equator_radius_px,
+                          int min_slices, int max_slices);
+
 // A tube of `radius` along the polyline (rotation-minimising frames), with round joints at its
 // ends so that consecutive beam elements meet without gaps: a half-sphere beyond each end (the
 // tube itself holds the other half when its end segment is at least `radius` long; a shorter

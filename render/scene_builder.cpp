@@ -17,17 +17,23 @@ int slices_for(const Camera* camera, const Eigen::Vector3d& p, double radius, in
   return silhouette_slices(radius * nearest_scale(*camera, p, radius), min_slices, max_slices);
 }
 
+// Fewest slices of a parallel (one near a pole, or the equator of an ellipsoid under 6 px): a
+// hexagon. The tolerance decides above that.
+constexpr int kParallelMinSlices = 6;
+
 void add_occupants(DrawList& list, const sim::Snapshot& snap, const SceneStyle& style, const Camera* camera) {
   for (const auto& e : snap.ellipsoids) {
-    int stacks = style.ellipsoid_stacks, slices = style.ellipsoid_slices;
-    if (camera) {
-      // Parallels are ellipses of the x and y semi-axes only; meridians span z too
-      // (silhouette_slices holds for an ellipse by its largest semi-axis).
-      const double scale = nearest_scale(*camera, e.p_WE, e.semi_axes.maxCoeff());
-      slices = silhouette_slices(e.semi_axes.head<2>().maxCoeff() * scale, 12, 64);
-      stacks = silhouette_slices(e.semi_axes.maxCoeff() * scale, 12, 64) / 2;
+    if (!camera) {
+      add_ellipsoid(list.solid, e.p_WE, e.R_WE, e.semi_axes, region_colour(e.region), style.ellipsoid_stacks,
+                    style.ellipsoid_slices);
+      continue;
     }
-    add_ellipsoid(list.solid, e.p_WE, e.R_WE, e.semi_axes, region_colour(e.region), stacks, slices);
+    // Parallels are ellipses of the x and y semi-axes only, each stepped for its own size;
+    // meridians span z too (silhouette_slices holds for an ellipse by its largest semi-axis).
+    const double scale = nearest_scale(*camera, e.p_WE, e.semi_axes.maxCoeff());
+    const int stacks = silhouette_slices(e.semi_axes.maxCoeff() * scale, 12, 64) / 2;
+    add_ellipsoid_fitted(list.solid, e.p_WE, e.R_WE, e.semi_axes, region_colour(e.region), stacks,
+                         e.semi_axes.head<2>().maxCoeff() * scale, kParallelMinSlices, 64);
   }
   if (!style.joints) return;
   constexpr double kJointRadius = 0.012;  // m

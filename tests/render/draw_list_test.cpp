@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "render/draw_list.h"
 #include "render/grid.h"
@@ -166,4 +168,85 @@ TEST(DrawList, SilhouetteSlicesKeepTheOutlineWithinTheTolerance) {
   // The fixed 32 slices of before hold the tolerance up to r = 0.25 / (1 − cos(π/32)) = 51.9 px.
   EXPECT_EQ(render::silhouette_slices(51.0, 12, 64), 32);
   EXPECT_EQ(render::silhouette_slices(53.0, 12, 64), 34);
+}
+
+namespace {
+
+// add_ellipsoid_fitted: a big ellipsoid (equator 120 px), rotated.
+struct FittedEllipsoid {
+  Eigen::Vector3d p{0.1, -0.2, 0.3}, semi{0.12, 0.08, 0.2};
+  Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  double equator_px = 120.0;
+  int stacks = 24;
+  render::TriangleBatch batch;
+  FittedEllipsoid() { render::add_ellipsoid_fitted(batch, p, R, semi, {1, 2, 3, 255}, stacks, equator_px, 6, 64); }
+  // u of a vertex: its point on the unit sphere.
+  Eigen::Vector3d u(const render::Vertex& v) const { return semi.cwiseInverse().asDiagonal() * (R.transpose() * (pos(v) - p)); }
+};
+
+}  // namespace
+
+TEST(DrawList, FittedEllipsoidVerticesAndNormalsAreOnTheEllipsoidAndItsTrianglesFaceOutwards) {
+  const FittedEllipsoid e;
+  for (const auto& v : e.batch.vertices) {
+    EXPECT_NEAR(e.u(v).norm(), 1.0, 1e-6);  // float positions: ~1e-7 m of 0.1 m
+    const Eigen::Vector3d g = (e.R * e.semi.cwiseInverse().cwiseAbs2().asDiagonal() * e.R.transpose() * (pos(v) - e.p)).normalized();
+    EXPECT_GT(nrm(v).dot(g), 1.0 - 1e-5);
+  }
+  for (uint32_t i : e.batch.indices) EXPECT_LT(i, e.batch.vertices.size());
+  expect_wound_outwards(e.batch);
+}
+
+// Stitching parallels of different slice counts must leave no hole and no overlap: every edge
+// of a closed surface belongs to exactly two triangles, once in each direction. Vertices that
+// coincide (each parallel's seam vertex at phi = 0 and 2 pi) are merged by position first.
+TEST(DrawList, FittedEllipsoidIsClosed) {
+  const FittedEllipsoid e;
+  std::vector<uint32_t> id(e.batch.vertices.size());
+  for (size_t i = 0; i < id.size(); ++i) {
+    id[i] = static_cast<uint32_t>(i);
+    for (size_t k = 0; k < i; ++k)
+      if ((pos(e.batch.vertices[i]) - pos(e.batch.vertices[k])).norm() < 1e-7) {
+        id[i] = id[k];
+        break;
+      }
+  }
+  std::map<std::pair<uint32_t, uint32_t>, int> directed;
+  for (size_t t = 0; t < e.batch.indices.size(); t += 3)
+    for (int k = 0; k < 3; ++k) ++directed[{id[e.batch.indices[t + k]], id[e.batch.indices[t + (k + 1) % 3]]}];
+  for (const auto& [edge, count] : directed) {
+    EXPECT_EQ(count, 1) << "edge " << edge.first << "-" << edge.second << " used twice the same way";
+    EXPECT_EQ(directed.count({edge.second, edge.first}), 1u) << "edge " << edge.first << "-" << edge.second << " has no twin";
+  }
+  // Euler: V − E + F = 2 for a sphere.
+  std::set<uint32_t> vertices(id.begin(), id.end());
+  const long V = static_cast<long>(vertices.size()), E = static_cast<long>(directed.size()) / 2,
+             F = static_cast<long>(e.batch.triangle_count());
+  EXPECT_EQ(V - E + F, 2);
+}
+
+// Each parallel's chords stay within the tolerance (in pixels, the equator's scale), and near
+// the poles the parallels have fewer slices than the equator: fewer triangles than add_ellipsoid
+// with the equator's slices everywhere.
+TEST(DrawList, FittedEllipsoidParallelsHoldTheToleranceWithFewerTriangles) {
+  const FittedEllipsoid e;
+  const double px_per_unit = e.equator_px;  // u-space parallel radius sin(theta) <-> equator_px * sin(theta) px
+  std::map<long, std::vector<Eigen::Vector3d>> parallels;  // by polar angle step
+  for (const auto& v : e.batch.vertices) {
+    const Eigen::Vector3d u = e.u(v);
+    parallels[std::lround(std::acos(std::clamp(u.z(), -1.0, 1.0)) / sim::kPi * e.stacks)].push_back(u);
+  }
+  ASSERT_EQ(parallels.size(), static_cast<size_t>(e.stacks + 1));
+  int equator_slices = 0;
+  for (const auto& [i, ring] : parallels) {
+    if (i == 0 || i == e.stacks) continue;
+    const int n = static_cast<int>(ring.size()) - 1;  // the seam vertex is repeated
+    const double radius_px = px_per_unit * std::sin(sim::kPi * i / e.stacks);
+    EXPECT_LE(radius_px * (1 - std::cos(sim::kPi / n)), render::kSilhouetteTolerancePx + 1e-9) << "parallel " << i;
+    equator_slices = std::max(equator_slices, n);
+  }
+  EXPECT_EQ(equator_slices, render::silhouette_slices(e.equator_px, 6, 64));
+  render::TriangleBatch uv;
+  render::add_ellipsoid(uv, e.p, e.R, e.semi, {1, 2, 3, 255}, e.stacks, equator_slices);
+  EXPECT_LT(e.batch.triangle_count(), uv.triangle_count() * 9 / 10);
 }
