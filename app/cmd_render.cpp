@@ -1,5 +1,4 @@
 // seatsim render OUT: draw frames again from a finished run's recorded snapshots.
-#include <future>
 #include <iostream>
 
 #include "app/command.h"
@@ -44,9 +43,7 @@ void add_render_command(CLI::App& root, const GlobalOptions& global, int& exit_c
       o.animation = !animation_up_to_date(a->out);
       // The GL contexts (and their shader compiling) need no recording: made on another core
       // while this one reads it.
-      const render::RenderOptions wanted = render_options(o);
-      std::future<render::RenderContexts> contexts =
-          std::async(std::launch::async, [wanted] { return render::make_render_contexts(wanted); });
+      std::future<render::RenderContexts> contexts = render::start_render_contexts(render_options(o));
       const sim::Recording rec = sim::read_recording(a->out, {.channels = false});  // frames need no channels
       for (const std::string& name : a->views) {
         sim::ViewSpec v;

@@ -61,7 +61,7 @@ struct Task {
 
 // n contexts, or none and why not.
 RenderContexts create_contexts(int n, int msaa_samples) {
-  prefer_inline_rasteriser(n);
+  prefer_inline_rasteriser(n);  // a no-op when set already (start_render_contexts)
   RenderContexts made;
   for (int t = 0; t < n; ++t) {
     auto gl = GlRenderer::create(msaa_samples, &made.why_not);
@@ -96,6 +96,12 @@ RenderContexts make_render_contexts(const RenderOptions& options) {
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
   return made;
+}
+
+std::future<RenderContexts> start_render_contexts(const RenderOptions& options) {
+  if ((options.frames || options.strips) && options.use_gl && gl_compiled_in())
+    prefer_inline_rasteriser(requested_threads(options));
+  return std::async(std::launch::async, [options] { return make_render_contexts(options); });
 }
 
 std::vector<sim::ViewSpec> resolve_views(const sim::Recording& rec, const RenderOptions& options) {

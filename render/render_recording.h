@@ -3,6 +3,7 @@
 // frames/<view>/strip.png, frames/<view>/<view>.mp4 (ffmpeg on PATH), animation.glb.
 // A pure function of (Recording, options): same input, byte-identical files, any thread count.
 #include <filesystem>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -87,6 +88,11 @@ struct RenderContexts {
 // None, and no why_not, when no frames are wanted or this build has no GL: render_recording then
 // decides as without them.
 RenderContexts make_render_contexts(const RenderOptions& options);
+
+// make_render_contexts on a new thread. The environment variable llvmpipe reads (LP_NUM_THREADS,
+// see render_recording.cpp) is set first, on the calling thread, so that no other thread of the
+// caller's can be reading the environment while it changes.
+std::future<RenderContexts> start_render_contexts(const RenderOptions& options);
 
 // `contexts`: made by make_render_contexts for these options, or nullptr to make them here.
 // Contexts beyond the render threads needed are left unused.

@@ -2,8 +2,6 @@
 // counts, the skip path without GL, and a plausible picture (not black, not empty, not cropped).
 #include <gtest/gtest.h>
 
-#include <thread>
-
 #include "image_checks.h"
 #include "render/palette.h"
 #include "render/render_recording.h"
@@ -176,9 +174,7 @@ TEST_F(WithGl, ContextsMadeAheadOnAnotherThreadGiveTheSameFiles) {
   options.threads = 2;
   const fs::path inside = output_dir("ahead_inside"), ahead = output_dir("ahead_made");
   render::render_recording(rec, inside, options);
-  render::RenderContexts made;
-  std::thread maker([&] { made = render::make_render_contexts(options); });
-  maker.join();
+  render::RenderContexts made = render::start_render_contexts(options).get();
   ASSERT_EQ(made.gl.size(), 2u) << made.why_not;
   const render::RenderResult r = render::render_recording(rec, ahead, options, &made);
   EXPECT_FALSE(r.frames_skipped) << r.skip_reason;
