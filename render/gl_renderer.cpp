@@ -30,6 +30,8 @@ Image GlRenderer::draw(const DrawList&, const Camera&, Rgba) {
 
 std::string GlRenderer::renderer_name() const { return "none"; }
 
+void GlRenderer::prepare(int, int) {}
+
 #else
 
 bool gl_compiled_in() { return true; }
@@ -83,6 +85,27 @@ GLuint compile(GLenum kind, const char* source) {
     throw std::runtime_error(std::string("GlRenderer: shader compile failed: ") + log);
   }
   return s;
+}
+
+// One line and one triangle of each batch, drawn by prepare() so that llvmpipe compiles the
+// shader variants of every state a frame uses.
+DrawList warm_up_list() {
+  DrawList list;
+  const Eigen::Vector3d a(-2, 0, -2), b(2, 0, -2), c(-2, 0, 2), d(2, 0, 2);  // covers the view: whole tiles too
+  const Eigen::Vector3d corners[4] = {a, b, d, c}, reversed[4] = {a, c, d, b};  // one of them faces the camera
+  add_quad(list.solid, corners, Rgba{200, 0, 0, 255});
+  add_quad(list.solid, reversed, Rgba{200, 0, 0, 255});
+  add_quad(list.opaque, corners, Rgba{0, 200, 0, 255});
+  add_quad(list.translucent, corners, Rgba{0, 0, 200, 100});
+  add_line(list.lines, a, d, Rgba{90, 90, 90, 255});
+  return list;
+}
+
+Camera warm_up_camera() {
+  Camera camera;
+  camera.eye = Eigen::Vector3d(0.3, 3, 0.2);
+  camera.target = Eigen::Vector3d(0.3, 0, 0.2);
+  return camera;
 }
 
 }  // namespace
@@ -209,6 +232,13 @@ std::unique_ptr<GlRenderer> GlRenderer::create(int samples, std::string* why_not
   impl->build_pipeline();
   Impl::release();
   return std::unique_ptr<GlRenderer>(new GlRenderer(std::move(impl)));
+}
+
+void GlRenderer::prepare(int width, int height) {
+  Camera camera = warm_up_camera();
+  camera.width = width;
+  camera.height = height;
+  draw(warm_up_list(), camera, Rgba{});
 }
 
 std::string GlRenderer::renderer_name() const {

@@ -3,6 +3,7 @@
 // frames/<view>/strip.png, frames/<view>/<view>.mp4 (ffmpeg on PATH), animation.glb.
 // A pure function of (Recording, options): same input, byte-identical files, any thread count.
 #include <filesystem>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,7 +73,30 @@ FramePixels render_frame(GlRenderer& gl, const ViewPlan& plan, const sim::Record
 // animation.glb", or the skip reason, plus any warnings.
 std::string describe(const RenderResult& result);
 
+// GL contexts made before the Recording is at hand, so that a caller can make them (about 150 ms
+// of CPU each at 800 x 600, llvmpipe's one-time work included) on another thread while it reads
+// the recording.
+struct RenderContexts {
+  std::vector<std::unique_ptr<GlRenderer>> gl;  // one per render thread
+  std::string why_not;                          // why none could be made (frames are then skipped)
+};
+
+// The contexts render_recording would make for `options`: one per render thread (threads resolved
+// as render_recording does, before the number of frames is known), each prepared
+// (GlRenderer::prepare) for frames of options.width x options.height, or ViewSpec's default
+// 800 x 600 where not set: frames of another size pay llvmpipe's first frame of a size again.
+// None, and no why_not, when no frames are wanted or this build has no GL: render_recording then
+// decides as without them.
+RenderContexts make_render_contexts(const RenderOptions& options);
+
+// make_render_contexts on a new thread. The environment variable llvmpipe reads (LP_NUM_THREADS,
+// see render_recording.cpp) is set first, on the calling thread, so that no other thread of the
+// caller's can be reading the environment while it changes.
+std::future<RenderContexts> start_render_contexts(const RenderOptions& options);
+
+// `contexts`: made by make_render_contexts for these options, or nullptr to make them here.
+// Contexts beyond the render threads needed are left unused.
 RenderResult render_recording(const sim::Recording& rec, const std::filesystem::path& out_dir,
-                              const RenderOptions& options = {});
+                              const RenderOptions& options = {}, RenderContexts* contexts = nullptr);
 
 }  // namespace render
