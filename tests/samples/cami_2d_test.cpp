@@ -25,22 +25,15 @@ namespace {
 class CamiA83085TwoDRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    out_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
-                                     ("seatsim_cami_2d_" + std::to_string(getpid())));
-    std::filesystem::remove_all(*out_);
-    const std::string deck = (std::filesystem::path(SEATSIM_SOURCE_DIR) / "samples" / "cami-a83-085" / "deck-2d.yaml").string();
-    result_ = new CommandResult(
-        run_seatsim("--quiet run " + quoted(deck) + " -o " + quoted(out_->string()) + " --no-frames --no-report"));
-    if (std::filesystem::exists(*out_ / "recording.json")) recording_ = new sim::Recording(sim::read_recording(*out_));
+    run_ = new DeckRun(run_deck((std::filesystem::path(SEATSIM_SOURCE_DIR) / "samples" / "cami-a83-085" / "deck-2d.yaml").string()));
+    if (run_->recording) recording_ = &*run_->recording;
   }
   static void TearDownTestSuite() {
-    std::filesystem::remove_all(*out_);
-    delete recording_;
-    delete result_;
-    delete out_;
+    delete run_;
+    recording_ = nullptr;
   }
   void SetUp() override {
-    ASSERT_EQ(result_->exit_code, 0) << result_->output;
+    ASSERT_EQ(run_->result.exit_code, 0) << run_->result.output;
     ASSERT_NE(recording_, nullptr);
   }
 
@@ -50,14 +43,12 @@ class CamiA83085TwoDRun : public ::testing::Test {
     return *c;
   }
 
-  static std::filesystem::path* out_;
-  static CommandResult* result_;
-  static sim::Recording* recording_;
+  static DeckRun* run_;
+  static const sim::Recording* recording_;
 };
 
-std::filesystem::path* CamiA83085TwoDRun::out_ = nullptr;
-CommandResult* CamiA83085TwoDRun::result_ = nullptr;
-sim::Recording* CamiA83085TwoDRun::recording_ = nullptr;
+DeckRun* CamiA83085TwoDRun::run_ = nullptr;
+const sim::Recording* CamiA83085TwoDRun::recording_ = nullptr;
 
 TEST_F(CamiA83085TwoDRun, SeatDoesNotFail) {
   // SOM-TA 5.3: "the seat did not fail". A collapsing seat has no quasi-static equilibrium, so
@@ -80,15 +71,10 @@ TEST_F(CamiA83085TwoDRun, AbsorbersStrokeFromTheirSetLoads) {
   for (const auto& ea : eas) {
     const sim::Channel& stroke = channel(std::string("seat.absorber.") + ea.element + ".stroke");
     const sim::Channel& force = channel(std::string("seat.absorber.") + ea.element + ".force");
-    std::optional<double> onset;
-    double max_stroke = 0.0;
-    for (size_t k = 0; k < stroke.values.size(); ++k) {
-      max_stroke = std::max(max_stroke, std::abs(stroke.values[k]));
-      if (!onset && std::abs(stroke.values[k]) > 1e-5) onset = std::abs(force.values[k]);
-    }
-    ASSERT_TRUE(onset.has_value()) << ea.element << " never strokes";
-    EXPECT_NEAR(*onset, ea.set_load, 0.02 * ea.set_load) << ea.element;
-    EXPECT_GT(max_stroke, 1e-3) << ea.element;
+    const AbsorberOnset o = absorber_onset(stroke, force, 1e-5);
+    ASSERT_TRUE(o.force_at_onset.has_value()) << ea.element << " never strokes";
+    EXPECT_NEAR(*o.force_at_onset, ea.set_load, 0.02 * ea.set_load) << ea.element;
+    EXPECT_GT(o.max_stroke, 1e-3) << ea.element;
   }
 }
 

@@ -22,22 +22,15 @@ namespace {
 class CamiA83085Run : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    out_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
-                                     ("seatsim_fe_cami_" + std::to_string(getpid())));
-    std::filesystem::remove_all(*out_);
-    result_ = new CommandResult(
-        run_seatsim("--quiet run " + quoted(sample_deck("cami-a83-085")) + " -o " + quoted(out_->string()) +
-                    " --no-frames --no-report"));
-    if (std::filesystem::exists(*out_ / "recording.json")) recording_ = new sim::Recording(sim::read_recording(*out_));
+    run_ = new DeckRun(run_deck(sample_deck("cami-a83-085")));
+    if (run_->recording) recording_ = &*run_->recording;
   }
   static void TearDownTestSuite() {
-    std::filesystem::remove_all(*out_);
-    delete recording_;
-    delete result_;
-    delete out_;
+    delete run_;
+    recording_ = nullptr;
   }
   void SetUp() override {
-    ASSERT_EQ(result_->exit_code, 0) << result_->output;
+    ASSERT_EQ(run_->result.exit_code, 0) << run_->result.output;
     ASSERT_NE(recording_, nullptr);
   }
 
@@ -66,34 +59,22 @@ class CamiA83085Run : public ::testing::Test {
 
   // Axial force of absorber `element` (N, magnitude) at its first sample of stroke, and its largest
   // stroke (m).
-  struct Onset {
-    std::optional<double> force_at_onset;
-    double max_stroke = 0.0;
-  };
-  static Onset absorber_onset(int element) {
+  static AbsorberOnset absorber_onset(int element) {
     const sim::Channel* stroke = absorber_channel(element, "stroke");
     const sim::Channel* force = absorber_channel(element, "force");
     EXPECT_NE(stroke, nullptr) << "no stroke channel of absorber " << element << " among:\n" << channel_names();
     EXPECT_NE(force, nullptr) << "no force channel of absorber " << element;
-    Onset o;
-    if (!stroke || !force) return o;
+    if (!stroke || !force) return {};
     // 1e-5 m: well above round-off, while the 1 % stroke hardening adds only 0.01 k s = 0.3 N.
-    constexpr double kStroking = 1e-5;
-    for (size_t k = 0; k < stroke->values.size(); ++k) {
-      o.max_stroke = std::max(o.max_stroke, std::abs(stroke->values[k]));
-      if (!o.force_at_onset && std::abs(stroke->values[k]) > kStroking) o.force_at_onset = std::abs(force->values[k]);
-    }
-    return o;
+    return fe_samples::absorber_onset(*stroke, *force, 1e-5);
   }
 
-  static std::filesystem::path* out_;
-  static CommandResult* result_;
-  static sim::Recording* recording_;
+  static DeckRun* run_;
+  static const sim::Recording* recording_;
 };
 
-std::filesystem::path* CamiA83085Run::out_ = nullptr;
-CommandResult* CamiA83085Run::result_ = nullptr;
-sim::Recording* CamiA83085Run::recording_ = nullptr;
+DeckRun* CamiA83085Run::run_ = nullptr;
+const sim::Recording* CamiA83085Run::recording_ = nullptr;
 
 TEST_F(CamiA83085Run, SeatDoesNotFail) {
   // SOM-TA 5.3: "the seat did not fail". A seat that collapses makes the quasi-static seat solve
@@ -113,7 +94,7 @@ TEST_F(CamiA83085Run, AbsorbersStrokeFromTheirSetLoads) {
     double set_load;
   } eas[] = {{21, 1400 * sim::kPoundForce}, {24, 2800 * sim::kPoundForce}};
   for (const auto& ea : eas) {
-    const Onset o = absorber_onset(ea.element);
+    const AbsorberOnset o = absorber_onset(ea.element);
     ASSERT_TRUE(o.force_at_onset.has_value()) << "absorber " << ea.element << " never strokes";
     EXPECT_NEAR(*o.force_at_onset, ea.set_load, kOnsetTolerance * ea.set_load) << "absorber " << ea.element;
     EXPECT_GT(o.max_stroke, 1e-3) << "absorber " << ea.element << " strokes less than 1 mm";
@@ -147,31 +128,16 @@ TEST_F(CamiA83085Run, SeatTranslatesRatherThanYaws) {
   EXPECT_GT(translation, 3.0 * yaw_share) << "aisle " << aisle << " m, window " << window << " m";
 }
 
-// Runs a deck of tests/data/samples in a fresh temporary folder, which it removes again: the
-// command's result, the recording when one was written, and whether animation.glb was.
-struct TestDeckRun {
-  CommandResult result;
-  std::optional<sim::Recording> recording;
-  bool wrote_animation = false;
-};
-TestDeckRun run_test_deck(const std::string& file, const std::string& flags) {
-  const std::filesystem::path out = std::filesystem::temp_directory_path() /
-                                    ("seatsim_" + std::filesystem::path(file).stem().string() + "_" + std::to_string(getpid()));
-  std::filesystem::remove_all(out);
-  const std::string deck = (std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / file).string();
-  TestDeckRun run;
-  run.result = run_seatsim("--quiet run " + quoted(deck) + " -o " + quoted(out.string()) + " " + flags);
-  run.wrote_animation = std::filesystem::exists(out / "animation.glb");
-  if (std::filesystem::exists(out / "recording.json")) run.recording = sim::read_recording(out);
-  std::filesystem::remove_all(out);
-  return run;
+// Runs a deck of tests/data/samples (fe_run_util.h, run_deck).
+DeckRun run_test_deck(const std::string& file, const std::string& flags) {
+  return run_deck((std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / file).string(), flags);
 }
 
 // The coupling regression (tests/data/samples/fe_one_occupant_cami.yaml): one occupant belted to
 // the seat nodes. The staggered coupling this replaced alternated the belt and absorber loads
 // from sample to sample (1000 lbf / 0 on the belt) and ended in a failed seat solve at 0.203 s.
 TEST(CamiOneOccupantRun, SeatLoadsDoNotAlternateBetweenSamples) {
-  const TestDeckRun run = run_test_deck("fe_one_occupant_cami.yaml", "--no-frames --no-report");
+  const DeckRun run = run_test_deck("fe_one_occupant_cami.yaml", "--no-frames --no-report");
   ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
   ASSERT_TRUE(run.recording.has_value());
   const sim::Recording& rec = *run.recording;
@@ -193,7 +159,7 @@ TEST(CamiOneOccupantRun, SeatLoadsDoNotAlternateBetweenSamples) {
 // alone. With no load on the structure its support reactions balance: the forces sum to zero (to
 // the solver's residual, far below the reactions themselves), and the warp does load the seat.
 TEST(SeatOnlyRun, WarpReactionsBalance) {
-  const TestDeckRun run = run_test_deck("seat_only_warp.yaml", "");
+  const DeckRun run = run_test_deck("seat_only_warp.yaml", "");
   ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
   EXPECT_FALSE(run.wrote_animation);  // nothing to animate without occupants
   ASSERT_TRUE(run.recording.has_value());
@@ -219,7 +185,7 @@ TEST(SeatOnlyRun, WarpReactionsBalance) {
 // shift or a lost load is off by 100 N or more. The tables are in run time: half the force at
 // 5 ms, all of it at 10 ms, the moment from 10 ms.
 TEST(SeatOnlyRun, AppliedLoadsReachTheSupports) {
-  const TestDeckRun run = run_test_deck("seat_only_post_loads.yaml", "--no-frames");
+  const DeckRun run = run_test_deck("seat_only_post_loads.yaml", "--no-frames");
   ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
   ASSERT_TRUE(run.recording.has_value());
   const sim::Recording& rec = *run.recording;

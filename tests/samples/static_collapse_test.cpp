@@ -27,14 +27,11 @@ struct PortalRun {
 };
 
 PortalRun run_portal(const std::string& extra = "") {
-  const fs::path out = fs::temp_directory_path() / ("seatsim_portal_" + std::to_string(getpid()));
-  fs::remove_all(out);
-  const std::string deck = (fs::path(SEATSIM_TEST_DATA_DIR) / "samples" / "static_portal_collapse.yaml").string();
-  PortalRun r;
-  r.result = run_seatsim("--quiet run " + quoted(deck) + " -o " + quoted(out.string()) + " --no-frames " + extra);
-  if (fs::exists(out / "summary.json")) r.summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
-  if (fs::exists(out / "recording.json")) r.recording = sim::read_recording(out);
-  fs::remove_all(out);
+  DeckRun run = run_deck((fs::path(SEATSIM_TEST_DATA_DIR) / "samples" / "static_portal_collapse.yaml").string(),
+                         "--no-frames " + extra);
+  PortalRun r{run.result, {}, {}};
+  if (!run.summary.empty()) r.summary = nlohmann::json::parse(run.summary);
+  if (run.recording) r.recording = std::move(*run.recording);
   return r;
 }
 
@@ -100,13 +97,10 @@ TEST(StaticCollapseRun, DrivingASupportedNodeIsAnInputError) {
 // dynamic CAMI check), which the ultimate load exceeds (4,590 lbf against 1,400 + 2,800 in the EA
 // diagonals), and the stroking seat must still carry the ultimate load (λ ≥ 1) within 3 in.
 TEST(StaticCollapseRun, TripleSeatCarriesTheForwardUltimateLoadWhileItsAbsorbersStroke) {
-  const fs::path out = fs::temp_directory_path() / ("seatsim_561_" + std::to_string(getpid()));
-  fs::remove_all(out);
-  const CommandResult r = run_seatsim("--quiet run " + quoted(sample_deck("far25-561-static-forward")) + " -o " +
-                                      quoted(out.string()) + " --no-frames --no-report");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const sim::Recording rec = sim::read_recording(out);
-  fs::remove_all(out);
+  const DeckRun run = run_deck(sample_deck("far25-561-static-forward"));
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  ASSERT_TRUE(run.recording.has_value());
+  const sim::Recording& rec = *run.recording;
   ASSERT_FALSE(rec.facts.diverged) << rec.facts.divergence_message;
   ASSERT_TRUE(rec.facts.static_collapse.has_value());
   EXPECT_GE(rec.facts.static_collapse->limit_load_factor, 1.0);
@@ -116,11 +110,10 @@ TEST(StaticCollapseRun, TripleSeatCarriesTheForwardUltimateLoadWhileItsAbsorbers
     const sim::Channel* stroke = rec.find(std::string("seat.absorber.") + element + ".stroke");
     const sim::Channel* force = rec.find(std::string("seat.absorber.") + element + ".force");
     ASSERT_TRUE(stroke && force) << element;
-    size_t k = 0;
-    while (k < stroke->values.size() && stroke->values[k] <= 1e-5) ++k;
-    ASSERT_LT(k, stroke->values.size()) << element << " never strokes";
-    EXPECT_NEAR(std::abs(force->values[k]), set_load * sim::kPoundForce, 0.02 * set_load * sim::kPoundForce) << element;
-    EXPECT_LT(lambda->values[k], 1.0) << element << " strokes only above the ultimate load";
+    const AbsorberOnset o = absorber_onset(*stroke, *force, 1e-5);
+    ASSERT_TRUE(o.force_at_onset.has_value()) << element << " never strokes";
+    EXPECT_NEAR(*o.force_at_onset, set_load * sim::kPoundForce, 0.02 * set_load * sim::kPoundForce) << element;
+    EXPECT_LT(lambda->values[o.sample], 1.0) << element << " strokes only above the ultimate load";
   }
 }
 
