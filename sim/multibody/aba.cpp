@@ -25,11 +25,15 @@ JointMatrix inverse_spd(const JointMatrix& D) {
 }  // namespace
 
 VecX aba(const Tree& tree, const VecX& q, const VecX& v, const VecX& tau, const BodyForces& f_ext_W, TreeData& d) {
+  forward_kinematics(tree, q, v, d);
+  return aba_from_kinematics(tree, tau, f_ext_W, d);
+}
+
+VecX aba_from_kinematics(const Tree& tree, const VecX& tau, const BodyForces& f_ext_W, TreeData& d) {
   if (tau.size() != tree.nv) throw std::invalid_argument("aba: tau has the wrong size");
   if (!f_ext_W.empty() && static_cast<int>(f_ext_W.size()) != tree.nbody)
     throw std::invalid_argument("aba: f_ext_W must have nbody entries or none");
-  // Pass 1 (outward): v_i, c_i (forward_kinematics); I^A_i = I_i; p^A_i = v × I v − ᶦX₀* f_ext.
-  forward_kinematics(tree, q, v, d);
+  // Pass 1 (outward): v_i, c_i (forward_kinematics, done); I^A_i = I_i; p^A_i = v × I v − ᶦX₀* f_ext.
   for (int i = 0; i < tree.nbody; ++i) {
     const SpatialInertia& I = tree.body_inertia[i];
     d.IA[i] = I.matrix();

@@ -10,4 +10,8 @@ namespace sim::mb {
 
 VecX aba(const Tree& tree, const VecX& q, const VecX& v, const VecX& tau, const BodyForces& f_ext_W, TreeData& d);
 
+// The same with d already holding forward_kinematics at (q, v), as after a caller's own
+// position and force stages: passes 1–3 without computing the kinematics again.
+VecX aba_from_kinematics(const Tree& tree, const VecX& tau, const BodyForces& f_ext_W, TreeData& d);
+
 }  // namespace sim::mb

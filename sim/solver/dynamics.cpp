@@ -189,9 +189,8 @@ void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
   }
 }
 
-void fwd_acceleration(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
-  s.qdd = mb::aba(m.tree, q, v, s.qfrc_joint, s.f_ext_W, s.data);  // Featherstone ABA
-}
+// Featherstone's ABA on the kinematics fwd_position left in s.data for the same (q, v).
+void fwd_acceleration(const Model& m, State& s) { s.qdd = mb::aba_from_kinematics(m.tree, s.qfrc_joint, s.f_ext_W, s.data); }
 
 // Which part of the cushion reactions a seat load holds: all of it, or the elastic part alone.
 enum class CushionPart { Total, Elastic };
@@ -331,7 +330,7 @@ State::State(const Model& m)
 void evaluate(const Model& m, State& s, double t, const mb::VecX& q, const mb::VecX& v, SledMode mode) {
   fwd_position(m, s, t, q, v, mode);
   fwd_force(m, s, q, v);
-  fwd_acceleration(m, s, q, v);
+  fwd_acceleration(m, s);
 }
 
 
@@ -399,7 +398,7 @@ void accept_step(const Model& m, State& s, double dt, SledMode mode, std::option
   // The committed history changes the forces at this very state: leave the workspace as the next
   // step's first evaluation needs it (the integrator may take s.qdd instead of evaluating again).
   if (m.seat)
-    fwd_acceleration(m, s, s.mb.q, s.mb.v);  // solve_seat left positions and forces at s.mb
+    fwd_acceleration(m, s);  // solve_seat left positions and forces at s.mb
   else
     evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
 }
