@@ -42,10 +42,11 @@ occupants:
 seat:
   type: fe
   name: Stroking troop seat (after Simula PM 1047W-1), ASSUMED dimensions
-  coupling: quasi_static    # massless seat: its 6 kg (83 kg seat + occupant - 77 kg) is neglected as in SOM-TA
-  # The stroking tube (0.05 % hardening) leaves the massless seat nearly a mechanism, and the
-  # result depends on the step (issue 7 note): the extrapolated solve start fails at 0.035 s.
-  solve_start: last
+  # The seat's own mass (lumped from the element densities) moves by explicit dynamics. A massless
+  # (quasi-static, SOM-TA) seat on a stroking tube with 0.05 % hardening is nearly a mechanism:
+  # its stroke depended on the step and on the Newton path (docs/validation.md section 3); with
+  # its mass it is converged in the step.
+  coupling: dynamic
   materials:
     # Thesis App. A.2 equivalent in-plane E, 1600 kg/m^3, elastic. ASSUMED G = E/2.6: the beam
     # material is isotropic (nu = E/2G - 1 must lie in (-1, 0.5)); the laminate G values of the
@@ -161,9 +162,9 @@ solver:
   t_end: 0.15
   integrator: dopri5
   dt: 1.0e-4
-  # The FE seat is solved at the accepted steps and stands still in between: a lag of one step
-  # that the error estimate does not see. 0.1 ms (SOM-TA's smallest step) converges it
-  # (docs/solver.md, "Seat coupling and the step"); 0.5 ms moves the strokes by 9 %.
+  # The dynamic seat advances in substeps of its stable step after each occupant step and holds
+  # the occupants' loads of that step: 0.1 ms keeps the staggering error below 2 % of the stroke
+  # (0.25 ms and 0.05 ms give 30.0 and 30.6 mm; docs/validation.md section 3).
   dt_max: 1.0e-4
 
 output:

@@ -424,6 +424,8 @@ const Schema& node_schema() {
           integer("id", "Node number.").req().range(1, 1e9),
           vec3("position", Q::Length, "Position in the sled frame S.").req(),
           qty("mass", Q::Mass, "Lumped mass at the node.").def("0").ge0(),
+          boolean("record", "Record the node's displacement as channels seat.node.n<id>.displacement.x|y|z "
+               "(m, in S).").def("false"),
       }};
   return s;
 }
@@ -540,7 +542,10 @@ const Schema& seat_schema() {
           list("absorbers", absorber_schema(), "fe: energy absorbers."),
           list("loads", seat_load_schema(), "fe: nodal loads against time."),
           enm("coupling", {"quasi_static", "dynamic"}, "fe: quasi-static solve each step (SOM-TA) or "
-              "explicit dynamics with lumped masses.").def("quasi_static"),
+              "explicit dynamics with lumped masses (element densities and node masses), substepped "
+              "within each occupant step.").def("quasi_static"),
+          number("mass_damping", "fe, dynamic: mass-proportional damping c (1/s), a force −c·m·v on "
+                 "every node; 2ζω₁ damps the fundamental at ζ.").def("0").ge0(),
           map("static_collapse", static_collapse_schema(), "fe: a static analysis to collapse instead of the "
               "time history (no occupants)."),
           enm("solve_start", {"extrapolated", "last"}, "fe, quasi_static: where each step's seat solve "

@@ -65,6 +65,9 @@ SeatSpec read_seat(const Value& v) {
   seat.name = v["name"].available() ? v["name"].text() : "";
   seat.coupling = v["coupling"].choice();
   seat.solve_start = v["solve_start"].choice();
+  seat.mass_damping = v["mass_damping"].number();
+  if (seat.coupling == "dynamic" && v["static_collapse"].present())
+    v["coupling"].fail("a static analysis (static_collapse) has no dynamics: use quasi_static");
   if (seat.type == "rigid") {
     if (!v["places"].present()) v.fail("a rigid seat needs 'places'");
     for (const Value& p : v["places"].items()) {
@@ -88,7 +91,7 @@ SeatSpec read_seat(const Value& v) {
   for (const Value& s : v["sections"].items()) seat.sections.push_back(read_section(s));
   std::set<int> node_ids;
   for (const Value& n : v["nodes"].items()) {
-    NodeSpec node{static_cast<int>(n["id"].integer()), n["position"].vec3(), n["mass"].quantity()};
+    NodeSpec node{static_cast<int>(n["id"].integer()), n["position"].vec3(), n["mass"].quantity(), n["record"].flag()};
     if (!node_ids.insert(node.id).second) n["id"].fail("duplicate node " + std::to_string(node.id));
     seat.nodes.push_back(node);
   }

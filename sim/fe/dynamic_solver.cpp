@@ -51,6 +51,11 @@ double stable_time_step(const SeatModel& m, SeatState& s, double safety) {
 }
 
 void step_explicit(const SeatModel& m, SeatState& s, double dt, const Eigen::VectorXd& load, double c) {
+  step_explicit(m, s, dt, [&load](const SeatState&) { return load; }, c);
+}
+
+void step_explicit(const SeatModel& m, SeatState& s, double dt,
+                   const std::function<Eigen::VectorXd(const SeatState&)>& load_at, double c) {
   if (!(dt > 0.0)) throw std::invalid_argument("step_explicit: dt must be positive");
   const double t1 = s.time + dt;
   // Half-step velocities and the new configuration on the Free DoFs.
@@ -81,6 +86,8 @@ void step_explicit(const SeatModel& m, SeatState& s, double dt, const Eigen::Vec
     }
   }
   assemble(m, s, false);
+  const Eigen::VectorXd load = load_at(s);
+  if (load.size() != m.ndof()) throw std::invalid_argument("step_explicit: the load has the wrong size");
   const Eigen::VectorXd f_ext = total_load(m, t1, load);
   accelerations(m, s, f_ext, c);
   for (int d : m.free_dof) {

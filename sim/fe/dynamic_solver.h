@@ -4,6 +4,8 @@
 // J·dω/dt = M holds exactly; node triads advance by R ← exp(S(Δt·ω))·R.
 // Chosen over implicit Newmark because the seat is small and the coupled occupant step is short;
 // the step must stay below the stable step (stable_time_step).
+#include <functional>
+
 #include <Eigen/Dense>
 
 #include "sim/fe/seat_model.h"
@@ -19,5 +21,11 @@ double stable_time_step(const SeatModel& model, SeatState& state, double safety 
 // Commits the history every step. Throws sim::DivergenceError on a non-finite state.
 void step_explicit(const SeatModel& model, SeatState& state, double dt, const Eigen::VectorXd& load,
                    double mass_damping = 0.0);
+
+// The same under a load that depends on the seat (contacts and belts on it, inertial loads):
+// `load(state)` is evaluated once per step, at the new configuration with the half-step
+// velocities (the usual explicit treatment of velocity-dependent forces).
+void step_explicit(const SeatModel& model, SeatState& state, double dt,
+                   const std::function<Eigen::VectorXd(const SeatState&)>& load, double mass_damping = 0.0);
 
 }  // namespace sim::fe

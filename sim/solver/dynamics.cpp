@@ -1,11 +1,13 @@
 #include "sim/solver/dynamics.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sim/contact/ellipsoid_ellipsoid.h"
 #include "sim/contact/ellipsoid_mesh.h"
 #include "sim/contact/ellipsoid_plane.h"
 #include "sim/fe/coupling.h"
+#include "sim/fe/dynamic_solver.h"
 #include "sim/fe/queries.h"
 #include "sim/fe/static_solver.h"
 #include "sim/multibody/aba.h"
@@ -74,6 +76,26 @@ contact::FinitePlane seat_plane_S(const Model& m, const State& s, const SurfaceM
                       f.thickness);
 }
 
+// The motion of the material point of a seat-carried cushion at p_WC on a dynamic seat: the
+// sled's, plus the seat nodes' velocity relative to the sled, interpolated linearly over the three
+// nodes the cushion plane passes through (at the point of the plane nearest to p_WC). The face's
+// offset from the nodes (its thickness along the turning normal) is not differentiated: thickness
+// × the pan's rotation rate is millimetres per second. A quasi-static seat has no velocity: its
+// cushions move with the sled (docs/solver.md).
+contact::BodyMotion seat_surface_motion(const Model& m, const State& s, const SurfaceModel& f, const Vector3d& p_WC) {
+  const std::array<int, 4>& q = *f.quad;
+  const fe::SeatModel& fe = m.seat->fe;
+  const Eigen::Matrix3d& R_WS = s.sled.R_WS;
+  const Vector3d p1 = fe::node_position(fe, *s.seat, q[0]);
+  Eigen::Matrix<double, 3, 2> E;
+  E << fe::node_position(fe, *s.seat, q[1]) - p1, fe::node_position(fe, *s.seat, q[3]) - p1;
+  const Eigen::Vector2d l = (E.transpose() * E).ldlt().solve(E.transpose() * (R_WS.transpose() * (p_WC - s.sled.p_WSo_W) - p1));
+  const std::vector<Vector3d>& v_S = s.seat->node_v_W;  // the seat model's frame is S
+  const Vector3d v_seat_S = (1.0 - l.sum()) * v_S[q[0]] + l(0) * v_S[q[1]] + l(1) * v_S[q[3]];
+  const Vector3d w_WS_W = R_WS * s.sled.w_WS_S;
+  return {p_WC, s.sled.v_WSo_W + w_WS_W.cross(p_WC - s.sled.p_WSo_W) + R_WS * v_seat_S, w_WS_W};
+}
+
 // ---- stages -----------------------------------------------------------------------------------
 
 // Surface i in W: carried by its frame, or by the seat nodes under it.
@@ -96,13 +118,13 @@ void locate_contact(const Model& m, State& s, size_t i) {
     return;
   }
   const SurfaceModel& f = m.surfaces[c.surface];
-  r.b = frame_motion(s, f.attached);
   if (f.plane_F || f.quad) {
     r.point = contact::contact_ellipsoid_plane(a, s.plane_W[c.surface]);
   } else {
     const FramePose X = attachment_pose(s, f.attached);
     r.point = contact::contact_ellipsoid_mesh(a, m.meshes[f.mesh], X.R_WF, X.point_W(f.p_FM), &s.mesh_scratch);
   }
+  r.b = f.quad && m.seat->dynamic ? seat_surface_motion(m, s, f, r.point.p_WC()) : frame_motion(s, f.attached);
 }
 
 // f(pair, history) with contact i's pair, whatever its law, and that law's history state in s
@@ -240,25 +262,50 @@ bool rides_on_seat(const MultiBeltModel& b) {
   return std::any_of(b.path.begin(), b.path.end(), [](const MultiBeltPoint& p) { return p.node >= 0; });
 }
 
-// The elastic part of the occupants' load on the seat (nodal loads in S) with the occupants in
-// their current pose and the seat in its current configuration: only the seat-carried cushions
-// and belts are recomputed. Each contact keeps the in-range status it had at the start of the
-// solve (in_range0): a body at the edge of a finite cushion would otherwise switch its force on
-// and off as the seat moves under it.
-Eigen::VectorXd elastic_load_on_seat(const Model& m, State& s, const std::vector<char>& in_range0) {
+// The seat-carried cushions and belts where the seat now is, the occupants in their current pose:
+// the cushion planes placed, their contacts located (and their forces evaluated when `forces`),
+// the belts on seat-node anchors evaluated. in_range: each contact's in-range status to keep, or
+// null for the status the geometry gives.
+void refresh_seat_carried(const Model& m, State& s, const std::vector<char>* in_range, bool forces) {
   for (size_t i = 0; i < m.surfaces.size(); ++i)
     if (m.surfaces[i].quad) place_surface(m, s, i);
   for (size_t i = 0; i < m.contacts.size(); ++i) {
     const ContactModel& c = m.contacts[i];
     if (c.surface < 0 || !m.surfaces[c.surface].quad) continue;
     locate_contact(m, s, i);
-    s.contact_result[i].point.in_range = in_range0[i];
+    if (in_range) s.contact_result[i].point.in_range = (*in_range)[i];
+    if (forces) contact_force(m, s, i);
   }
   for (size_t i = 0; i < m.belts.size() && s.belts_active; ++i)
     if (rides_on_seat(m.belts[i])) belt_force(m, s, i);
   for (size_t k = 0; k < m.multi_belts.size() && s.belts_active; ++k)
     if (rides_on_seat(m.multi_belts[k])) evaluate_multi_belt(m, s, k);
+}
+
+// The elastic part of the occupants' load on the seat (nodal loads in S) with the occupants in
+// their current pose and the seat in its current configuration. Each contact keeps the in-range
+// status it had at the start of the solve (in_range0): a body at the edge of a finite cushion
+// would otherwise switch its force on and off as the seat moves under it.
+Eigen::VectorXd elastic_load_on_seat(const Model& m, State& s, const std::vector<char>& in_range0) {
+  refresh_seat_carried(m, s, &in_range0, false);
   return seat_load(m, s, CushionPart::Elastic);
+}
+
+// The loads on a dynamic seat's lumped masses in the sled frame S at sled state k (S, N): weight
+// and the d'Alembert load of the moving frame, −m·(a_So + α × r + ω × (ω × r) + 2 ω × v − g) at
+// each node (r, v: the node's position and velocity in S). Rotary inertia gets none: its frame
+// terms are second order for the small node triads' spin.
+Eigen::VectorXd seat_inertial_load(const Model& m, const fe::SeatState& seat, const pulse::SledKinematics& k) {
+  const fe::SeatModel& fe = m.seat->fe;
+  Eigen::VectorXd load = fe::zero_load(fe);
+  const Vector3d g_S = k.R_WS.transpose() * m.tree.gravity_W;
+  const Vector3d& w = k.w_WS_S;
+  for (int n = 0; n < fe.nnode; ++n) {
+    const Vector3d r = fe::node_position(fe, seat, n), &v = seat.node_v_W[n];
+    const Vector3d a_frame = k.a_WSo_S + k.alpha_WS_S.cross(r) + w.cross(w.cross(r)) + 2.0 * w.cross(v);
+    load.segment<3>(6 * n) = fe.node_mass[n] * (g_S - a_frame);
+  }
+  return load;
 }
 
 // The seat's equilibrium at seat time warp_time + t (SOM-TA eq. 60) under the loads of the
@@ -280,7 +327,9 @@ void solve_seat(const Model& m, State& s, SledMode mode) {
   fe::SolveOptions options;
   options.reuse_tangent = true;
   options.extrapolate = m.seat->extrapolate;  // the occupants' load changes smoothly from step to step
-  const Eigen::VectorXd total = seat_load(m, s);
+  // A dynamic seat is seated in equilibrium with its weight (its masses start at rest).
+  const Eigen::VectorXd own = m.seat->dynamic ? seat_inertial_load(m, *s.seat, s.sled) : fe::zero_load(fe);
+  const Eigen::VectorXd total = seat_load(m, s) + own;
   const Eigen::VectorXd rate_part = total - seat_load(m, s, CushionPart::Elastic);
   std::vector<char> in_range0(m.contacts.size());
   for (size_t i = 0; i < m.contacts.size(); ++i) in_range0[i] = s.contact_result[i].point.in_range;
@@ -305,6 +354,50 @@ void solve_seat(const Model& m, State& s, SledMode mode) {
     }
   }
   fwd_position(m, s, s.mb.t, s.mb.q, s.mb.v, mode);  // everything where the seat now is
+  fwd_force(m, s, s.mb.q, s.mb.v);
+}
+
+// The occupants' load on a moving seat (nodal loads in S) with the occupants held at their
+// accepted state and the seat where it now is: the seat-carried cushions (with the seat's
+// velocity) and belts, in full.
+Eigen::VectorXd occupant_load_on_moving_seat(const Model& m, State& s) {
+  refresh_seat_carried(m, s, nullptr, true);
+  return seat_load(m, s);
+}
+
+// A dynamic seat (coupling: dynamic) from its time to the occupants' accepted time: explicit
+// central differences (fe::step_explicit) in equal substeps no longer than the stable step,
+// under the occupants' load (occupants held at the accepted state: a staggered scheme, the
+// occupants having seen the seat as it was at the step's start), its weight and the sled frame's
+// d'Alembert load at each substep's time. The stable step is the Gershgorin bound of the current
+// tangent, formed again every kStableStepCheck of run time (plastic hinges and stroking only
+// soften the seat; tension stiffening is what the 0.8 safety covers in between).
+void advance_seat(const Model& m, State& s) {
+  constexpr double kStableStepCheck = 1e-3;  // s
+  const fe::SeatModel& fe = m.seat->fe;
+  const double warp = m.seat->warp_time;
+  if (!(s.seat_stable_dt > 0.0) || s.mb.t >= s.seat_stable_dt_time + kStableStepCheck) {
+    s.seat_stable_dt = fe::stable_time_step(fe, *s.seat);
+    s.seat_stable_dt_time = s.mb.t;
+  }
+  const double span = warp + s.mb.t - s.seat->time;
+  if (span <= 0.0) return;
+  const int n = static_cast<int>(std::ceil(span / s.seat_stable_dt));
+  const double dt = span / n;
+  try {
+    for (int k = 0; k < n; ++k) {
+      const pulse::SledKinematics sled = sled_at(m, s.seat->time + dt - warp, SledMode::Pulse);
+      fe::step_explicit(
+          fe, *s.seat, dt,
+          [&](const fe::SeatState& seat) -> Eigen::VectorXd {
+            return occupant_load_on_moving_seat(m, s) + seat_inertial_load(m, seat, sled);
+          },
+          m.seat->mass_damping);
+    }
+  } catch (const DivergenceError& e) {  // on the run's clock, not the seat's (which includes the warp)
+    throw DivergenceError(s.mb.t, e.body(), e.quantity(), e.value());
+  }
+  fwd_position(m, s, s.mb.t, s.mb.q, s.mb.v, SledMode::Pulse);  // everything where the seat now is
   fwd_force(m, s, s.mb.q, s.mb.v);
 }
 
@@ -374,6 +467,12 @@ void reset_energy_reference(const Model& m, State& s) {
   s.power_prev = s.power;
 }
 
+void equilibrate_seat(const Model& m, State& s) {
+  if (!m.seat) return;
+  solve_seat(m, s, SledMode::Frozen);
+  fwd_acceleration(m, s);  // solve_seat left positions and forces at s.mb
+}
+
 void accept_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
   mb::check_state(m.tree, s.mb);
   evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
@@ -392,7 +491,8 @@ void accept_step(const Model& m, State& s, double dt, SledMode mode, std::option
   for (size_t i = 0; i < m.belts.size() && s.belts_active; ++i) m.belts[i].restraint.commit(s.belt[i], s.belt_result[i]);
   for (size_t k = 0; k < m.multi_belts.size() && s.belts_active; ++k)
     m.multi_belts[k].belt.commit(s.multi_belt[k], s.multi_belt_result[k], s.mb.t);
-  if (m.seat) solve_seat(m, s, mode);
+  if (m.seat && m.seat->dynamic && mode == SledMode::Pulse) advance_seat(m, s);
+  else if (m.seat) solve_seat(m, s, mode);
   s.work_external += work ? *work : 0.5 * (s.power_prev + s.power) * dt;
   s.power_prev = s.power;
   // The committed history changes the forces at this very state: leave the workspace as the next

@@ -18,6 +18,11 @@ enum class SledMode { Pulse, Frozen };
 
 void evaluate(const Model& m, State& s, double t, const mb::VecX& q, const mb::VecX& v, SledMode mode = SledMode::Pulse);
 
+// A dynamic seat (coupling: dynamic) at rest in equilibrium, before t = 0, under the occupants'
+// loads in their current pose and its own weight (the quasi-static solve), so that its masses do
+// not start out of balance. No-op without a seat.
+void equilibrate_seat(const Model& m, State& s);
+
 // Accepts the state in s.mb after a step of length dt: commits the history of joints, contacts
 // and belts, integrates the external work, and checks for divergence (throws DivergenceError).
 // work: the external work over the step by the integrator's own quadrature (MbState::integral of

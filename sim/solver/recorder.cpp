@@ -152,6 +152,10 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
             i < 3 ? "force" : "moment",
             [node, i](const Model& m, const State& s) { return fe::support_reaction(m.seat->fe, *s.seat, node)[i]; });
     }
+    for (int node : m.seat->recorded_node)
+      for (int i = 0; i < 3; ++i)
+        add("seat.node.n" + std::to_string(fe.node_id[node]) + ".displacement." + kAxes[i], "m", "seat", "length",
+            [node, i](const Model&, const State& s) { return s.seat->node_u_W[node](i); });
     for (int a = 0; a < fe.nabsorber; ++a) {
       const std::string prefix = "seat.absorber.e" + std::to_string(fe.absorber_id[a]);
       add(prefix + ".stroke", "m", "seat", "length", [a](const Model&, const State& s) { return fe::absorber_stroke(*s.seat, a); });

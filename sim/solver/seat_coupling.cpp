@@ -49,13 +49,23 @@ double axial_stiffness(const SeatSpec& seat, const ElementSpec& e) {
   return E * A / (find_node(e.node_i) - find_node(e.node_j)).norm();
 }
 
+// A dynamic seat needs mass on every free DoF: a node joined only by absorbers (which have no
+// mass) needs a point mass.
+void check_masses(const fe::SeatModel& fe, const std::string& deck_file) {
+  for (int d : fe.free_dof) {
+    const int node = d / 6;
+    const double mass = d % 6 < 3 ? fe.node_mass[node] : fe.node_rotary_inertia[node];
+    if (!(mass > 0.0))
+      throw InputError({deck_file}, "seat.nodes",
+                       "coupling: dynamic needs mass at every free node; node " + std::to_string(fe.node_id[node]) +
+                           " has none (its elements have no density, or it is joined by absorbers only): give it a "
+                           "'mass'");
+  }
+}
+
 }  // namespace
 
 SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& deck_file) {
-  if (seat.coupling != "quasi_static")  // the FE module has an explicit solver; the coupling does not yet
-    throw InputError({deck_file}, "seat.coupling",
-                     "the solver couples the FE seat quasi-statically only; '" + seat.coupling +
-                         "' is not available yet (use quasi_static)");
   fe::SeatSpec spec;
   for (const NodeSpec& n : seat.nodes) spec.nodes.push_back({n.id, n.p_SN});
   for (size_t i = 0; i < seat.sections.size(); ++i) {
@@ -160,6 +170,9 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
   }
   m.warp_time = warp_time;
   m.extrapolate = seat.solve_start == "extrapolated";
+  m.dynamic = seat.coupling == "dynamic";
+  m.mass_damping = seat.mass_damping;
+  if (m.dynamic) check_masses(m.fe, deck_file);
   if (const auto& sc = seat.static_collapse) {
     SeatCouplingModel::StaticCollapse c;
     c.reference_load = fe::zero_load(m.fe);
@@ -178,6 +191,8 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
     c.steps = sc->steps;
     m.static_collapse = c;
   }
+  for (const NodeSpec& n : seat.nodes)
+    if (n.record) m.recorded_node.push_back(m.fe.node_index(n.id));
   for (const SupportSpec& s : seat.supports) {
     m.support_id.push_back(s.node);
     m.support_node.push_back(m.fe.node_index(s.node));

@@ -1,8 +1,9 @@
 #pragma once
-// The finite-element seat coupled to the occupants (SOM-TA 3.1, 4.3): a massless seat in
-// quasi-static equilibrium in the sled frame S, solved at every accepted occupant step under the
-// occupants' loads, which follow the seat's deflection inside the equilibrium iterations
-// (solve_seat in dynamics.cpp; docs/seat-fe.md, "Coupling to the occupants"):
+// The finite-element seat coupled to the occupants (SOM-TA 3.1, 4.3). By default a massless seat
+// in quasi-static equilibrium in the sled frame S, solved at every accepted occupant step under
+// the occupants' loads, which follow the seat's deflection inside the equilibrium iterations
+// (solve_seat in dynamics.cpp; docs/seat-fe.md, "Coupling to the occupants"); with
+// `coupling: dynamic`, a seat with its lumped masses (advance_seat):
 //
 //   occupant step n  ── cushion forces on seat_nodes surfaces, belt-anchor forces ──▶ nodal loads
 //   seat solve at n  ── deformed node positions ──▶ cushion planes and anchors, loads again ──▶ …
@@ -22,8 +23,14 @@ struct SeatCouplingModel {
   double warp_time = 0.0;            // s, seat time at which the pulse starts
   std::vector<int> support_node;     // (nsupport) node indices, for the reaction channels
   std::vector<int> support_id;       // (nsupport) node ids
+  std::vector<int> recorded_node;    // node indices with displacement channels (node: record)
   std::vector<int> load_dofs;        // DoFs the occupants' load on the seat depends on (build_model)
-  bool extrapolate = true;           // each solve starts from the last rate extrapolated (fe::SolveOptions)
+  bool extrapolate = true;
+  // seat.coupling: dynamic — the seat's lumped masses move by explicit central differences
+  // (fe::step_explicit) in substeps of each occupant step, under the occupants' loads, its own
+  // weight and the sled's d'Alembert load; mass-proportional damping c (1/s).
+  bool dynamic = false;
+  double mass_damping = 0.0;           // each solve starts from the last rate extrapolated (fe::SolveOptions)
   // seat.static_collapse: the reference loads (6·nnode, N and N·m in S at λ = 1) and the driven DoF.
   struct StaticCollapse {
     Eigen::VectorXd reference_load;

@@ -111,6 +111,7 @@ void seat_occupants(const Model& m, State& s, RunFacts& facts) {
   }
   give_sled_velocity(m, s);
   fit_belts(m, s);
+  if (m.seat && m.seat->dynamic) equilibrate_seat(m, s);
   for (size_t i = 0; i < m.contacts.size(); ++i) facts.initial_loads[m.contacts[i].channel] = s.contact_result[i].force.normal;
   reset_energy_reference(m, s);
 }

@@ -37,6 +37,8 @@ struct State {
   std::vector<restraint::SomtaRestraint::State> belt;  // (nbelt); also the belt paths' warm start
   contact::ImpactTracker impacts;                   // (ncontact × 1)
   std::optional<fe::SeatState> seat;                // the FE seat's displacements and history
+  double seat_stable_dt = 0.0;                      // s, a dynamic seat's stable step (0: not yet formed)
+  double seat_stable_dt_time = 0.0;                 // s, run time it was formed at
   long seat_lagged_solves = 0;                      // steps where the coupled seat solve fell back
   double work_external = 0.0;                       // J, ∫ power of contacts, belts, joints
   double power_prev = 0.0;                          // W, at the last accepted step

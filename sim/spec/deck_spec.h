@@ -198,6 +198,7 @@ struct NodeSpec {
   int id = 0;
   Eigen::Vector3d p_SN{0, 0, 0};     // m
   double mass = 0.0;                 // kg
+  bool record = false;               // displacement channels
 };
 
 struct ElementSpec {
@@ -269,6 +270,7 @@ struct SeatSpec {
   std::vector<SeatLoadSpec> loads;
   std::string coupling = "quasi_static";
   std::string solve_start = "extrapolated";  // extrapolated | last
+  double mass_damping = 0.0;                 // 1/s, coupling: dynamic
   std::optional<StaticCollapseSpec> static_collapse;  // a static analysis instead of the time history
 };
 

@@ -128,11 +128,6 @@ TEST_F(CamiA83085Run, SeatTranslatesRatherThanYaws) {
   EXPECT_GT(translation, 3.0 * yaw_share) << "aisle " << aisle << " m, window " << window << " m";
 }
 
-// Runs a deck of tests/data/samples (fe_run_util.h, run_deck).
-DeckRun run_test_deck(const std::string& file, const std::string& flags) {
-  return run_deck((std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / file).string(), flags);
-}
-
 // The coupling regression (tests/data/samples/fe_one_occupant_cami.yaml): one occupant belted to
 // the seat nodes. The staggered coupling this replaced alternated the belt and absorber loads
 // from sample to sample (1000 lbf / 0 on the belt) and ended in a failed seat solve at 0.203 s.

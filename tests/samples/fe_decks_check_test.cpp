@@ -63,7 +63,7 @@ TEST(FeSampleDecks, HelicopterTroopSeatChecks) {
   const CommandResult r = check("helicopter-troop-seat");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r.output, "seat:    finite elements, 10 nodes, 11 elements, 4 sections, 3 materials, 5 supports, "
-                            "1 absorbers (quasi_static)");
+                            "1 absorbers (dynamic)");
   expect_contains(r.output, "occupants: 1");
   expect_contains(r.output, "standard      far27.562-test1");
   expect_contains(r.output, "criteria: mil-s-58095a");

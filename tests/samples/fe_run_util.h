@@ -68,6 +68,11 @@ inline DeckRun run_deck(const std::string& deck, const std::string& flags = "--n
   return run;
 }
 
+// Runs a deck of tests/data/samples (run_deck).
+inline DeckRun run_test_deck(const std::string& file, const std::string& flags = "--no-frames --no-report") {
+  return run_deck((std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / file).string(), flags);
+}
+
 // An absorber's force (N, magnitude) at its first sample of stroke above `stroking` (m), that
 // sample, and its largest stroke (m).
 struct AbsorberOnset {

@@ -1,0 +1,178 @@
+// The dynamic seat (seat.coupling: dynamic): lumped masses, explicit central differences in
+// substeps of the occupant step, the seat's weight and the sled frame's d'Alembert load, and the
+// occupants' loads held over each step (sim/solver/dynamics.cpp, advance_seat). Checked against
+// closed forms on a steel tube post (tests/data/samples/dynamic_*.yaml) and for convergence in the
+// step on the helicopter sample, whose massless seat was not converged.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include "fe_run_util.h"
+#include "sim/core/recording.h"
+
+namespace fe_samples {
+namespace {
+
+// The tube post of the decks: steel, 40 × 3 mm, 0.5 m, four (or two) elements.
+constexpr double kE = 200e9, kRho = 7850.0, kL = 0.5, kD = 0.040, kT = 0.003, kG = 9.80665;
+const double kArea = M_PI / 4.0 * (kD * kD - (kD - 2 * kT) * (kD - 2 * kT));
+const double kEI = kE * M_PI / 64.0 * (std::pow(kD, 4) - std::pow(kD - 2 * kT, 4));
+
+// Tip deflection of a cantilever of length L under a point force P at distance a from the root:
+// P·a²·(3L − a)/(6EI) (Euler–Bernoulli; the Hermite elements are exact for nodal loads).
+double tip_deflection(double P, double a) { return P * a * a * (3.0 * kL - a) / (6.0 * kEI); }
+
+// The lumped masses of n equal elements along the post plus `tip` kg at its end: (position from
+// the root, mass) of each free node, as the FE model lumps them (ρ·A·l/2 to each end).
+std::vector<std::pair<double, double>> lumped_masses(int n, double tip) {
+  const double m_e = kRho * kArea * kL / n;
+  std::vector<std::pair<double, double>> nodes;
+  for (int i = 1; i <= n; ++i) nodes.push_back({kL * i / n, i < n ? m_e : 0.5 * m_e + tip});
+  return nodes;
+}
+
+const sim::Channel& channel(const sim::Recording& rec, const std::string& name) {
+  const sim::Channel* c = rec.find(name);
+  if (!c) throw std::runtime_error("no channel " + name);
+  return *c;
+}
+
+// Times where c crosses `level`, linearly interpolated between samples.
+std::vector<double> crossings(const sim::Channel& c, const std::vector<double>& t, double level) {
+  std::vector<double> out;
+  for (size_t i = 1; i < c.values.size(); ++i) {
+    const double a = c.values[i - 1] - level, b = c.values[i] - level;
+    if (a * b < 0.0) out.push_back(t[i - 1] + a / (a - b) * (t[i] - t[i - 1]));
+  }
+  return out;
+}
+
+// A 100 N side load applied over 10 µs to the top of the post carrying 20 kg: the top swings
+// between 0 and 2·x_st, x_st = P·L³/3EI, at the period of a cantilever with a tip mass,
+// T = 2π·√(M_eff/k) with k = 3EI/L³ and M_eff = Σ mᵢ·φᵢ² over the lumped masses, φ the static
+// shape (Rayleigh; the beam is 7 % of the tip mass, so the shape error is second order: < 0.1 %).
+// Tolerances: the period 0.3 % (Rayleigh's bound and 0.1 ms sampling, interpolated); the swing 1 %
+// (the central difference does not dissipate; the 10 µs rise is 2·10⁻⁴ of the period). A seat
+// without its masses' inertia (the quasi-static coupling) would not swing at all.
+TEST(DynamicSeat, PostWithATipMassSwingsAtItsPeriod) {
+  const DeckRun run = run_test_deck("dynamic_post_step.yaml");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  ASSERT_TRUE(run.recording.has_value());
+  const sim::Recording& rec = *run.recording;
+  const sim::Channel& x = channel(rec, "seat.node.n5.displacement.x");
+  const double k = 3.0 * kEI / std::pow(kL, 3), x_static = 100.0 / k;
+  double m_eff = 0.0;
+  for (const auto& [z, m] : lumped_masses(4, 20.0)) {
+    const double phi = tip_deflection(1.0, z) / tip_deflection(1.0, kL);
+    m_eff += m * phi * phi;
+  }
+  const double period = 2.0 * M_PI * std::sqrt(m_eff / k);
+  const std::vector<double> cross = crossings(x, rec.time, x_static);  // at T/4, 3T/4, 5T/4, ...
+  ASSERT_GE(cross.size(), 3u);
+  EXPECT_NEAR(cross[2] - cross[0], period, 0.003 * period);
+  EXPECT_NEAR(*std::max_element(x.values.begin(), x.values.end()), 2.0 * x_static, 0.01 * x_static);
+  EXPECT_NEAR(*std::min_element(x.values.begin(), x.values.end()), 0.0, 0.01 * x_static);
+}
+
+// The post on a sled stopping at a 5 g half-sine over 0.3 s, damped at 30 % of critical: at the
+// pulse's peak (0.15 s) its top has leaned forward as the d'Alembert loads m·a on the lumped
+// masses bend it, x = Σ tip_deflection(m·a, z), times the forced response of the damped
+// fundamental at the pulse's frequency (r = 0.088: ×1.0049, a phase lag of 0.053 rad at the
+// pulse's crest) and the 20 kg weight's P-δ amplification 1/(1 − P/P_cr) = 1.0017. Tolerance
+// 0.5 %: what is left of the start transient (e^(−ζω·t) = 0.4 % at 0.15 s, of an amplitude of
+// r·x) and the higher modes. A lost or reversed inertial load is off by 100 % or 200 %.
+TEST(DynamicSeat, SledDecelerationBendsThePostByItsMassesInertia) {
+  const DeckRun run = run_test_deck("dynamic_post_sled.yaml");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  ASSERT_TRUE(run.recording.has_value());
+  const sim::Recording& rec = *run.recording;
+  const sim::Channel& x = channel(rec, "seat.node.n5.displacement.x");
+  const double a = 5.0 * kG;
+  double x_quasi_static = 0.0;
+  for (const auto& [z, m] : lumped_masses(4, 20.0)) x_quasi_static += tip_deflection(m * a, z);
+  const double k = 3.0 * kEI / std::pow(kL, 3), omega = std::sqrt(k / 20.344), zeta = 72.0 / (2.0 * omega);
+  const double r = (M_PI / 0.3) / omega;
+  const double forced = std::cos(std::atan2(2.0 * zeta * r, 1.0 - r * r)) /
+                        std::sqrt(std::pow(1.0 - r * r, 2) + std::pow(2.0 * zeta * r, 2));
+  const double p_delta = 1.0 / (1.0 - 20.0 * kG / (M_PI * M_PI * kEI / (4.0 * kL * kL)));
+  const double expected = x_quasi_static * forced * p_delta;
+  const size_t at_crest = static_cast<size_t>(std::lround(0.15 / 1e-3));
+  ASSERT_LT(at_crest, x.values.size());
+  EXPECT_NEAR(x.values[at_crest], expected, 0.005 * expected);
+}
+
+// A horizontal cantilever carrying 5 kg at its tip, no load, no pulse: the seat starts at rest in
+// equilibrium with its weight (sim::solver::equilibrate_seat), so the tip sits at its static sag
+// −Σ tip_deflection(m·g, x) from the first sample and stays there. Tolerance 10⁻³ of the sag: the
+// equilibrium solve's residual floor; a seat started undeflected would swing by 2 × the sag.
+TEST(DynamicSeat, StartsAtRestInEquilibriumWithItsWeight) {
+  const DeckRun run = run_test_deck("dynamic_cantilever_weight.yaml");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  ASSERT_TRUE(run.recording.has_value());
+  const sim::Channel& z = channel(*run.recording, "seat.node.n3.displacement.z");
+  double sag = 0.0;
+  for (const auto& [x, m] : lumped_masses(2, 5.0)) sag -= tip_deflection(m * kG, x);
+  for (double value : z.values) EXPECT_NEAR(value, sag, 1e-3 * std::abs(sag));
+}
+
+// The helicopter sample (a dynamic seat since session 5) at its deck's dt_max and at half of it:
+// the crash tube's stroke and the lumbar peak agree. The massless seat gave 140 mm at 0.1 ms and
+// bottomed (254 mm) at 0.05 ms. Measured: 30.4 / 30.6 mm and 12.44 / 12.45 kN. Tolerances 2 % and
+// 1 %: the occupants' loads held over a step, an O(h) staggering error.
+TEST(DynamicSeat, HelicopterSampleIsConvergedInTheStep) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("seatsim_heli_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::ifstream in(sample_deck("helicopter-troop-seat"));
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string halved = std::regex_replace(text.str(), std::regex("dt_max: 1.0e-4"), "dt_max: 5.0e-5");
+  ASSERT_NE(halved, text.str()) << "the sample's dt_max line has changed";
+  std::ofstream(dir / "deck.yaml") << halved;
+  const DeckRun coarse = run_deck(sample_deck("helicopter-troop-seat"));
+  const DeckRun fine = run_deck((dir / "deck.yaml").string());
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(coarse.result.exit_code, 0) << coarse.result.output;
+  ASSERT_EQ(fine.result.exit_code, 0) << fine.result.output;
+  const auto peak = [](const sim::Recording& rec, const std::string& name) {
+    const sim::Channel& c = channel(rec, name);
+    double p = 0.0;
+    for (double v : c.values) p = std::max(p, std::abs(v));
+    return p;
+  };
+  const double stroke = peak(*fine.recording, "seat.absorber.e11.stroke");
+  const double lumbar = peak(*fine.recording, "trooper.lumbar.force.z");
+  EXPECT_GT(stroke, 0.01);  // it strokes
+  EXPECT_NEAR(peak(*coarse.recording, "seat.absorber.e11.stroke"), stroke, 0.02 * stroke);
+  EXPECT_NEAR(peak(*coarse.recording, "trooper.lumbar.force.z"), lumbar, 0.01 * lumbar);
+}
+
+// A dynamic seat needs mass on every free node: a node joined only by an absorber has none, and
+// the deck is refused, naming the node (exit code 2).
+TEST(DynamicSeat, AMasslessFreeNodeIsAnInputError) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("seatsim_massless_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::ifstream in(std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / "dynamic_post_step.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  // Element 4 becomes an absorber, and the tip node loses its point mass: nothing gives it mass.
+  std::string deck = std::regex_replace(text.str(), std::regex(", mass: 20, record: true"), "");
+  deck = std::regex_replace(deck, std::regex("  supports:"),
+                            "  absorbers:\n    - {element: 4, type: constant, load: 5000}\n  supports:");
+  deck = std::regex_replace(deck, std::regex("    - \\{node: 5, direction.*\n"), "");
+  std::ofstream(dir / "deck.yaml") << deck;
+  const CommandResult r = run_seatsim("run " + quoted((dir / "deck.yaml").string()) + " -o " + quoted((dir / "out").string()) +
+                                      " --no-frames --no-report");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "recording.json"));
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("seat.nodes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("node 5 has none"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace fe_samples
