@@ -51,11 +51,11 @@ double stable_time_step(const SeatModel& m, SeatState& s, double safety) {
 }
 
 void step_explicit(const SeatModel& m, SeatState& s, double dt, const Eigen::VectorXd& load, double c) {
-  step_explicit(m, s, dt, [&load](const SeatState&) { return load; }, c);
+  step_explicit_coupled(m, s, dt, [&load](const SeatState&) { return load; }, c);
 }
 
-void step_explicit(const SeatModel& m, SeatState& s, double dt,
-                   const std::function<Eigen::VectorXd(const SeatState&)>& load_at, double c) {
+void step_explicit_coupled(const SeatModel& m, SeatState& s, double dt,
+                           const std::function<Eigen::VectorXd(const SeatState&)>& load_at, double c) {
   if (!(dt > 0.0)) throw std::invalid_argument("step_explicit: dt must be positive");
   const double t1 = s.time + dt;
   // Half-step velocities and the new configuration on the Free DoFs.

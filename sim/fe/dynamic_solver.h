@@ -25,7 +25,7 @@ void step_explicit(const SeatModel& model, SeatState& state, double dt, const Ei
 // The same under a load that depends on the seat (contacts and belts on it, inertial loads):
 // `load(state)` is evaluated once per step, at the new configuration with the half-step
 // velocities (the usual explicit treatment of velocity-dependent forces).
-void step_explicit(const SeatModel& model, SeatState& state, double dt,
-                   const std::function<Eigen::VectorXd(const SeatState&)>& load, double mass_damping = 0.0);
+void step_explicit_coupled(const SeatModel& model, SeatState& state, double dt,
+                           const std::function<Eigen::VectorXd(const SeatState&)>& load, double mass_damping = 0.0);
 
 }  // namespace sim::fe

@@ -387,7 +387,7 @@ void advance_seat(const Model& m, State& s) {
   try {
     for (int k = 0; k < n; ++k) {
       const pulse::SledKinematics sled = sled_at(m, s.seat->time + dt - warp, SledMode::Pulse);
-      fe::step_explicit(
+      fe::step_explicit_coupled(
           fe, *s.seat, dt,
           [&](const fe::SeatState& seat) -> Eigen::VectorXd {
             return occupant_load_on_moving_seat(m, s) + seat_inertial_load(m, seat, sled);
