@@ -180,6 +180,27 @@ void BM_CamiGlDraw(benchmark::State& state) {
   }
 }
 
+// range(0): the view; range(1): which batches of the frame's list are drawn (bit 0 lines, 1 solid,
+// 2 two-sided opaque, 3 translucent): what each costs in GL with 4x MSAA.
+void BM_CamiGlBatches(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty() || !f.gl) return state.SkipWithError("no GL");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  const render::DrawList all = render::frame_draw_list(plan, f.rec, mid, f.scales, f.options.style);
+  const int parts = static_cast<int>(state.range(1));
+  render::DrawList list;
+  if (parts & 1) list.lines = all.lines;
+  if (parts & 2) list.solid = all.solid;
+  if (parts & 4) list.opaque = all.opaque;
+  if (parts & 8) list.translucent = all.translucent;
+  const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
+  for (auto _ : state) {
+    auto im = f.gl->draw(list, camera, {255, 255, 255, 255});
+    benchmark::DoNotOptimize(im.rgba.data());
+  }
+}
+
 void BM_CamiOverlay(benchmark::State& state) {
   CamiFixture& f = cami();
   if (f.rec.snapshots.empty()) return state.SkipWithError("no snapshots");
@@ -232,6 +253,10 @@ BENCHMARK(BM_CamiGlDraw)
     ->Args({0, 4, 0})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
+BENCHMARK(BM_CamiGlBatches)
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 4, 8, 15, 7}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
 BENCHMARK(BM_CamiOverlay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CamiPng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CamiFrameAndPng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);

@@ -156,18 +156,30 @@ ViewPlan plan_view(const sim::ViewSpec& spec, const sim::Recording& rec) {
   const Aabb box_F = event_bounds(rec, spec.ride_on_sled);
   plan.rig = make_camera_rig(spec, box_F, frame_margins(spec.width, spec.height_px));
   plan.grid = make_grid(plan.rig.camera_F, box_F, rec.scene.deck_units);
+  plan.fixed.camera_F = plan.rig.camera_F;
+  if (spec.grid) {
+    DrawList grid_F;
+    add_grid(grid_F, plan.grid, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+    plan.fixed.lines = std::move(grid_F.lines);
+  }
   return plan;
 }
 
 Camera frame_camera(const ViewPlan& plan, const sim::Snapshot& snap) { return place_camera(plan.rig, snap.R_WS, snap.p_WS); }
 
-DrawList frame_draw_list(const ViewPlan& plan, const sim::Recording& rec, size_t frame, const EventScales& scales,
-                         const SceneStyle& style) {
+DrawList frame_scene_list(const ViewPlan& plan, const sim::Recording& rec, size_t frame, const EventScales& scales,
+                          const SceneStyle& style) {
   const sim::Snapshot& snap = rec.snapshots.at(frame);
   SceneStyle s = style;
   s.force_arrows = style.force_arrows || plan.spec.force_arrows;
   const Camera camera = frame_camera(plan, snap);
-  DrawList list = build_draw_list(snap, rec.scene, scales, s, &camera);
+  return build_draw_list(snap, rec.scene, scales, s, &camera);
+}
+
+DrawList frame_draw_list(const ViewPlan& plan, const sim::Recording& rec, size_t frame, const EventScales& scales,
+                         const SceneStyle& style) {
+  DrawList list = frame_scene_list(plan, rec, frame, scales, style);
+  const sim::Snapshot& snap = rec.snapshots.at(frame);
   if (plan.spec.grid) {
     if (plan.rig.ride_on_sled) add_grid(list, plan.grid, snap.R_WS, snap.p_WS);
     else add_grid(list, plan.grid, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());

@@ -8,7 +8,10 @@
 #include <GL/glext.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <cstring>
 #endif
 
 namespace render {
@@ -24,7 +27,7 @@ std::unique_ptr<GlRenderer> GlRenderer::create(int, std::string* why_not) {
   return nullptr;
 }
 
-Image GlRenderer::draw(const DrawList&, const Camera&, Rgba) {
+Image GlRenderer::draw(const DrawList&, const Camera&, Rgba, const StaticLayer*) {
   throw std::runtime_error("GlRenderer::draw: built without OSMesa");
 }
 
@@ -108,6 +111,53 @@ Camera warm_up_camera() {
   return camera;
 }
 
+Eigen::Matrix4f view_projection(const Camera& camera) {
+  return (camera.projection_matrix() * camera.view_matrix()).cast<float>();
+}
+
+// A rectangle of the framebuffer in GL window coordinates (x right, y up from the bottom row),
+// [x0, x1) x [y0, y1); empty when x0 >= x1 or y0 >= y1.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+// Margin round the projected vertices' box, px: a 1 px line reaches half a pixel beyond its end
+// points across its length, and a sample is never outside its primitive, so 2 px leave room for
+// the float rounding of the projection too.
+constexpr double kRectMarginPx = 2.0;
+
+// Grows `box` (min x, min y, max x, max y in window coordinates) by the vertices as `vp` projects
+// them; false when one is at or behind the eye plane (its projection is unbounded).
+bool extend_box(const Vertex* v, size_t n, const Eigen::Matrix4d& vp, double w, double h, double (&box)[4]) {
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector4d clip = vp * Eigen::Vector4d(v[i].p[0], v[i].p[1], v[i].p[2], 1.0);
+    if (!(clip.w() > 1e-9)) return false;
+    const double x = (clip.x() / clip.w() + 1.0) * 0.5 * w, y = (clip.y() / clip.w() + 1.0) * 0.5 * h;
+    box[0] = std::min(box[0], x), box[1] = std::min(box[1], y);
+    box[2] = std::max(box[2], x), box[3] = std::max(box[3], y);
+  }
+  return true;
+}
+
+// The part of a w x h frame that the list's lines and triangles can touch: their vertices' box
+// in window coordinates, widened by kRectMarginPx and clamped to the frame; the whole frame when
+// a vertex is at or behind the eye plane. A primitive lies inside the hull of its projected
+// vertices (also after clipping at the near and far planes when all are in front of the eye).
+PixelRect touched_rect(const DrawList& list, const Eigen::Matrix4f& vp_f, int w, int h) {
+  const Eigen::Matrix4d vp = vp_f.cast<double>();
+  double box[4] = {HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  const bool bounded = extend_box(list.lines.data(), list.lines.size(), vp, w, h, box) &&
+                       extend_box(list.solid.vertices.data(), list.solid.vertices.size(), vp, w, h, box) &&
+                       extend_box(list.opaque.vertices.data(), list.opaque.vertices.size(), vp, w, h, box) &&
+                       extend_box(list.translucent.vertices.data(), list.translucent.vertices.size(), vp, w, h, box);
+  if (!bounded) return {0, 0, w, h};
+  if (box[0] > box[2]) return {};  // nothing to draw
+  auto clamp = [](double v, int hi) { return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(hi))); };
+  return {clamp(std::floor(box[0] - kRectMarginPx), w), clamp(std::floor(box[1] - kRectMarginPx), h),
+          clamp(std::ceil(box[2] + kRectMarginPx), w), clamp(std::ceil(box[3] + kRectMarginPx), h)};
+}
+
 }  // namespace
 
 struct GlRenderer::Impl {
@@ -117,14 +167,23 @@ struct GlRenderer::Impl {
   int samples = 4;
   GLuint program = 0, vao = 0, vbo = 0, ebo = 0;
   GLuint fbo = 0, colour_rb = 0, depth_rb = 0;
+  // The static layer: as drawn (multisampled colour and depth, like fbo) and resolved (one
+  // sample). `layer_*` say what it holds; layer_valid is false until drawn at this size.
+  GLuint layer_fbo = 0, layer_colour_rb = 0, layer_depth_rb = 0;
+  GLuint resolved_fbo = 0, resolved_rb = 0;
+  bool layer_valid = false;
+  std::vector<Vertex> layer_lines;
+  Eigen::Matrix4f layer_view_projection = Eigen::Matrix4f::Zero();
+  Rgba layer_background{};
   GLint u_view_projection = -1, u_to_eye = -1, u_key = -1, u_fill = -1, u_lit = -1;
 
   ~Impl() {
     if (!context) return;
     if (width > 0) OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, width, height);
-    if (fbo) glDeleteFramebuffers(1, &fbo);
-    if (colour_rb) glDeleteRenderbuffers(1, &colour_rb);
-    if (depth_rb) glDeleteRenderbuffers(1, &depth_rb);
+    for (GLuint f : {fbo, layer_fbo, resolved_fbo})
+      if (f) glDeleteFramebuffers(1, &f);
+    for (GLuint r : {colour_rb, depth_rb, layer_colour_rb, layer_depth_rb, resolved_rb})
+      if (r) glDeleteRenderbuffers(1, &r);
     if (vbo) glDeleteBuffers(1, &vbo);
     if (ebo) glDeleteBuffers(1, &ebo);
     if (vao) glDeleteVertexArrays(1, &vao);
@@ -147,20 +206,111 @@ struct GlRenderer::Impl {
   static void release() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
 
   void make_multisampled_target() {
-    if (!fbo) {
-      glGenFramebuffers(1, &fbo);
-      glGenRenderbuffers(1, &colour_rb);
-      glGenRenderbuffers(1, &depth_rb);
+    attach(fbo, colour_rb, &depth_rb, samples);
+    if (layer_fbo) attach_layer();
+    layer_valid = false;
+  }
+
+  // (Re)allocates framebuffer `f` at width x height with `samples_` (0: one): colour renderbuffer
+  // `c`, and depth renderbuffer `*d` unless d is null (the resolved layer needs no depth).
+  void attach(GLuint& f, GLuint& c, GLuint* d, int samples_) {
+    if (!f) {
+      glGenFramebuffers(1, &f);
+      glGenRenderbuffers(1, &c);
+      if (d) glGenRenderbuffers(1, d);
     }
-    glBindRenderbuffer(GL_RENDERBUFFER, colour_rb);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, c);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c);
+    if (d) {
+      glBindRenderbuffer(GL_RENDERBUFFER, *d);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, *d);
+    }
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("GlRenderer: multisampled framebuffer incomplete");
+      throw std::runtime_error("GlRenderer: framebuffer incomplete");
+  }
+
+  void attach_layer() {
+    attach(layer_fbo, layer_colour_rb, &layer_depth_rb, samples);
+    attach(resolved_fbo, resolved_rb, nullptr, 0);
+  }
+
+  // Starts drawing a frame into the bound framebuffer: the program, its vertex array and the
+  // camera's uniforms (the view-projection `vp` and the lights fixed to the camera).
+  void use_camera(const Camera& camera, const Eigen::Matrix4f& vp) {
+    glUseProgram(program);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glUniformMatrix4fv(u_view_projection, 1, GL_FALSE, vp.data());  // Eigen is column-major, as GL
+    const Eigen::Vector3d to_eye = -camera.forward(), up = camera.image_up(), right = camera.right();
+    const Eigen::Vector3f key = (0.75 * to_eye + 0.55 * up - 0.35 * right).normalized().cast<float>();
+    const Eigen::Vector3f fill = (0.8 * to_eye + 0.6 * right - 0.2 * up).normalized().cast<float>();
+    const Eigen::Vector3f eye = to_eye.cast<float>();
+    glUniform3fv(u_to_eye, 1, eye.data());
+    glUniform3fv(u_key, 1, key.data());
+    glUniform3fv(u_fill, 1, fill.data());
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDisable(GL_CULL_FACE);  // ribbons and surfaces are seen from both sides
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+  }
+
+  void clear(Rgba background) {
+    glClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+
+  // Lines unlit, solids with back faces culled, two-sided opaque triangles, then translucent
+  // ones blended without depth writes; leaves blending off and depth writes on.
+  void draw_batches(const DrawList& list) {
+    glUniform1i(u_lit, 0);
+    draw_lines(list.lines);
+    glUniform1i(u_lit, 1);
+    glEnable(GL_CULL_FACE);  // closed and wound counter-clockwise from outside (draw_list.h)
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    draw_triangles(list.solid);
+    glDisable(GL_CULL_FACE);
+    draw_triangles(list.opaque);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    draw_triangles(list.translucent);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+
+  static void blit(GLuint from, GLuint to, const PixelRect& r, GLbitfield what) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, what, GL_NEAREST);
+  }
+
+  bool layer_holds(const StaticLayer& layer, const Eigen::Matrix4f& vp, Rgba background) const {
+    return layer_valid && layer_lines.size() == layer.lines.size() &&
+           std::memcmp(layer_lines.data(), layer.lines.data(), layer.lines.size() * sizeof(Vertex)) == 0 &&
+           layer_view_projection == vp && std::memcmp(&layer_background, &background, sizeof background) == 0;
+  }
+
+  // The static layer drawn into layer_fbo and resolved into resolved_fbo, unless they hold it.
+  void ensure_layer(const StaticLayer& layer, Rgba background) {
+    const Eigen::Matrix4f vp = view_projection(layer.camera_F);
+    if (layer_holds(layer, vp, background)) return;
+    if (!layer_fbo) attach_layer();
+    glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo);
+    clear(background);
+    use_camera(layer.camera_F, vp);
+    glUniform1i(u_lit, 0);
+    draw_lines(layer.lines);
+    blit(layer_fbo, resolved_fbo, {0, 0, width, height}, GL_COLOR_BUFFER_BIT);
+    layer_lines = layer.lines;
+    layer_view_projection = vp;
+    layer_background = background;
+    layer_valid = true;
   }
 
   void build_pipeline() {
@@ -239,6 +389,11 @@ void GlRenderer::prepare(int width, int height) {
   camera.width = width;
   camera.height = height;
   draw(warm_up_list(), camera, Rgba{});
+  // The static-layer path too: its copies and the resolve of a part of the frame.
+  StaticLayer layer;
+  layer.camera_F = camera;
+  add_line(layer.lines, Eigen::Vector3d(-2, 0, 2), Eigen::Vector3d(2, 0, -2), Rgba{90, 90, 90, 255});
+  draw(warm_up_list(), camera, Rgba{}, &layer);
 }
 
 std::string GlRenderer::renderer_name() const {
@@ -249,60 +404,50 @@ std::string GlRenderer::renderer_name() const {
   return name;
 }
 
-Image GlRenderer::draw(const DrawList& list, const Camera& camera, Rgba background) {
+Image GlRenderer::draw(const DrawList& list, const Camera& camera, Rgba background, const StaticLayer* fixed) {
   Impl& g = *impl_;
   const int w = camera.width, h = camera.height;
+  if (fixed && (fixed->camera_F.width != w || fixed->camera_F.height != h))
+    throw std::invalid_argument("GlRenderer::draw: the static layer is of another size than the frame");
   // OSMesa copies the finished frame into the image itself, row 0 at the top (OSMESA_Y_UP = 0):
   // no buffer of our own to copy and flip.
   Image image(w, h);
   g.make_current(w, h, image.rgba.data());
   OSMesaPixelStore(OSMESA_Y_UP, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.samples > 1 ? g.fbo : 0);
   glViewport(0, 0, w, h);
-  glClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 1.0f);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glDisable(GL_CULL_FACE);  // ribbons and surfaces are seen from both sides
+  const Eigen::Matrix4f vp = view_projection(camera);
+  const PixelRect frame{0, 0, w, h};
 
-  glUseProgram(g.program);
-  glBindVertexArray(g.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-  const Eigen::Matrix4f view_projection = (camera.projection_matrix() * camera.view_matrix()).cast<float>();
-  glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, view_projection.data());  // Eigen is column-major, as GL
-  const Eigen::Vector3d to_eye = -camera.forward(), up = camera.image_up(), right = camera.right();
-  const Eigen::Vector3f key = (0.75 * to_eye + 0.55 * up - 0.35 * right).normalized().cast<float>();
-  const Eigen::Vector3f fill = (0.8 * to_eye + 0.6 * right - 0.2 * up).normalized().cast<float>();
-  const Eigen::Vector3f eye = to_eye.cast<float>();
-  glUniform3fv(g.u_to_eye, 1, eye.data());
-  glUniform3fv(g.u_key, 1, key.data());
-  glUniform3fv(g.u_fill, 1, fill.data());
-
-  glDisable(GL_BLEND);
-  glDepthMask(GL_TRUE);
-  glUniform1i(g.u_lit, 0);
-  g.draw_lines(list.lines);
-  glUniform1i(g.u_lit, 1);
-  glEnable(GL_CULL_FACE);  // closed and wound counter-clockwise from outside (draw_list.h)
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
-  g.draw_triangles(list.solid);
-  glDisable(GL_CULL_FACE);
-  g.draw_triangles(list.opaque);
-  glEnable(GL_BLEND);
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  glDepthMask(GL_FALSE);
-  g.draw_triangles(list.translucent);
-  glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
-
-  if (g.samples > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (g.samples > 1 && fixed) {
+    // Outside the rectangle the list can touch, the frame is the layer: its resolved pixels are
+    // copied whole, and only the rectangle is copied from the multisampled layer, drawn and
+    // resolved (the resolve is per pixel, so a part of it gives the same pixels as the whole).
+    g.ensure_layer(*fixed, background);
+    const PixelRect touched = touched_rect(list, vp, w, h);
+    if (!touched.empty()) {
+      Impl::blit(g.layer_fbo, g.fbo, touched, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+      g.use_camera(camera, vp);
+      glEnable(GL_SCISSOR_TEST);  // nothing is drawn outside (the rectangle is conservative)
+      glScissor(touched.x0, touched.y0, touched.x1 - touched.x0, touched.y1 - touched.y0);
+      g.draw_batches(list);
+      glDisable(GL_SCISSOR_TEST);
+    }
+    Impl::blit(g.resolved_fbo, 0, frame, GL_COLOR_BUFFER_BIT);
+    if (!touched.empty()) Impl::blit(g.fbo, 0, touched, GL_COLOR_BUFFER_BIT);
+  } else {
+    glBindFramebuffer(GL_FRAMEBUFFER, g.samples > 1 ? g.fbo : 0);
+    g.clear(background);
+    if (fixed) {  // no multisampling: the layer's lines drawn first, with its own camera
+      g.use_camera(fixed->camera_F, view_projection(fixed->camera_F));
+      glUniform1i(g.u_lit, 0);
+      g.draw_lines(fixed->lines);
+    }
+    g.use_camera(camera, vp);
+    g.draw_batches(list);
+    if (g.samples > 1) Impl::blit(g.fbo, 0, frame, GL_COLOR_BUFFER_BIT);
   }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glFinish();
   const GLenum err = glGetError();
   Impl::release();

@@ -12,6 +12,15 @@
 
 namespace render {
 
+// What a view shows that stays put in its image for all of its frames: the grid, fixed in the
+// camera's frame F (W for a ground-fixed camera, S for a sled-riding one), with the camera in F.
+// GlRenderer::draw renders it once into a multisampled layer and starts each frame of the view
+// from a copy of it instead of clearing and redrawing it (docs/rendering.md, "Static layer").
+struct StaticLayer {
+  std::vector<Vertex> lines;  // pairs of vertices, in F
+  Camera camera_F;            // the view's camera in F (its size is the frame's)
+};
+
 // True when this build can draw frames (OSMesa found at configure time).
 bool gl_compiled_in();
 
@@ -32,8 +41,13 @@ class GlRenderer {
   // (draw list, camera) -> camera.width x camera.height image, rows top-down, alpha 255.
   // Grid lines first, then solids (back faces culled), two-sided opaque triangles, then
   // translucent ones blended without depth writes.
+  // With `fixed` (and MSAA): the frame starts from the static layer (drawn first, as if its lines
+  // led list.lines), rendered once and kept while the next frames bring the same layer, size and
+  // background; only the rectangle the list's geometry can touch is copied, drawn and resolved,
+  // the rest of the image is the layer's resolved pixels. The same pixels as draw() of the layer's
+  // lines followed by the list, where both are drawn with one camera (ground-fixed views).
   // Throws std::runtime_error on a GL failure.
-  Image draw(const DrawList& list, const Camera& camera, Rgba background);
+  Image draw(const DrawList& list, const Camera& camera, Rgba background, const StaticLayer* fixed = nullptr);
 
   std::string renderer_name() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 

@@ -147,7 +147,8 @@ FramePixels render_frame(GlRenderer& gl, const ViewPlan& plan, const sim::Record
                          const EventScales& scales, const RenderOptions& options, bool keep_scene) {
   const Camera camera = frame_camera(plan, rec.snapshots.at(frame));
   FramePixels px;
-  px.annotated = gl.draw(frame_draw_list(plan, rec, frame, scales, options.style), camera, kBackground);
+  // The grid comes from the view's static layer, drawn once per context (GlRenderer::draw).
+  px.annotated = gl.draw(frame_scene_list(plan, rec, frame, scales, options.style), camera, kBackground, &plan.fixed);
   if (keep_scene) px.scene = px.annotated;
   const std::string version = options.program_version.empty() ? seatsim::kVersion : options.program_version;
   draw_overlay(px.annotated, frame_overlay(plan, rec, frame, camera, scales, version));
