@@ -163,8 +163,9 @@ void BM_CamiDrawList(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(triangles);
 }
 
-// range(0): the view; range(1): 4 (MSAA, as frames are drawn) or 0 (none: what MSAA costs);
-// range(2): 1 the frame's draw list, 0 an empty one (clear, resolve and read-back alone).
+// range(0): the view; range(1): 4 (MSAA) or 0 (none: what MSAA costs); range(2): 1 the frame's
+// draw list, 0 an empty one (clear, resolve and read-back alone). The whole frame drawn anew, as
+// before the static layer (BM_CamiGlDrawOverStaticLayer is how frames are drawn now).
 void BM_CamiGlDraw(benchmark::State& state) {
   CamiFixture& f = cami();
   render::GlRenderer* gl = state.range(1) == 4 ? f.gl.get() : f.no_msaa.get();
@@ -176,6 +177,21 @@ void BM_CamiGlDraw(benchmark::State& state) {
   const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
   for (auto _ : state) {
     auto im = gl->draw(list, camera, {255, 255, 255, 255});
+    benchmark::DoNotOptimize(im.rgba.data());
+  }
+}
+
+// range(0): the view. As render_frame draws: the scene over the view's static layer (the grid
+// drawn once; only the rectangle the scene can touch copied, drawn and resolved).
+void BM_CamiGlDrawOverStaticLayer(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty() || !f.gl) return state.SkipWithError("no GL");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  const render::DrawList list = render::frame_scene_list(plan, f.rec, mid, f.scales, f.options.style);
+  const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
+  for (auto _ : state) {
+    auto im = f.gl->draw(list, camera, {255, 255, 255, 255}, &plan.fixed);
     benchmark::DoNotOptimize(im.rgba.data());
   }
 }
@@ -253,6 +269,7 @@ BENCHMARK(BM_CamiGlDraw)
     ->Args({0, 4, 0})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
+BENCHMARK(BM_CamiGlDrawOverStaticLayer)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_CamiGlBatches)
     ->ArgsProduct({{0, 1}, {0, 1, 2, 4, 8, 15, 7}})
     ->Unit(benchmark::kMillisecond)

@@ -162,24 +162,27 @@ PixelRect touched_rect(const DrawList& list, const Eigen::Matrix4f& vp_f, int w,
 
 struct GlRenderer::Impl {
   OSMesaContext context = nullptr;
-  std::vector<uint8_t> buffer;  // an OSMesa colour buffer for when no frame is drawn (create, renderer_name)
+  std::vector<uint8_t> buffer;   // OSMesa's colour buffer when frames are read back (make_current)
+  std::vector<uint8_t> scratch;  // rows read back, bottom-up
   int width = 0, height = 0;
   int samples = 4;
   GLuint program = 0, vao = 0, vbo = 0, ebo = 0;
   GLuint fbo = 0, colour_rb = 0, depth_rb = 0;
-  // The static layer: as drawn (multisampled colour and depth, like fbo) and resolved (one
-  // sample). `layer_*` say what it holds; layer_valid is false until drawn at this size.
+  // The static layer as drawn (multisampled colour and depth, like fbo), and a one-sample target
+  // that frames are resolved into and read back from (the layer too, into layer_image).
+  // `layer_*` say what it holds; layer_valid is false until drawn at this size.
   GLuint layer_fbo = 0, layer_colour_rb = 0, layer_depth_rb = 0;
   GLuint resolved_fbo = 0, resolved_rb = 0;
   bool layer_valid = false;
   std::vector<Vertex> layer_lines;
+  Image layer_image;  // the layer resolved, as a frame: rows top-down, alpha 255
   Eigen::Matrix4f layer_view_projection = Eigen::Matrix4f::Zero();
   Rgba layer_background{};
   GLint u_view_projection = -1, u_to_eye = -1, u_key = -1, u_fill = -1, u_lit = -1;
 
   ~Impl() {
     if (!context) return;
-    if (width > 0) OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, width, height);
+    if (!buffer.empty()) OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, kOwnBufferSize, kOwnBufferSize);
     for (GLuint f : {fbo, layer_fbo, resolved_fbo})
       if (f) glDeleteFramebuffers(1, &f);
     for (GLuint r : {colour_rb, depth_rb, layer_colour_rb, layer_depth_rb, resolved_rb})
@@ -192,14 +195,35 @@ struct GlRenderer::Impl {
     OSMesaDestroyContext(context);
   }
 
-  // Current on this thread, drawing into `target` (w x h RGBA) or, without one, into `buffer`.
+  // Current on this thread for frames of w x h (the framebuffers' size), OSMesa's colour buffer
+  // being `target` (w x h RGBA) or, without one, a kOwnBufferSize² one of ours: frames read back
+  // with glReadPixels need no OSMesa buffer of their size (it would be copied out whole on every
+  // glFinish).
+  static constexpr int kOwnBufferSize = 16;
   void make_current(int w, int h, uint8_t* target = nullptr) {
-    const bool resized = w != width || h != height;
-    if (resized) buffer.assign(static_cast<size_t>(w) * h * 4, 0);
-    if (!OSMesaMakeCurrent(context, target ? target : buffer.data(), GL_UNSIGNED_BYTE, w, h))
+    if (buffer.empty()) buffer.assign(kOwnBufferSize * kOwnBufferSize * 4, 0);
+    const bool own = target == nullptr;
+    if (!OSMesaMakeCurrent(context, own ? buffer.data() : target, GL_UNSIGNED_BYTE, own ? kOwnBufferSize : w,
+                           own ? kOwnBufferSize : h))
       throw std::runtime_error("GlRenderer: OSMesaMakeCurrent failed");
+    if (w == width && h == height) return;
     width = w, height = h;
-    if (resized && samples > 1) make_multisampled_target();
+    if (samples > 1) make_multisampled_target();
+  }
+
+  // Rows [r.y0, r.y1) x columns [r.x0, r.x1) of the bound read framebuffer into `image` (rows
+  // top-down: GL's row y is the image's row height - 1 - y), alpha 255.
+  void read_rect(const PixelRect& r, Image& image) {
+    const int rw = r.x1 - r.x0, rh = r.y1 - r.y0;
+    scratch.resize(static_cast<size_t>(rw) * rh * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(r.x0, r.y0, rw, rh, GL_RGBA, GL_UNSIGNED_BYTE, scratch.data());
+    const size_t row_bytes = static_cast<size_t>(rw) * 4;
+    for (int y = 0; y < rh; ++y) {
+      uint8_t* dst = &image.rgba[(static_cast<size_t>(image.height - 1 - (r.y0 + y)) * image.width + r.x0) * 4];
+      std::memcpy(dst, &scratch[y * row_bytes], row_bytes);
+      for (size_t i = 3; i < row_bytes; i += 4) dst[i] = 255;
+    }
   }
 
   // Leaves no thread holding the context: it may be made current on another thread next.
@@ -306,7 +330,11 @@ struct GlRenderer::Impl {
     use_camera(layer.camera_F, vp);
     glUniform1i(u_lit, 0);
     draw_lines(layer.lines);
-    blit(layer_fbo, resolved_fbo, {0, 0, width, height}, GL_COLOR_BUFFER_BIT);
+    const PixelRect whole{0, 0, width, height};
+    blit(layer_fbo, resolved_fbo, whole, GL_COLOR_BUFFER_BIT);
+    layer_image = Image(width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo);
+    read_rect(whole, layer_image);
     layer_lines = layer.lines;
     layer_view_projection = vp;
     layer_background = background;
@@ -409,20 +437,18 @@ Image GlRenderer::draw(const DrawList& list, const Camera& camera, Rgba backgrou
   const int w = camera.width, h = camera.height;
   if (fixed && (fixed->camera_F.width != w || fixed->camera_F.height != h))
     throw std::invalid_argument("GlRenderer::draw: the static layer is of another size than the frame");
-  // OSMesa copies the finished frame into the image itself, row 0 at the top (OSMESA_Y_UP = 0):
-  // no buffer of our own to copy and flip.
-  Image image(w, h);
-  g.make_current(w, h, image.rgba.data());
-  OSMesaPixelStore(OSMESA_Y_UP, 0);
-  glViewport(0, 0, w, h);
   const Eigen::Matrix4f vp = view_projection(camera);
   const PixelRect frame{0, 0, w, h};
+  Image image;
 
   if (g.samples > 1 && fixed) {
-    // Outside the rectangle the list can touch, the frame is the layer: its resolved pixels are
-    // copied whole, and only the rectangle is copied from the multisampled layer, drawn and
-    // resolved (the resolve is per pixel, so a part of it gives the same pixels as the whole).
+    // The frame starts as the layer's resolved pixels; only the rectangle the list can touch is
+    // copied from the multisampled layer, drawn, resolved and read back (the resolve is per
+    // pixel, so a part of it gives the pixels of the whole).
+    g.make_current(w, h);
+    glViewport(0, 0, w, h);
     g.ensure_layer(*fixed, background);
+    image = g.layer_image;
     const PixelRect touched = touched_rect(list, vp, w, h);
     if (!touched.empty()) {
       Impl::blit(g.layer_fbo, g.fbo, touched, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -432,10 +458,17 @@ Image GlRenderer::draw(const DrawList& list, const Camera& camera, Rgba backgrou
       glScissor(touched.x0, touched.y0, touched.x1 - touched.x0, touched.y1 - touched.y0);
       g.draw_batches(list);
       glDisable(GL_SCISSOR_TEST);
+      Impl::blit(g.fbo, g.resolved_fbo, touched, GL_COLOR_BUFFER_BIT);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, g.resolved_fbo);
+      g.read_rect(touched, image);
     }
-    Impl::blit(g.resolved_fbo, 0, frame, GL_COLOR_BUFFER_BIT);
-    if (!touched.empty()) Impl::blit(g.fbo, 0, touched, GL_COLOR_BUFFER_BIT);
   } else {
+    // OSMesa copies the finished frame into the image itself, row 0 at the top (OSMESA_Y_UP =
+    // 0): no buffer of our own to copy and flip.
+    image = Image(w, h);
+    g.make_current(w, h, image.rgba.data());
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    glViewport(0, 0, w, h);
     glBindFramebuffer(GL_FRAMEBUFFER, g.samples > 1 ? g.fbo : 0);
     g.clear(background);
     if (fixed) {  // no multisampling: the layer's lines drawn first, with its own camera
@@ -446,14 +479,13 @@ Image GlRenderer::draw(const DrawList& list, const Camera& camera, Rgba backgrou
     g.use_camera(camera, vp);
     g.draw_batches(list);
     if (g.samples > 1) Impl::blit(g.fbo, 0, frame, GL_COLOR_BUFFER_BIT);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glFinish();
+    for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glFinish();
   const GLenum err = glGetError();
   Impl::release();
   if (err != GL_NO_ERROR) throw std::runtime_error("GlRenderer::draw: GL error " + std::to_string(err));
-
-  for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
   return image;
 }
 
