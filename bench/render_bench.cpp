@@ -1,7 +1,8 @@
 // ms per frame at 800 x 600 with 4x MSAA, with and without the PNG write, and its stages: for a
 // two-occupant, 30-ellipsoid scene (the synthetic seated occupant of tests/render, twice), and
 // (BM_Cami*) for issue 5's scene, the CAMI A83-085 sample at a 5 ms print interval.
-// Target (docs/performance.md): <= 30 ms a frame including PNG at level 1.
+// Target (docs/performance.md): <= 30 ms a frame including PNG at level 1. BM_CamiGlDraw draws
+// the whole frame anew; frames are drawn over the view's static layer (BM_CamiGlDrawOverStaticLayer).
 //   LP_NUM_THREADS=0 render_bench [--benchmark_...]
 // LP_NUM_THREADS=0 keeps llvmpipe's rasterising on the calling thread, so that the CPU column is
 // the whole cost of a frame (as render_recording runs it with a render thread per core).
@@ -181,14 +182,16 @@ void BM_CamiGlDraw(benchmark::State& state) {
   }
 }
 
-// range(0): the view. As render_frame draws: the scene over the view's static layer (the grid
-// drawn once; only the rectangle the scene can touch copied, drawn and resolved).
+// range(0): the view; range(1): 1 the frame's scene, 0 none (what is left of a frame: the copy
+// of the layer's pixels). As render_frame draws: the scene over the view's static layer (the
+// grid drawn once; only the rectangle the scene can touch copied, drawn, resolved, read back).
 void BM_CamiGlDrawOverStaticLayer(benchmark::State& state) {
   CamiFixture& f = cami();
   if (f.rec.snapshots.empty() || !f.gl) return state.SkipWithError("no GL");
   const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
   const size_t mid = f.rec.snapshots.size() / 2;
-  const render::DrawList list = render::frame_scene_list(plan, f.rec, mid, f.scales, f.options.style);
+  render::DrawList list;
+  if (state.range(1)) list = render::frame_scene_list(plan, f.rec, mid, f.scales, f.options.style);
   const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
   for (auto _ : state) {
     auto im = f.gl->draw(list, camera, {255, 255, 255, 255}, &plan.fixed);
@@ -269,7 +272,7 @@ BENCHMARK(BM_CamiGlDraw)
     ->Args({0, 4, 0})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
-BENCHMARK(BM_CamiGlDrawOverStaticLayer)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CamiGlDrawOverStaticLayer)->Args({0, 1})->Args({1, 1})->Args({0, 0})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_CamiGlBatches)
     ->ArgsProduct({{0, 1}, {0, 1, 2, 4, 8, 15, 7}})
     ->Unit(benchmark::kMillisecond)
