@@ -71,6 +71,19 @@ TEST_F(StaticLayer, ViewsTakingTurnsOnOneRendererEachGetTheirOwnLayer) {
     }
 }
 
+TEST_F(StaticLayer, ViewsOfDifferentSizesTakingTurnsResizeAndRedrawTheLayer) {
+  sim::ViewSpec small = view("small", "oblique", true, false);
+  small.width = 200, small.height_px = 150;
+  const render::ViewPlan left = render::plan_view(view("left", "left", false, false), rec);
+  const render::ViewPlan oblique = render::plan_view(small, rec);
+  for (size_t f = 0; f < rec.snapshots.size(); f += 2)
+    for (const auto* plan : {&left, &oblique}) {
+      const auto [whole, layered] = both(*gl, *plan, f);
+      EXPECT_EQ(layered.width, plan->spec.width);
+      EXPECT_TRUE(whole == layered) << plan->spec.name << " frame " << f;
+    }
+}
+
 TEST_F(StaticLayer, AnotherBackgroundDrawsTheLayerAgain) {
   const render::ViewPlan plan = render::plan_view(view("left", "left", false, false), rec);
   const render::Camera camera = render::frame_camera(plan, rec.snapshots[2]);
