@@ -104,6 +104,17 @@ void exchange_red_blue(const uint8_t* from, uint8_t* to, int n) {
   }
 }
 
+// The same on n pixels in place (a loop of its own: with `from` and `to` the same pointer the
+// compiler's overlap check would send exchange_red_blue to its scalar loop).
+void exchange_red_blue_in_place(uint8_t* p, int n) {
+  for (int i = 0; i < n; ++i) {
+    uint32_t w;
+    std::memcpy(&w, p + 4 * i, 4);
+    w = 0xff000000u | (w & 0x0000ff00u) | ((w & 0xffu) << 16) | ((w >> 16) & 0xffu);
+    std::memcpy(p + 4 * i, &w, 4);
+  }
+}
+
 // n frame pixels -> Cairo words.
 void to_cairo(const uint8_t* rgba, uint8_t* cairo, int n) {
   if constexpr (std::endian::native == std::endian::little) return exchange_red_blue(rgba, cairo, n);
@@ -128,13 +139,22 @@ void from_cairo(const uint8_t* cairo, uint8_t* rgba, int n) {
 }  // namespace
 
 void draw_overlay(Image& image, const Overlay& overlay) {
-  // Convert in (to_cairo), draw, convert back.
+  // Convert in (to_cairo), draw, convert back. Where Cairo's rows are the frame's (little-endian,
+  // stride 4 x width) Cairo draws on the frame itself, its bytes exchanged in place: no copy.
   const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, image.width);
-  std::vector<unsigned char> pixels(static_cast<size_t>(stride) * image.height);
-  for (int y = 0; y < image.height; ++y)
-    to_cairo(&image.rgba[static_cast<size_t>(y) * image.width * 4], &pixels[static_cast<size_t>(y) * stride], image.width);
-  cairo_surface_t* surface =
-      cairo_image_surface_create_for_data(pixels.data(), CAIRO_FORMAT_ARGB32, image.width, image.height, stride);
+  const size_t n = static_cast<size_t>(image.width) * image.height;
+  const bool in_place = std::endian::native == std::endian::little && stride == image.width * 4;
+  std::vector<unsigned char> copy;
+  unsigned char* pixels = image.rgba.data();
+  if (in_place) {
+    exchange_red_blue_in_place(pixels, static_cast<int>(n));
+  } else {
+    copy.resize(static_cast<size_t>(stride) * image.height);
+    pixels = copy.data();
+    for (int y = 0; y < image.height; ++y)
+      to_cairo(&image.rgba[static_cast<size_t>(y) * image.width * 4], &copy[static_cast<size_t>(y) * stride], image.width);
+  }
+  cairo_surface_t* surface = cairo_image_surface_create_for_data(pixels, CAIRO_FORMAT_ARGB32, image.width, image.height, stride);
   cairo_t* cr = cairo_create(surface);
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_GRAY);
   for (const auto& l : overlay.lines) draw_polyline(cr, l);
@@ -145,10 +165,14 @@ void draw_overlay(Image& image, const Overlay& overlay) {
   const cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
   cairo_surface_destroy(surface);
+  if (in_place) {
+    exchange_red_blue_in_place(pixels, static_cast<int>(n));
+  } else {
+    for (int y = 0; y < image.height; ++y)
+      from_cairo(&copy[static_cast<size_t>(y) * stride], &image.rgba[static_cast<size_t>(y) * image.width * 4], image.width);
+  }
   if (status != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(std::string("draw_overlay: cairo: ") + cairo_status_to_string(status));
-  for (int y = 0; y < image.height; ++y)
-    from_cairo(&pixels[static_cast<size_t>(y) * stride], &image.rgba[static_cast<size_t>(y) * image.width * 4], image.width);
 }
 
 double text_width(const std::string& text, double size_px, bool bold, bool monospace) {
