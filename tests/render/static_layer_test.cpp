@@ -61,6 +61,17 @@ TEST_F(StaticLayer, GroundFixedFramesEqualRedrawnOnesPixelForPixel) {
   }
 }
 
+TEST_F(StaticLayer, AViewWithoutAGridHasAnEmptyLayerAndTheSamePixels) {
+  sim::ViewSpec v = view("bare", "oblique", true, false);
+  v.grid = false;
+  const render::ViewPlan plan = render::plan_view(v, rec);
+  EXPECT_TRUE(plan.fixed.lines.empty());
+  for (size_t f = 0; f < rec.snapshots.size(); ++f) {
+    const auto [whole, layered] = both(*gl, plan, f);
+    EXPECT_TRUE(whole == layered) << "frame " << f;
+  }
+}
+
 TEST_F(StaticLayer, ViewsTakingTurnsOnOneRendererEachGetTheirOwnLayer) {
   const render::ViewPlan left = render::plan_view(view("left", "left", false, false), rec);
   const render::ViewPlan oblique = render::plan_view(view("oblique", "oblique", true, false), rec);
