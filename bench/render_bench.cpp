@@ -1,7 +1,8 @@
 // ms per frame at 800 x 600 with 4x MSAA, with and without the PNG write, and its stages: for a
 // two-occupant, 30-ellipsoid scene (the synthetic seated occupant of tests/render, twice), and
 // (BM_Cami*) for issue 5's scene, the CAMI A83-085 sample at a 5 ms print interval.
-// Target (docs/performance.md): <= 30 ms a frame including PNG at level 1.
+// Target (docs/performance.md): <= 30 ms a frame including PNG at level 1. BM_CamiGlDraw draws
+// the whole frame anew; frames are drawn over the view's static layer (BM_CamiGlDrawOverStaticLayer).
 //   LP_NUM_THREADS=0 render_bench [--benchmark_...]
 // LP_NUM_THREADS=0 keeps llvmpipe's rasterising on the calling thread, so that the CPU column is
 // the whole cost of a frame (as render_recording runs it with a render thread per core).
@@ -163,8 +164,9 @@ void BM_CamiDrawList(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(triangles);
 }
 
-// range(0): the view; range(1): 4 (MSAA, as frames are drawn) or 0 (none: what MSAA costs);
-// range(2): 1 the frame's draw list, 0 an empty one (clear, resolve and read-back alone).
+// range(0): the view; range(1): 4 (MSAA) or 0 (none: what MSAA costs); range(2): 1 the frame's
+// draw list, 0 an empty one (clear, resolve and read-back alone). The whole frame drawn anew, as
+// before the static layer (BM_CamiGlDrawOverStaticLayer is how frames are drawn now).
 void BM_CamiGlDraw(benchmark::State& state) {
   CamiFixture& f = cami();
   render::GlRenderer* gl = state.range(1) == 4 ? f.gl.get() : f.no_msaa.get();
@@ -176,6 +178,44 @@ void BM_CamiGlDraw(benchmark::State& state) {
   const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
   for (auto _ : state) {
     auto im = gl->draw(list, camera, {255, 255, 255, 255});
+    benchmark::DoNotOptimize(im.rgba.data());
+  }
+}
+
+// range(0): the view; range(1): 1 the frame's scene, 0 none (what is left of a frame: the copy
+// of the layer's pixels). As render_frame draws: the scene over the view's static layer (the
+// grid drawn once; only the rectangle the scene can touch copied, drawn, resolved, read back).
+void BM_CamiGlDrawOverStaticLayer(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty() || !f.gl) return state.SkipWithError("no GL");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  render::DrawList list;
+  if (state.range(1)) list = render::frame_scene_list(plan, f.rec, mid, f.scales, f.options.style);
+  const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
+  for (auto _ : state) {
+    auto im = f.gl->draw(list, camera, {255, 255, 255, 255}, &plan.fixed);
+    benchmark::DoNotOptimize(im.rgba.data());
+  }
+}
+
+// range(0): the view; range(1): which batches of the frame's list are drawn (bit 0 lines, 1 solid,
+// 2 two-sided opaque, 3 translucent): what each costs in GL with 4x MSAA.
+void BM_CamiGlBatches(benchmark::State& state) {
+  CamiFixture& f = cami();
+  if (f.rec.snapshots.empty() || !f.gl) return state.SkipWithError("no GL");
+  const auto& plan = f.plans[static_cast<size_t>(state.range(0))];
+  const size_t mid = f.rec.snapshots.size() / 2;
+  const render::DrawList all = render::frame_draw_list(plan, f.rec, mid, f.scales, f.options.style);
+  const int parts = static_cast<int>(state.range(1));
+  render::DrawList list;
+  if (parts & 1) list.lines = all.lines;
+  if (parts & 2) list.solid = all.solid;
+  if (parts & 4) list.opaque = all.opaque;
+  if (parts & 8) list.translucent = all.translucent;
+  const auto camera = render::frame_camera(plan, f.rec.snapshots[mid]);
+  for (auto _ : state) {
+    auto im = f.gl->draw(list, camera, {255, 255, 255, 255});
     benchmark::DoNotOptimize(im.rgba.data());
   }
 }
@@ -232,6 +272,11 @@ BENCHMARK(BM_CamiGlDraw)
     ->Args({0, 4, 0})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
+BENCHMARK(BM_CamiGlDrawOverStaticLayer)->Args({0, 1})->Args({1, 1})->Args({0, 0})->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CamiGlBatches)
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 4, 8, 15, 7}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
 BENCHMARK(BM_CamiOverlay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CamiPng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CamiFrameAndPng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
