@@ -20,6 +20,7 @@ packages=(
   libbenchmark-dev          # benchmarks
   poppler-utils             # pdftotext/pdftoppm: report tests
   libxml2-utils             # xmllint: report tests check the HTML is well formed
+  calculix-ccx              # an independent FE code the beam tests compare with
 )
 
 missing=()
