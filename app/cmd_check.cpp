@@ -1,9 +1,11 @@
-// seatsim check DECK: validate a deck and print a summary of the model it describes.
+// seatsim check DECK: validate a deck, build the model it describes (so that what only the model
+// can find, e.g. a dynamic seat's massless node, is found too) and print a summary of it.
 #include <iostream>
 
 #include "app/command.h"
 #include "app/model_summary.h"
 #include "sim/deck/load_deck.h"
+#include "sim/solver/build_model.h"
 
 namespace app {
 
@@ -14,6 +16,7 @@ void add_check_command(CLI::App& root, const GlobalOptions&, int& exit_code) {
   cmd->callback([deck, &exit_code] {
     exit_code = guarded([&] {
       const sim::DeckSpec spec = sim::load_deck(*deck);
+      (void)sim::solver::build_model(spec);  // throws InputError as `run` would
       std::cout << model_summary(spec);
       return kExitOk;
     });

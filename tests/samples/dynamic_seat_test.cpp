@@ -152,7 +152,7 @@ TEST(DynamicSeat, HelicopterSampleIsConvergedInTheStep) {
 }
 
 // A dynamic seat needs mass on every free node: a node joined only by an absorber has none, and
-// the deck is refused, naming the node (exit code 2).
+// the deck is refused by `check` and by `run`, naming the node (exit code 2), with nothing written.
 TEST(DynamicSeat, AMasslessFreeNodeIsAnInputError) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("seatsim_massless_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
@@ -165,13 +165,16 @@ TEST(DynamicSeat, AMasslessFreeNodeIsAnInputError) {
                             "  absorbers:\n    - {element: 4, type: constant, load: 5000}\n  supports:");
   deck = std::regex_replace(deck, std::regex("    - \\{node: 5, direction.*\n"), "");
   std::ofstream(dir / "deck.yaml") << deck;
+  const CommandResult checked = run_seatsim("check " + quoted((dir / "deck.yaml").string()));
   const CommandResult r = run_seatsim("run " + quoted((dir / "deck.yaml").string()) + " -o " + quoted((dir / "out").string()) +
                                       " --no-frames --no-report");
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "recording.json"));
   std::filesystem::remove_all(dir);
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("seat.nodes"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("node 5 has none"), std::string::npos) << r.output;
+  for (const CommandResult& c : {checked, r}) {
+    EXPECT_EQ(c.exit_code, 2) << c.output;
+    EXPECT_NE(c.output.find("seat.nodes"), std::string::npos) << c.output;
+    EXPECT_NE(c.output.find("node 5 has none"), std::string::npos) << c.output;
+  }
 }
 
 }  // namespace
