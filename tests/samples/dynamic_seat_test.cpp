@@ -36,6 +36,17 @@ std::vector<std::pair<double, double>> lumped_masses(int n, double tip) {
   return nodes;
 }
 
+// Rayleigh's effective mass of the post's fundamental at its tip: Σ mᵢ·φᵢ² over the lumped masses,
+// φ the static tip-load shape normalised to 1 at the tip.
+double effective_mass(int n, double tip) {
+  double m_eff = 0.0;
+  for (const auto& [z, m] : lumped_masses(n, tip)) {
+    const double phi = tip_deflection(1.0, z) / tip_deflection(1.0, kL);
+    m_eff += m * phi * phi;
+  }
+  return m_eff;
+}
+
 const sim::Channel& channel(const sim::Recording& rec, const std::string& name) {
   const sim::Channel* c = rec.find(name);
   if (!c) throw std::runtime_error("no channel " + name);
@@ -66,12 +77,7 @@ TEST(DynamicSeat, PostWithATipMassSwingsAtItsPeriod) {
   const sim::Recording& rec = *run.recording;
   const sim::Channel& x = channel(rec, "seat.node.n5.displacement.x");
   const double k = 3.0 * kEI / std::pow(kL, 3), x_static = 100.0 / k;
-  double m_eff = 0.0;
-  for (const auto& [z, m] : lumped_masses(4, 20.0)) {
-    const double phi = tip_deflection(1.0, z) / tip_deflection(1.0, kL);
-    m_eff += m * phi * phi;
-  }
-  const double period = 2.0 * M_PI * std::sqrt(m_eff / k);
+  const double period = 2.0 * M_PI * std::sqrt(effective_mass(4, 20.0) / k);
   const std::vector<double> cross = crossings(x, rec.time, x_static);  // at T/4, 3T/4, 5T/4, ...
   ASSERT_GE(cross.size(), 3u);
   EXPECT_NEAR(cross[2] - cross[0], period, 0.003 * period);
@@ -95,7 +101,7 @@ TEST(DynamicSeat, SledDecelerationBendsThePostByItsMassesInertia) {
   const double a = 5.0 * kG;
   double x_quasi_static = 0.0;
   for (const auto& [z, m] : lumped_masses(4, 20.0)) x_quasi_static += tip_deflection(m * a, z);
-  const double k = 3.0 * kEI / std::pow(kL, 3), omega = std::sqrt(k / 20.344), zeta = 72.0 / (2.0 * omega);
+  const double k = 3.0 * kEI / std::pow(kL, 3), omega = std::sqrt(k / effective_mass(4, 20.0)), zeta = 72.0 / (2.0 * omega);
   const double r = (M_PI / 0.3) / omega;
   const double forced = std::cos(std::atan2(2.0 * zeta * r, 1.0 - r * r)) /
                         std::sqrt(std::pow(1.0 - r * r, 2) + std::pow(2.0 * zeta * r, 2));
