@@ -381,9 +381,8 @@ void advance_seat(const Model& m, State& s) {
     s.seat_stable_dt_time = s.mb.t;
   }
   const double span = warp + s.mb.t - s.seat->time;
-  if (span <= 0.0) return;
-  const int n = static_cast<int>(std::ceil(span / s.seat_stable_dt));
-  const double dt = span / n;
+  const int n = span > 0.0 ? static_cast<int>(std::ceil(span / s.seat_stable_dt)) : 0;
+  const double dt = n > 0 ? span / n : 0.0;
   try {
     for (int k = 0; k < n; ++k) {
       const pulse::SledKinematics sled = sled_at(m, s.seat->time + dt - warp, SledMode::Pulse);

@@ -49,17 +49,22 @@ double axial_stiffness(const SeatSpec& seat, const ElementSpec& e) {
   return E * A / (find_node(e.node_i) - find_node(e.node_j)).norm();
 }
 
-// A dynamic seat needs mass on every free DoF: a node joined only by absorbers (which have no
-// mass) needs a point mass.
+// A dynamic seat needs mass on every free DoF. A node joined only by absorbers (which have no
+// mass) or by beams without density has none: it needs a point mass, and its rotations, which a
+// point mass does not give inertia, a beam or a support.
 void check_masses(const fe::SeatModel& fe, const std::string& deck_file) {
   for (int d : fe.free_dof) {
     const int node = d / 6;
-    const double mass = d % 6 < 3 ? fe.node_mass[node] : fe.node_rotary_inertia[node];
-    if (!(mass > 0.0))
-      throw InputError({deck_file}, "seat.nodes",
-                       "coupling: dynamic needs mass at every free node; node " + std::to_string(fe.node_id[node]) +
-                           " has none (its elements have no density, or it is joined by absorbers only): give it a "
-                           "'mass'");
+    const bool translation = d % 6 < 3;
+    if ((translation ? fe.node_mass[node] : fe.node_rotary_inertia[node]) > 0.0) continue;
+    const std::string id = std::to_string(fe.node_id[node]);
+    throw InputError({deck_file}, "seat.nodes",
+                     translation ? "coupling: dynamic needs mass at every free node; node " + id +
+                                       " has none (its elements have no density, or it is joined by absorbers "
+                                       "only): give it a 'mass'"
+                                 : "coupling: dynamic needs rotary inertia on every free rotation; node " + id +
+                                       " has none (no beam with density joins it): join it by a beam or fix its "
+                                       "rotations in 'supports'");
   }
 }
 
