@@ -213,6 +213,7 @@ Section manifest_section(const sim::Recording& rec, const ReportOptions& opt) {
   } else s.blocks.push_back(key_value_table("Solver", {
       {"Accepted steps", std::to_string(f.steps)},
       {"Rejected steps", std::to_string(f.rejected_steps)},
+      {"Seat coupling", f.seat_coupling.empty() ? "no finite-element seat" : f.seat_coupling},
       {"Seat steps under lagged loads", std::to_string(f.seat_lagged_solves)},
       {"Step size", format_number(f.dt_min * 1e6, 3) + " µs to " + format_number(f.dt_max * 1e6, 3) + " µs"},
       {"End time", ms(f.t_end)},

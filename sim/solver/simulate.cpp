@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 
+#include "sim/core/number_text.h"
 #include "sim/multibody/integrator.h"
 #include "sim/multibody/rnea.h"
 #include "sim/solver/dynamics.h"
@@ -144,6 +145,16 @@ class Stepper {
   long steps_ = 0;
 };
 
+// How the FE seat was coupled, for the manifest: "quasi-static (massless, SOM-TA)" or
+// "dynamic: 6.41 kg lumped, explicit substeps ≤ 24.5 µs".
+std::string seat_coupling_text(const Model& m, const State& s) {
+  if (!m.seat->dynamic) return "quasi-static (massless, SOM-TA)";
+  double mass = 0.0;
+  for (double n : m.seat->fe.node_mass) mass += n;
+  return "dynamic: " + number_text(mass, 3) + " kg lumped, explicit substeps ≤ " + number_text(s.seat_stable_dt * 1e6, 3) +
+         " µs";
+}
+
 // Channels need the accelerations and the joint forces of the sampled state.
 void prepare_sample(const Model& m, State& s) {
   evaluate(m, s, s.mb.t, s.mb.q, s.mb.v);
@@ -195,6 +206,7 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
   rec.facts.steps = stepper.steps();
   rec.facts.rejected_steps = stepper.rejected();
   rec.facts.seat_lagged_solves = s.seat_lagged_solves;
+  if (m.seat) rec.facts.seat_coupling = seat_coupling_text(m, s);
   rec.facts.dt_min = stepper.dt_min() < 1e300 ? stepper.dt_min() : 0.0;
   rec.facts.dt_max = stepper.dt_max();
   rec.facts.t_end = s.mb.t;
