@@ -22,6 +22,54 @@ JointMatrix inverse_spd(const JointMatrix& D) {
   }
 }
 
+// Pass 2 for body i with a joint of N DoFs (N > 0): U = I^A S, D⁻¹, u, and the articulated
+// inertia and bias I^a, p^a handed to the parent. Fixed-size for the DoF counts that occur, so
+// Eigen unrolls the 6×N products (a dynamic-size 6×N product pays its size dispatch each call).
+template <int N>
+void articulate_body(const Tree& tree, const VecX& tau, TreeData& d, int i, Mat6& Ia, Force& pa) {
+  using MatS = Eigen::Matrix<double, 6, N>;
+  using MatD = Eigen::Matrix<double, N, N>;
+  const int n = tree.body_nv[i];
+  const MatS S = d.joint[i].S.leftCols(n);
+  const MatS U = d.IA[i] * S;
+  const MatD D = S.transpose() * U;
+  MatD Dinv;
+  if constexpr (N <= 3) Dinv = D.inverse();
+  else Dinv = D.llt().solve(MatD::Identity());
+  const Eigen::Matrix<double, N, 1> u = tau.segment(tree.body_v_adr[i], n) - S.transpose() * d.pA[i].vector();
+  const MatS UDinv = U * Dinv;
+  d.U[i] = U;
+  d.Dinv[i] = Dinv;
+  d.u[i] = u;
+  Ia.noalias() -= UDinv * U.transpose();
+  pa = d.pA[i] + Force(Vec6(Ia * d.c[i].vector() + UDinv * u));
+}
+
+// Pass 2 for a one-DoF joint (hinge, slider): the same in scalars.
+void articulate_body_1(const Tree& tree, const VecX& tau, TreeData& d, int i, Mat6& Ia, Force& pa) {
+  const Vec6 S = d.joint[i].S.col(0);
+  const Vec6 U = d.IA[i] * S;
+  const double Dinv = 1.0 / S.dot(U);
+  const double u = tau(tree.body_v_adr[i]) - S.dot(d.pA[i].vector());
+  d.U[i] = U;
+  d.Dinv[i] = JointMatrix::Constant(1, 1, Dinv);
+  d.u[i] = JointVector::Constant(1, u);
+  Ia.noalias() -= (Dinv * U) * U.transpose();
+  pa = d.pA[i] + Force(Vec6(Ia * d.c[i].vector() + (Dinv * u) * U));
+}
+
+// Pass 2 for a joint of any DoF count (dynamic sizes).
+void articulate_body_any(const Tree& tree, const VecX& tau, TreeData& d, int i, Mat6& Ia, Force& pa) {
+  const MotionSubspace& S = d.joint[i].S;
+  d.U[i] = d.IA[i] * S;
+  const JointMatrix D = S.transpose() * d.U[i];
+  d.Dinv[i] = inverse_spd(D);
+  d.u[i] = tau.segment(tree.body_v_adr[i], tree.body_nv[i]) - S.transpose() * d.pA[i].vector();
+  const MotionSubspace UDinv = d.U[i] * d.Dinv[i];
+  Ia -= UDinv * d.U[i].transpose();
+  pa = d.pA[i] + Force(Vec6(Ia * d.c[i].vector() + UDinv * d.u[i]));
+}
+
 }  // namespace
 
 VecX aba(const Tree& tree, const VecX& q, const VecX& v, const VecX& tau, const BodyForces& f_ext_W, TreeData& d) {
@@ -43,18 +91,15 @@ VecX aba_from_kinematics(const Tree& tree, const VecX& tau, const BodyForces& f_
   // Pass 2 (inward): U = I^A S, D = Sᵀ U, u = τ − Sᵀ p^A; I^a = I^A − U D⁻¹ Uᵀ;
   // p^a = p^A + I^a c + U D⁻¹ u; I^A_λ += ᵏX_i* I^a ᶦX_λ; p^A_λ += ᵏX_i* p^a.
   for (int i = tree.nbody - 1; i >= 0; --i) {
-    const int ni = tree.body_nv[i];
-    const MotionSubspace& S = d.joint[i].S;
     Mat6 Ia = d.IA[i];
     Force pa = d.pA[i] + Force(Vec6(Ia * d.c[i].vector()));
-    if (ni > 0) {
-      d.U[i] = d.IA[i] * S;
-      const JointMatrix D = S.transpose() * d.U[i];
-      d.Dinv[i] = inverse_spd(D);
-      d.u[i] = tau.segment(tree.body_v_adr[i], ni) - S.transpose() * d.pA[i].vector();
-      const MotionSubspace UDinv = d.U[i] * d.Dinv[i];
-      Ia -= UDinv * d.U[i].transpose();
-      pa = d.pA[i] + Force(Vec6(Ia * d.c[i].vector() + UDinv * d.u[i]));
+    switch (tree.body_nv[i]) {
+      case 0: break;
+      case 1: articulate_body_1(tree, tau, d, i, Ia, pa); break;
+      case 2: articulate_body<2>(tree, tau, d, i, Ia, pa); break;
+      case 3: articulate_body<3>(tree, tau, d, i, Ia, pa); break;
+      case 6: articulate_body<6>(tree, tau, d, i, Ia, pa); break;
+      default: articulate_body_any(tree, tau, d, i, Ia, pa);
     }
     const int lambda = tree.body_parent[i];
     if (lambda >= 0) {
