@@ -112,6 +112,47 @@ TEST(DynamicSeat, SledDecelerationBendsThePostByItsMassesInertia) {
   EXPECT_NEAR(x.values[at_crest], expected, 0.005 * expected);
 }
 
+// Both couplings on a slowly loaded seat (issue 7, item 8: "show on a slowly loaded case that
+// both views agree"): the post's top force raised to 1 kN by a half cosine over 0.5 s, ten of its
+// periods, with 5 % damping (c = 12 1/s). The dynamic seat follows the quasi-static one within:
+// the lag of a damped oscillator on a ramp, 2ζ/ω = 0.85 ms of the rise (0.27 % of the final
+// deflection at the steepest point); the 20 kg weight's P-δ on the dynamic seat only (0.17 %); the
+// quasi-static solve's 1 N residual (0.1 %); the rise's dynamic amplification (ω_load/ω)² = 2·10⁻⁴.
+// Tolerance 1 % of the final deflection at every sample. A dynamic seat that lost its loads, or a
+// quasi-static one that kept its masses, would differ by 100 %.
+TEST(DynamicSeat, SlowlyLoadedPostAgreesWithTheQuasiStaticSeat) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("seatsim_slow_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::ifstream in(std::filesystem::path(SEATSIM_TEST_DATA_DIR) / "samples" / "dynamic_post_step.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string ramp = "[";
+  for (int i = 0; i <= 500; ++i) {  // 1 ms pieces: each kink of the table's slope excites the post a little
+    const double t = 0.5 * i / 500.0;
+    ramp += (i ? ", [" : "[") + std::to_string(t) + ", " + std::to_string(500.0 * (1.0 - std::cos(M_PI * t / 0.5))) + "]";
+  }
+  ramp += "]";
+  std::string deck = std::regex_replace(text.str(), std::regex(R"(force: \[\[0, 0\], \[1\.0e-5, 100\]\])"), "force: " + ramp);
+  deck = std::regex_replace(deck, std::regex("t_end: 0.12"), "t_end: 0.5");
+  deck = std::regex_replace(deck, std::regex("channel_interval: 1.0e-4"), "channel_interval: 1.0e-3");
+  const std::string dynamic = std::regex_replace(deck, std::regex("\n  coupling: dynamic"), "\n  coupling: dynamic\n  mass_damping: 12");
+  const std::string quasi_static = std::regex_replace(deck, std::regex("\n  coupling: dynamic"), "\n  coupling: quasi_static");
+  ASSERT_NE(dynamic, quasi_static);
+  std::ofstream(dir / "dynamic.yaml") << dynamic;
+  std::ofstream(dir / "quasi_static.yaml") << quasi_static;
+  const DeckRun dyn = run_deck((dir / "dynamic.yaml").string());
+  const DeckRun qs = run_deck((dir / "quasi_static.yaml").string());
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(dyn.result.exit_code, 0) << dyn.result.output;
+  ASSERT_EQ(qs.result.exit_code, 0) << qs.result.output;
+  const sim::Channel& x_dyn = channel(*dyn.recording, "seat.node.n5.displacement.x");
+  const sim::Channel& x_qs = channel(*qs.recording, "seat.node.n5.displacement.x");
+  ASSERT_EQ(x_dyn.values.size(), x_qs.values.size());
+  const double final = x_qs.values.back();
+  EXPECT_NEAR(final, 1000.0 / (3.0 * kEI / std::pow(kL, 3)), 0.005 * final);  // the quasi-static end: P·L³/3EI
+  for (size_t k = 0; k < x_qs.values.size(); ++k) EXPECT_NEAR(x_dyn.values[k], x_qs.values[k], 0.01 * final) << "sample " << k;
+}
+
 // A horizontal cantilever carrying 5 kg at its tip, no load, no pulse: the seat starts at rest in
 // equilibrium with its weight (sim::solver::equilibrate_seat), so the tip sits at its static sag
 // −Σ tip_deflection(m·g, x) from the first sample and stays there. Tolerance 10⁻³ of the sag: the
