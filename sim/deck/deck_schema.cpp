@@ -703,8 +703,10 @@ const Schema& solver_schema() {
   static const Schema s{"solver", "Time integration.",
       {
           qty("t_end", Q::Time, "End time of the simulation.").req().gt0(),
-          enm("integrator", {"rk4", "dopri5", "adams"}, "rk4: fixed step; dopri5: adaptive 5(4); adams: "
-              "Adams-Moulton 4th-order predictor-corrector with RK4 start (SOM-TA).").def("dopri5"),
+          enm("integrator", {"rk4", "dopri5", "bs3", "adams"}, "rk4: fixed step; dopri5: adaptive 5(4); bs3: "
+              "adaptive 3(2) Bogacki-Shampine, half dopri5's evaluations a step, for runs whose dt_max "
+              "caps the step (a coupled FE seat); adams: Adams-Moulton 4th-order predictor-corrector "
+              "with RK4 start (SOM-TA).").def("dopri5"),
           qty("dt", Q::Time, "Step (rk4) or first step (adaptive).").def("0.0001 s").gt0(),
           qty("dt_min", Q::Time, "Smallest step of the adaptive integrators.").def("1e-7 s").gt0(),
           qty("dt_max", Q::Time, "Largest step of the adaptive integrators.").def("0.0005 s").gt0(),

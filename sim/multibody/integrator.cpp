@@ -77,27 +77,48 @@ void SymplecticEuler::step(const AccelerationFn& f, double h, MbState& s) {
 }
 
 // ============================================================================================
-// Dormand-Prince 5(4) (Dormand & Prince 1980; Hairer, Nørsett & Wanner, Solving ODE I, §II.5)
+// Embedded Runge-Kutta pairs: Dormand-Prince 5(4) (Dormand & Prince 1980; Hairer, Nørsett &
+// Wanner, Solving ODE I, §II.5) and Bogacki-Shampine 3(2) (Bogacki & Shampine 1989)
 // ============================================================================================
 
+const EmbeddedPair& dormand_prince_45() {
+  static const EmbeddedPair pair{
+      "dopri5",
+      7,
+      4,
+      {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0},
+      {{},
+       {1.0 / 5},
+       {3.0 / 40, 9.0 / 40},
+       {44.0 / 45, -56.0 / 15, 32.0 / 9},
+       {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
+       {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
+       {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}},
+      {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84, 0.0},
+      // b − b̂ (5th-order minus embedded 4th-order weights).
+      {71.0 / 57600, 0.0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525, -1.0 / 40},
+      // Hairer's DOPRI5 continuous extension, order 4.
+      {-12715105075.0 / 11282082432.0, 0.0, 87487479700.0 / 32700410799.0, -10690763975.0 / 1880347072.0,
+       701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0}};
+  return pair;
+}
+
+const EmbeddedPair& bogacki_shampine_32() {
+  static const EmbeddedPair pair{
+      "bs3",
+      4,
+      2,
+      {0.0, 1.0 / 2, 3.0 / 4, 1.0},
+      {{}, {1.0 / 2}, {0.0, 3.0 / 4}, {2.0 / 9, 1.0 / 3, 4.0 / 9}},
+      {2.0 / 9, 1.0 / 3, 4.0 / 9, 0.0},
+      // b − b̂, b̂ = (7/24, 1/4, 1/3, 1/8).
+      {2.0 / 9 - 7.0 / 24, 1.0 / 3 - 1.0 / 4, 4.0 / 9 - 1.0 / 3, -1.0 / 8},
+      // d = 0: the cubic Hermite interpolant of the step's ends and end rates, order 3.
+      {}};
+  return pair;
+}
+
 namespace {
-constexpr int kStages = 7;
-constexpr double kC[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
-constexpr double kA[7][6] = {
-    {},
-    {1.0 / 5},
-    {3.0 / 40, 9.0 / 40},
-    {44.0 / 45, -56.0 / 15, 32.0 / 9},
-    {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
-    {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
-    {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
-constexpr double kB[7] = {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84, 0.0};
-// b − b̂ (5th-order minus embedded 4th-order weights).
-constexpr double kE[7] = {71.0 / 57600, 0.0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
-// Weights of the dense output's last coefficient (Hairer's DOPRI5 continuous extension, order 4).
-constexpr double kD[7] = {-12715105075.0 / 11282082432.0, 0.0, 87487479700.0 / 32700410799.0,
-                          -10690763975.0 / 1880347072.0, 701980252875.0 / 199316789632.0,
-                          -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0};
 
 // y(θ) − y_n of the continuous extension from its four coefficients.
 template <class T>
@@ -109,13 +130,13 @@ T dense_increment(double theta, const T& c1, const T& c2, const T& c3, const T& 
 // The four coefficients of one component group from its increment y_n+1 − y_n, the first and last
 // stage rates and the stage rates k_i (each already times h).
 template <class T, class Stage>
-void dense_coefficients(const T& increment, const Stage& hk, T c[4]) {
+void dense_coefficients(const EmbeddedPair& p, const T& increment, const Stage& hk, T c[4]) {
   c[0] = increment;
   c[1] = hk(0) - increment;
-  c[2] = increment - hk(kStages - 1) - c[1];
-  c[3] = kD[0] * hk(0);
-  for (int i = 1; i < kStages; ++i)
-    if (kD[i] != 0.0) c[3] = c[3] + kD[i] * hk(i);
+  c[2] = increment - hk(p.stages - 1) - c[1];
+  c[3] = p.d[0] * hk(0);
+  for (int i = 1; i < p.stages; ++i)
+    if (p.d[i] != 0.0) c[3] = c[3] + p.d[i] * hk(i);
 }
 }  // namespace
 
@@ -129,22 +150,23 @@ void AdaptiveOptions::validate() const {
   require(max_steps > 0, "AdaptiveOptions.max_steps must be > 0");
 }
 
-DormandPrince45::DormandPrince45(const Tree& tree, const AdaptiveOptions& options)
-    : tree_(tree), opt_(options), h_(std::clamp(options.h_initial, options.h_min, options.h_max)) {
+EmbeddedRungeKutta::EmbeddedRungeKutta(const Tree& tree, const AdaptiveOptions& options, const EmbeddedPair& pair)
+    : tree_(tree), pair_(pair), opt_(options), h_(std::clamp(options.h_initial, options.h_min, options.h_max)) {
   opt_.validate();
 }
 
-// One trial step of size h from s; on return (q_new_, v_new_) hold the 5th-order solution and
-// err the scaled error norm. The stage-7 acceleration is f at the new state (FSAL).
-bool DormandPrince45::attempt(const AccelerationFn& f, MbState& s, double h, double& err) {
+// One trial step of size h from s; on return (q_new_, v_new_) hold the higher-order solution and
+// err the scaled error norm. The last stage's acceleration is f at the new state (FSAL).
+bool EmbeddedRungeKutta::attempt(const AccelerationFn& f, MbState& s, double h, double& err) {
   const int nv = tree_.nv;
-  for (int i = 0; i < kStages; ++i) {
+  const EmbeddedPair& p = pair_;
+  for (int i = 0; i < p.stages; ++i) {
     dq_.setZero(nv);
     vi_ = s.v;
     for (int j = 0; j < i; ++j) {
-      if (kA[i][j] == 0.0) continue;
-      dq_ += (h * kA[i][j]) * K_[j];
-      vi_ += (h * kA[i][j]) * L_[j];
+      if (p.a[i][j] == 0.0) continue;
+      dq_ += (h * p.a[i][j]) * K_[j];
+      vi_ += (h * p.a[i][j]) * L_[j];
     }
     L_[i].resize(nv);
     if (i == 0) {
@@ -159,22 +181,22 @@ bool DormandPrince45::attempt(const AccelerationFn& f, MbState& s, double h, dou
       }
     } else {
       tree_integrate(tree_, s.q, dq_, qi_);
-      f(s.t + kC[i] * h, qi_, vi_, L_[i]);
+      f(s.t + p.c[i] * h, qi_, vi_, L_[i]);
       ++stats_.evaluations;
       if (g_) g_stage_[i] = g_();
     }
     tree_chart_rate(tree_, dq_, vi_, K_[i]);
-    if (i == kStages - 1) { q_new_ = qi_; v_new_ = vi_; }  // stage 7 is the 5th-order solution
+    if (i == p.stages - 1) { q_new_ = qi_; v_new_ = vi_; }  // the last stage is the solution
   }
   eq_.setZero(nv);
   ev_.setZero(nv);
-  for (int i = 0; i < kStages; ++i) {
-    eq_ += (h * kE[i]) * K_[i];
-    ev_ += (h * kE[i]) * L_[i];
+  for (int i = 0; i < p.stages; ++i) {
+    eq_ += (h * p.e[i]) * K_[i];
+    ev_ += (h * p.e[i]) * L_[i];
   }
   // Δ of the new state in the chart (y_n = 0 there) for the relative part of the bound.
   dq_.setZero(nv);
-  for (int i = 0; i < kStages; ++i) dq_ += (h * kB[i]) * K_[i];
+  for (int i = 0; i < p.stages; ++i) dq_ += (h * p.b[i]) * K_[i];
   double sum = 0.0;
   for (int k = 0; k < nv; ++k) {
     const double sq = opt_.atol + opt_.rtol * std::abs(dq_[k]);
@@ -185,28 +207,30 @@ bool DormandPrince45::attempt(const AccelerationFn& f, MbState& s, double h, dou
   return std::isfinite(err) && err <= 1.0;
 }
 
-void DormandPrince45::advance(const AccelerationFn& f, MbState& s, double t_end, const AcceptedStepFn& accepted) {
-  if (!(t_end >= s.t)) throw std::invalid_argument("DormandPrince45::advance: t_end is before the current time");
+void EmbeddedRungeKutta::advance(const AccelerationFn& f, MbState& s, double t_end, const AcceptedStepFn& accepted) {
+  if (!(t_end >= s.t)) throw std::invalid_argument("EmbeddedRungeKutta::advance: t_end is before the current time");
   // Relative time tolerance for "arrived": 1e-12 of the time scale absorbs summation round-off.
   const double t_eps = 1e-12 * std::max(1.0, std::abs(t_end));
   long attempts = 0;
   while (t_end - s.t > t_eps) {
     if (++attempts > opt_.max_steps)
-      throw DivergenceError(s.t, "", "DormandPrince45::advance: step attempts", static_cast<double>(attempts));
+      throw DivergenceError(s.t, "", "EmbeddedRungeKutta::advance: step attempts", static_cast<double>(attempts));
     const bool last = h_ >= t_end - s.t;
     const double h = last ? t_end - s.t : h_;
     double err = 0.0;
     const bool ok = attempt(f, s, h, err);
     // PI controller (Hairer, Nørsett & Wanner §II.4, as their DOPRI5): h_new = h·safety·err^(−α)·
-    // err_prev^β with α = 0.2 − 0.75β, β = 0.04, clamped to [0.2, 5]; no growth right after a
-    // rejection. The β term damps the accept/reject cycles of a plain err^(−1/5) rule.
-    constexpr double kBeta = 0.04, kAlpha = 0.2 - 0.75 * kBeta;
+    // err_prev^β with α = 1/(p̂ + 1) − 0.75β (p̂ the embedded order: 0.2 for dopri5), β = 0.04,
+    // clamped to [0.2, 5]; no growth right after a rejection. The β term damps the accept/reject
+    // cycles of a plain err^(−1/(p̂+1)) rule.
+    constexpr double kBeta = 0.04;
+    const double kAlpha = 1.0 / (pair_.embedded_order + 1) - 0.75 * kBeta;
     const double fac = std::isfinite(err) && err > 0
                            ? opt_.safety * std::pow(err, -kAlpha) * std::pow(err_prev_, kBeta)
                            : 5.0;
     if (ok || h <= opt_.h_min * (1 + 1e-12)) {
       if (!std::isfinite(err))
-        throw DivergenceError(s.t, "", "DormandPrince45::advance: error estimate at h_min", err);
+        throw DivergenceError(s.t, "", "EmbeddedRungeKutta::advance: error estimate at h_min", err);
       if (!ok) ++stats_.forced;
       ++stats_.accepted;
       dense_.q_n = s.q;
@@ -217,9 +241,9 @@ void DormandPrince45::advance(const AccelerationFn& f, MbState& s, double t_end,
       s.v = v_new_;
       s.t = last ? t_end : s.t + h;
       if (g_)
-        for (int i = 0; i < kStages; ++i) s.integral += h * kB[i] * g_stage_[i];
-      fsal_ = L_[kStages - 1];
-      g_fsal_ = g_stage_[kStages - 1];
+        for (int i = 0; i < pair_.stages; ++i) s.integral += h * pair_.b[i] * g_stage_[i];
+      fsal_ = L_[pair_.stages - 1];
+      g_fsal_ = g_stage_[pair_.stages - 1];
       keep_dense_output(s, h);
       fsal_valid_ = true;
       if (accepted) {
@@ -243,21 +267,21 @@ void DormandPrince45::advance(const AccelerationFn& f, MbState& s, double t_end,
 
 // The continuous extension's coefficients of the step just accepted (from the state before it,
 // kept in dense_, to s after it).
-void DormandPrince45::keep_dense_output(const MbState& s, double h) {
+void EmbeddedRungeKutta::keep_dense_output(const MbState& s, double h) {
   dense_.h = h;
-  dense_coefficients<VecX>(dq_, [&](int i) -> VecX { return h * K_[i]; }, dense_.cq);
-  dense_coefficients<VecX>(s.v - dense_.v_n, [&](int i) -> VecX { return h * L_[i]; }, dense_.cv);
-  dense_coefficients<double>(s.integral - dense_.integral_n, [&](int i) { return h * g_stage_[i]; }, dense_.cg);
+  dense_coefficients<VecX>(pair_, dq_, [&](int i) -> VecX { return h * K_[i]; }, dense_.cq);
+  dense_coefficients<VecX>(pair_, s.v - dense_.v_n, [&](int i) -> VecX { return h * L_[i]; }, dense_.cv);
+  dense_coefficients<double>(pair_, s.integral - dense_.integral_n, [&](int i) { return h * g_stage_[i]; }, dense_.cg);
   dense_.end = s;
   dense_.valid = true;
 }
 
-void DormandPrince45::interpolate(double t, MbState& out) const {
-  if (!dense_.valid) throw std::logic_error("DormandPrince45::interpolate: no accepted step yet");
+void EmbeddedRungeKutta::interpolate(double t, MbState& out) const {
+  if (!dense_.valid) throw std::logic_error("EmbeddedRungeKutta::interpolate: no accepted step yet");
   const double theta = (t - dense_.t_n) / dense_.h;
   // 1e-9 of a step: a sample time computed as k·Δt may miss the step end by round-off.
   if (!(theta >= -1e-9 && theta <= 1.0 + 1e-9))
-    throw std::domain_error("DormandPrince45::interpolate: t is outside the last step");
+    throw std::domain_error("EmbeddedRungeKutta::interpolate: t is outside the last step");
   if (theta >= 1.0) {
     out = dense_.end;
     return;

@@ -10,7 +10,8 @@
 //
 //   Rk4Integrator               classical 4th-order RK, fixed step
 //   SymplecticEuler             v += h f(q, v); q ⊕= h v_new. First order, symplectic
-//   DormandPrince45             embedded 5(4) pair with FSAL, adaptive step, mixed error norm
+//   EmbeddedRungeKutta          embedded pairs with FSAL (dopri5 5(4), bs3 3(2)), adaptive step,
+//                               mixed error norm
 //   AdamsMoulton4               SOM-TA's method (somta digest §6.4, eqs. 100-101): 4th-order
 //                               Adams-Bashforth predictor, Adams-Moulton corrector (PECE), RK4 start,
 //                               step halved/doubled on |y_P − y_C| against the bounds
@@ -38,7 +39,7 @@ using IntegrandFn = std::function<double()>;
 using AccelerationFn = std::function<void(double t, const VecX& q, const VecX& v, VecX& vdot)>;
 // Called after each accepted step with the new state (commit history variables here, e.g.
 // joint-resistance hysteresis: stages and rejected steps must not change history). With a
-// callback, DormandPrince45 re-evaluates f after it instead of reusing the FSAL stage, and
+// callback, EmbeddedRungeKutta re-evaluates f after it instead of reusing the FSAL stage, and
 // AdamsMoulton4 stores f evaluated after it, so forces that the commit changes are seen.
 using AcceptedStepFn = std::function<void(const MbState& s)>;
 
@@ -87,9 +88,32 @@ struct AdaptiveOptions {
   void validate() const;  // throws std::invalid_argument naming the bad option
 };
 
-class DormandPrince45 {
+// The coefficients of an explicit embedded Runge–Kutta pair whose last stage is at the new state
+// (FSAL: a = b on the last row, c = 1), with the continuous extension
+//   y(θ) = y_n + θ(c₁ + (1−θ)(c₂ + θ(c₃ + (1−θ)c₄))),  c₄ = Σ dᵢ·h·kᵢ
+// (c₁..c₃ from the step's increment and its first and last stage rates; d = 0 is the cubic
+// Hermite interpolant).
+struct EmbeddedPair {
+  const char* name;
+  int stages;          // ≤ 7
+  int embedded_order;  // order of the embedded (error-estimating) solution, for the step controller
+  double c[7];
+  double a[7][6];
+  double b[7];         // weights of the solution kept
+  double e[7];         // b − b̂
+  double d[7];         // dense output's last coefficient
+};
+// Dormand–Prince 5(4): 7 stages (6 evaluations a step), 4th-order dense output (Hairer).
+const EmbeddedPair& dormand_prince_45();
+// Bogacki–Shampine 3(2): 4 stages (3 evaluations a step), cubic Hermite dense output. For runs
+// whose step is capped for another reason (a coupled FE seat's dt_max), where a 5th-order step
+// buys nothing.
+const EmbeddedPair& bogacki_shampine_32();
+
+// An adaptive embedded Runge–Kutta integrator on the tree's configuration manifold.
+class EmbeddedRungeKutta {
  public:
-  DormandPrince45(const Tree& tree, const AdaptiveOptions& options);
+  EmbeddedRungeKutta(const Tree& tree, const AdaptiveOptions& options, const EmbeddedPair& pair = dormand_prince_45());
   // Integrates from s.t to exactly t_end. Error norm: RMS over the 2·nv components of
   // e_i / (atol + rtol·max(|y_n,i|, |y_n+1,i|)), y in the chart (configuration part y_n = 0).
   // Throws sim::DivergenceError when the error is not finite at h_min or after max_steps attempts.
@@ -97,8 +121,8 @@ class DormandPrince45 {
   double step_size() const { return h_; }  // the next step the controller proposes [s]
   void set_integrand(IntegrandFn g) { g_ = std::move(g); }
   const IntegratorStats& stats() const { return stats_; }
-  // The state at t inside the last accepted step [t_n, t_n+1] by the pair's 4th-order continuous
-  // extension (Hairer, Nørsett & Wanner, §II.6), in the chart at q_n like the stages, so that q
+  // The state at t inside the last accepted step [t_n, t_n+1] by the pair's continuous extension
+  // (4th order for dopri5: Hairer, Nørsett & Wanner, §II.6; 3rd for bs3), in the chart at q_n like the stages, so that q
   // stays on the manifold; `integral` too. Valid in the accepted callback and until the next
   // step; costs no evaluation of f. At t = t_n+1 it returns the accepted state bit for bit.
   // Throws std::logic_error before the first accepted step, std::domain_error outside the step.
@@ -108,6 +132,7 @@ class DormandPrince45 {
   bool attempt(const AccelerationFn& f, MbState& s, double h, double& err);
   void keep_dense_output(const MbState& s_n, double h);
   const Tree& tree_;
+  const EmbeddedPair& pair_;
   IntegrandFn g_;
   double g_stage_[7] = {}, g_fsal_ = 0.0;
   AdaptiveOptions opt_;

@@ -95,7 +95,7 @@ void seat_occupants(const Model& m, State& s, RunFacts& facts) {
       s.mb.t = t_integrator;
       t_prev = t_integrator;
     };
-    mb::DormandPrince45 dopri(m.tree, settling_integrator(m.solver));
+    mb::EmbeddedRungeKutta dopri(m.tree, settling_integrator(m.solver));
     s.mb.t = 0.0;
     for (double t = 0.0; t < duration;) {
       t = std::min(duration, t + kResidualCheckInterval);

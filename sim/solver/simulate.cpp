@@ -20,10 +20,10 @@ using SampleFn = std::function<void(long k)>;
 
 // Integrates s with the deck's integrator and hands each channel sample to a SampleFn.
 //
-// dopri5 steps freely and samples by its continuous extension: a sample inside a step sees the
-// history of the step's start, as the stages did, so the channels show the ODE the integrator
-// solved (the quasi-static seat too, solved at the accepted steps). The fixed-step integrators
-// (rk4, adams) land on every sample instead.
+// dopri5 and bs3 step freely and sample by their continuous extension: a sample inside a step
+// sees the history of the step's start, as the stages did, so the channels show the ODE the
+// integrator solved (the quasi-static seat too, solved at the accepted steps). The fixed-step
+// integrators (rk4, adams) land on every sample instead.
 class Stepper {
  public:
   Stepper(const Model& m, State& s) : m_(m), s_(s) {
@@ -33,7 +33,7 @@ class Stepper {
       vdot = s_.qdd;
     };
     accepted_ = [this](const mb::MbState& st) {
-      if (dopri_) emit_samples_inside_step(st.t);
+      if (adaptive_) emit_samples_inside_step(st.t);
       // The external work by the integrator's quadrature where it has one (rk4, dopri5).
       const std::optional<double> work = adams_ ? std::nullopt : std::optional(st.integral - integral_last_);
       integral_last_ = st.integral;
@@ -44,14 +44,14 @@ class Stepper {
       t_last_ = st.t;
     };
     const SolverSpec& o = m.solver;
-    if (o.integrator == "dopri5") {
+    if (o.integrator == "dopri5" || o.integrator == "bs3") {
       mb::AdaptiveOptions a;
       a.atol = o.atol;
       a.rtol = o.rtol;
       a.h_min = o.dt_min;
       a.h_max = o.dt_max;
       a.h_initial = o.dt;
-      dopri_.emplace(m.tree, a);
+      adaptive_.emplace(m.tree, a, o.integrator == "bs3" ? mb::bogacki_shampine_32() : mb::dormand_prince_45());
     } else if (o.integrator == "adams") {
       // SOM-TA's Adams-Moulton PC, at the fixed step that lands on every channel sample.
       const double dc = m.output.channel_interval;
@@ -64,7 +64,7 @@ class Stepper {
       rk4_.emplace(m.tree);
     }
     const mb::IntegrandFn power = [this] { return s_.power; };
-    if (dopri_) dopri_->set_integrand(power);
+    if (adaptive_) adaptive_->set_integrand(power);
     if (rk4_) rk4_->set_integrand(power);
     integral_last_ = s_.mb.integral;
   }
@@ -76,8 +76,8 @@ class Stepper {
     on_sample_ = on_sample;
     next_ = 1;
     t_last_ = s_.mb.t;
-    if (dopri_) {
-      dopri_->advance(f_, s_.mb, sample_time(n), accepted_);
+    if (adaptive_) {
+      adaptive_->advance(f_, s_.mb, sample_time(n), accepted_);
       return;
     }
     for (; next_ <= n; ++next_) {
@@ -86,8 +86,8 @@ class Stepper {
     }
   }
 
-  long steps() const { return dopri_ ? dopri_->stats().accepted : adams_ ? adams_->stats().accepted : steps_; }
-  long rejected() const { return dopri_ ? dopri_->stats().rejected : adams_ ? adams_->stats().rejected : 0; }
+  long steps() const { return adaptive_ ? adaptive_->stats().accepted : adams_ ? adams_->stats().accepted : steps_; }
+  long rejected() const { return adaptive_ ? adaptive_->stats().rejected : adams_ ? adams_->stats().rejected : 0; }
   double dt_min() const { return dt_min_; }
   double dt_max() const { return dt_max_; }
 
@@ -102,7 +102,7 @@ class Stepper {
     const mb::MbState at_end = s_.mb;
     const double work_committed = s_.work_external;
     for (; next_ <= n_ && sample_time(next_) <= t_end + t_eps; ++next_) {
-      dopri_->interpolate(std::min(sample_time(next_), t_end), s_.mb);
+      adaptive_->interpolate(std::min(sample_time(next_), t_end), s_.mb);
       s_.work_external = work_committed + (s_.mb.integral - integral_last_);
       on_sample_(next_);
     }
@@ -133,7 +133,7 @@ class Stepper {
   State& s_;
   mb::AccelerationFn f_;
   mb::AcceptedStepFn accepted_;
-  std::optional<mb::DormandPrince45> dopri_;
+  std::optional<mb::EmbeddedRungeKutta> adaptive_;
   std::optional<mb::AdamsMoulton4> adams_;
   std::optional<mb::Rk4Integrator> rk4_;
   SampleFn on_sample_;

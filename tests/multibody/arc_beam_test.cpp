@@ -230,7 +230,7 @@ struct PlanarChain {
 };
 
 // With zero damping, kinetic + gravity + stored beam energy is constant. Large motion (the beams
-// bend ~0.3 rad and the whole chain tumbles); DormandPrince45 at 1e-10 keeps the drift ~1e-9 J
+// bend ~0.3 rad and the whole chain tumbles); EmbeddedRungeKutta at 1e-10 keeps the drift ~1e-9 J
 // of ~60 J moved between forms, so 1e-7 relative would fail on any wrong S or cJ term.
 TEST(ArcBeam, UndampedChainConservesEnergy) {
   const PlanarChain c;
@@ -243,7 +243,7 @@ TEST(ArcBeam, UndampedChainConservesEnergy) {
   const AccelerationFn f = [&](double, const VecX& q, const VecX& v, VecX& a) { a = aba(c.tree, q, v, c.tau(q, v), {}, d); };
   AdaptiveOptions o;
   o.atol = o.rtol = 1e-10;
-  DormandPrince45 dp(c.tree, o);
+  EmbeddedRungeKutta dp(c.tree, o);
   double swing = 0.0, moved = 0.0;
   for (double t = 0.01; t <= 1.0 + 1e-12; t += 0.01) {
     dp.advance(f, st, t);

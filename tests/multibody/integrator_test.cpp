@@ -107,7 +107,7 @@ TEST(DormandPrince, MeetsToleranceOnOscillator) {
   opt.atol = 1e-10;
   opt.rtol = 1e-10;
   opt.h_max = 0.1;
-  DormandPrince45 dp(o.tree, opt);
+  EmbeddedRungeKutta dp(o.tree, opt);
   MbState s = o.start();
   dp.advance(o.accel(), s, 3.0);
   EXPECT_DOUBLE_EQ(s.t, 3.0);
@@ -116,17 +116,17 @@ TEST(DormandPrince, MeetsToleranceOnOscillator) {
   EXPECT_EQ(dp.stats().forced, 0);
   AdaptiveOptions bad;
   bad.h_max = 0.0;
-  EXPECT_THROW(DormandPrince45(o.tree, bad), std::invalid_argument);
+  EXPECT_THROW(EmbeddedRungeKutta(o.tree, bad), std::invalid_argument);
   // A blow-up ends the run with a DivergenceError instead of grinding at h_min.
   AdaptiveOptions few = opt;
   few.max_steps = 5;
-  DormandPrince45 short_dp(o.tree, few);
+  EmbeddedRungeKutta short_dp(o.tree, few);
   MbState s2 = o.start();
   EXPECT_THROW(short_dp.advance(o.accel(), s2, 3.0), DivergenceError);
   const AccelerationFn nan_accel = [](double, const VecX&, const VecX&, VecX& a) { a[0] = std::nan(""); };
   AdaptiveOptions tiny = opt;
   tiny.h_min = tiny.h_initial = 1e-3;
-  DormandPrince45 nan_dp(o.tree, tiny);
+  EmbeddedRungeKutta nan_dp(o.tree, tiny);
   MbState s3 = o.start();
   EXPECT_THROW(nan_dp.advance(nan_accel, s3, 1.0), DivergenceError);
 }
@@ -161,7 +161,7 @@ TEST(Quadrature, IntegrandIsIntegratedAtTheIntegratorsOrder) {
   AdaptiveOptions opt;
   opt.atol = opt.rtol = 1e-10;
   opt.h_max = 0.1;
-  DormandPrince45 dp(o.tree, opt);
+  EmbeddedRungeKutta dp(o.tree, opt);
   dp.set_integrand(power);
   MbState s = o.start();
   dp.advance(f, s, T, [](const MbState&) {});
@@ -172,8 +172,9 @@ TEST(Quadrature, IntegrandIsIntegratedAtTheIntegratorsOrder) {
 // over 2 s of fixed steps h (h_min = h_max = h, so every step is accepted).
 struct DenseErrors {
   double x = 0.0, work = 0.0;
+  double x_at_steps = 0.0;  // largest error at the step ends
 };
-DenseErrors dense_output_errors(double h) {
+DenseErrors dense_output_errors(double h, const EmbeddedPair& pair = dormand_prince_45()) {
   Oscillator o;
   double x = 0.0, v = 0.0;
   const AccelerationFn f = [&](double t, const VecX& q, const VecX& qd, VecX& a) {
@@ -183,7 +184,7 @@ DenseErrors dense_output_errors(double h) {
   };
   AdaptiveOptions opt;
   opt.h_min = opt.h_max = opt.h_initial = h;
-  DormandPrince45 dp(o.tree, opt);
+  EmbeddedRungeKutta dp(o.tree, opt, pair);
   dp.set_integrand([&] { return -o.k * x * v; });
   MbState s = o.start(), mid;
   DenseErrors e;
@@ -193,6 +194,7 @@ DenseErrors dense_output_errors(double h) {
     e.x = std::max(e.x, o.error(mid));
     const double work = 0.5 * o.k * o.x0 * o.x0 * std::pow(std::sin(o.omega() * mid.t), 2);
     e.work = std::max(e.work, std::abs(mid.integral - work));
+    e.x_at_steps = std::max(e.x_at_steps, o.error(st));
     t_prev = st.t;
   });
   return e;
@@ -213,7 +215,7 @@ TEST(DormandPrince, DenseOutputIsFourthOrderInsideTheStep) {
 
   Oscillator o;
   AdaptiveOptions opt;
-  DormandPrince45 dp(o.tree, opt);
+  EmbeddedRungeKutta dp(o.tree, opt);
   MbState s = o.start(), at_end;
   EXPECT_THROW(dp.interpolate(0.0, at_end), std::logic_error);
   bool checked = false;
@@ -229,6 +231,36 @@ TEST(DormandPrince, DenseOutputIsFourthOrderInsideTheStep) {
   EXPECT_TRUE(checked);
 }
 
+// Bogacki–Shampine 3(2) at fixed steps: global error ~h³, so halving h divides the error at the
+// step ends by 2³ = 8 (ωh = 0.05 .. 0.025: the next term shifts the ratio by ~(ωh)², hence
+// [7, 9]; dopri5 would give 32, RK2 4). Its cubic Hermite dense output adds an O(h⁴) error to the
+// O(h³) one it interpolates: the mid-step error keeps the order (ratio > 7) and stays within 1.5×
+// the error at the step ends (measured: equal to 0.05 %; a linear interpolant would add
+// (ωh)²/8·x0 ≈ 3e-5 m, 6× the 5e-6 m at the step ends).
+// Three evaluations a step: the last stage is the next step's first (FSAL).
+TEST(BogackiShampine, ThirdOrderWithItsDenseOutput) {
+  const DenseErrors e1 = dense_output_errors(0.01, bogacki_shampine_32());
+  const DenseErrors e2 = dense_output_errors(0.005, bogacki_shampine_32());
+  EXPECT_GT(e1.x_at_steps / e2.x_at_steps, 7.0) << e1.x_at_steps << " " << e2.x_at_steps;
+  EXPECT_LT(e1.x_at_steps / e2.x_at_steps, 9.0);
+  EXPECT_GT(e1.x / e2.x, 7.0) << e1.x << " " << e2.x;
+  EXPECT_LT(e1.x, 1.5 * e1.x_at_steps);
+  EXPECT_GT(e1.work / e2.work, 7.0) << e1.work << " " << e2.work;
+
+  Oscillator o;
+  AdaptiveOptions opt;
+  opt.atol = opt.rtol = 1e-9;
+  opt.h_max = 0.1;
+  EmbeddedRungeKutta bs(o.tree, opt, bogacki_shampine_32());
+  MbState s = o.start();
+  bs.advance(o.accel(), s, 3.0);
+  EXPECT_DOUBLE_EQ(s.t, 3.0);
+  EXPECT_LT(o.error(s), 1e-7);  // measured 1.0e-8 after 2,657 steps of local error ≤ 1e-9
+  EXPECT_EQ(bs.stats().forced, 0);
+  const long attempts = bs.stats().accepted + bs.stats().rejected;
+  EXPECT_LE(bs.stats().evaluations, 3 * attempts + 1);
+}
+
 // On SO(3) the dense output lives in the chart at q_n: quaternions stay unit, and a tumbling body
 // interpolated at mid-step agrees with a fine reference to the step's accuracy.
 TEST(DormandPrince, DenseOutputStaysOnTheRotationManifold) {
@@ -239,7 +271,7 @@ TEST(DormandPrince, DenseOutputStaysOnTheRotationManifold) {
   const AccelerationFn f = [&](double, const VecX& q, const VecX& v, VecX& a) { a = aba(t, q, v, VecX::Zero(3), {}, d); };
   AdaptiveOptions coarse;
   coarse.h_min = coarse.h_max = coarse.h_initial = 0.01;
-  DormandPrince45 dp(t, coarse);
+  EmbeddedRungeKutta dp(t, coarse);
   MbState s{0.0, tree_neutral(t), Vec3(0.1, 8.0, 0.5)}, mid;
   std::vector<MbState> mids;
   double t_prev = 0.0;
@@ -252,7 +284,7 @@ TEST(DormandPrince, DenseOutputStaysOnTheRotationManifold) {
   double worst = 0.0, norm_error = 0.0;
   AdaptiveOptions fine;
   fine.atol = fine.rtol = 1e-12;
-  DormandPrince45 ref_dp(t, fine);
+  EmbeddedRungeKutta ref_dp(t, fine);
   MbState ref{0.0, tree_neutral(t), Vec3(0.1, 8.0, 0.5)};
   for (const MbState& m : mids) {
     ref_dp.advance(f, ref, m.t);
@@ -346,7 +378,7 @@ TEST(FreeFlight, ConservesEnergyAndMomentum) {
   const Force h0 = spatial_momentum_W(t, d);
   AdaptiveOptions opt;
   opt.atol = opt.rtol = 1e-10;
-  DormandPrince45 dp(t, opt);
+  EmbeddedRungeKutta dp(t, opt);
   dp.advance(f, s, 0.3);
   forward_kinematics(t, s.q, s.v, d);
   EXPECT_LT(std::abs(kinetic_energy(t, d) - T0) / T0, 1e-6);
@@ -398,7 +430,7 @@ TEST(Determinism, TwoRunsAreByteIdentical) {
     MbState s{0.0, tree_neutral(t), VecX::Constant(t.nv, 0.5)};
     AdaptiveOptions o;
     o.atol = o.rtol = 1e-8;
-    DormandPrince45 dp(t, o);
+    EmbeddedRungeKutta dp(t, o);
     dp.advance(f, s, 0.1);
     return s;
   };

@@ -508,7 +508,7 @@ TEST(TabulatedDof, CommitThroughAdaptiveIntegratorCallbacks) {
       o.atol = 1e-9;
       o.rtol = 1e-9;
       o.h_max = 1e-4;
-      DormandPrince45 dp(fa.tree, o);
+      EmbeddedRungeKutta dp(fa.tree, o);
       dp.advance(f, s, 0.5, commit);
     } else {
       AdamsOptions o;

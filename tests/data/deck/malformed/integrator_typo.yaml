@@ -1,4 +1,4 @@
-# expect: integrator_typo.yaml:44:15: solver.integrator: expected one of rk4, dopri5, adams; found 'rk45'; did you mean 'rk4'?
+# expect: integrator_typo.yaml:44:15: solver.integrator: expected one of rk4, dopri5, bs3, adams; found 'rk45'; did you mean 'rk4'?
 title: Deck loader base case
 description: A valid deck that the malformed corpus varies one fault at a time.
 units: SI
