@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <vector>
@@ -47,6 +48,13 @@ double effective_mass(int n, double tip) {
   return m_eff;
 }
 
+// The recording of a tests/data/samples deck run to its end, or none (the failure reported).
+std::optional<sim::Recording> recorded(const std::string& file) {
+  DeckRun run = run_test_deck(file);
+  EXPECT_EQ(run.result.exit_code, 0) << run.result.output;
+  return run.result.exit_code == 0 ? std::move(run.recording) : std::nullopt;
+}
+
 const sim::Channel& channel(const sim::Recording& rec, const std::string& name) {
   const sim::Channel* c = rec.find(name);
   if (!c) throw std::runtime_error("no channel " + name);
@@ -71,10 +79,9 @@ std::vector<double> crossings(const sim::Channel& c, const std::vector<double>& 
 // (the central difference does not dissipate; the 10 µs rise is 2·10⁻⁴ of the period). A seat
 // without its masses' inertia (the quasi-static coupling) would not swing at all.
 TEST(DynamicSeat, PostWithATipMassSwingsAtItsPeriod) {
-  const DeckRun run = run_test_deck("dynamic_post_step.yaml");
-  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
-  ASSERT_TRUE(run.recording.has_value());
-  const sim::Recording& rec = *run.recording;
+  const std::optional<sim::Recording> run = recorded("dynamic_post_step.yaml");
+  ASSERT_TRUE(run.has_value());
+  const sim::Recording& rec = *run;
   const sim::Channel& x = channel(rec, "seat.node.n5.displacement.x");
   const double k = 3.0 * kEI / std::pow(kL, 3), x_static = 100.0 / k;
   const double period = 2.0 * M_PI * std::sqrt(effective_mass(4, 20.0) / k);
@@ -93,10 +100,9 @@ TEST(DynamicSeat, PostWithATipMassSwingsAtItsPeriod) {
 // 0.5 %: what is left of the start transient (e^(−ζω·t) = 0.4 % at 0.15 s, of an amplitude of
 // r·x) and the higher modes. A lost or reversed inertial load is off by 100 % or 200 %.
 TEST(DynamicSeat, SledDecelerationBendsThePostByItsMassesInertia) {
-  const DeckRun run = run_test_deck("dynamic_post_sled.yaml");
-  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
-  ASSERT_TRUE(run.recording.has_value());
-  const sim::Recording& rec = *run.recording;
+  const std::optional<sim::Recording> run = recorded("dynamic_post_sled.yaml");
+  ASSERT_TRUE(run.has_value());
+  const sim::Recording& rec = *run;
   const sim::Channel& x = channel(rec, "seat.node.n5.displacement.x");
   const double a = 5.0 * kG;
   double x_quasi_static = 0.0;
@@ -158,10 +164,9 @@ TEST(DynamicSeat, SlowlyLoadedPostAgreesWithTheQuasiStaticSeat) {
 // −Σ tip_deflection(m·g, x) from the first sample and stays there. Tolerance 10⁻³ of the sag: the
 // equilibrium solve's residual floor; a seat started undeflected would swing by 2 × the sag.
 TEST(DynamicSeat, StartsAtRestInEquilibriumWithItsWeight) {
-  const DeckRun run = run_test_deck("dynamic_cantilever_weight.yaml");
-  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
-  ASSERT_TRUE(run.recording.has_value());
-  const sim::Channel& z = channel(*run.recording, "seat.node.n3.displacement.z");
+  const std::optional<sim::Recording> run = recorded("dynamic_cantilever_weight.yaml");
+  ASSERT_TRUE(run.has_value());
+  const sim::Channel& z = channel(*run, "seat.node.n3.displacement.z");
   double sag = 0.0;
   for (const auto& [x, m] : lumped_masses(2, 5.0)) sag -= tip_deflection(m * kG, x);
   for (double value : z.values) EXPECT_NEAR(value, sag, 1e-3 * std::abs(sag));
