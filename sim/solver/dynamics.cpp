@@ -468,7 +468,9 @@ void reset_energy_reference(const Model& m, State& s) {
 
 void equilibrate_seat(const Model& m, State& s) {
   if (!m.seat) return;
-  solve_seat(m, s, SledMode::Frozen);
+  // With the sled as the pulse has it at this time: the occupants already move with its initial
+  // velocity, and a frozen sled would leave the contacts evaluated at their speed relative to it.
+  solve_seat(m, s, SledMode::Pulse);
   fwd_acceleration(m, s);  // solve_seat left positions and forces at s.mb
 }
 

@@ -18,9 +18,9 @@ enum class SledMode { Pulse, Frozen };
 
 void evaluate(const Model& m, State& s, double t, const mb::VecX& q, const mb::VecX& v, SledMode mode = SledMode::Pulse);
 
-// A dynamic seat (coupling: dynamic) at rest in equilibrium, before t = 0, under the occupants'
-// loads in their current pose and its own weight (the quasi-static solve), so that its masses do
-// not start out of balance. No-op without a seat.
+// A dynamic seat (coupling: dynamic) at rest in equilibrium at the start of the crash, under the
+// occupants' loads in their current pose and motion and its own weight and d'Alembert load (the
+// quasi-static solve), so that its masses do not start out of balance. No-op without a seat.
 void equilibrate_seat(const Model& m, State& s);
 
 // Accepts the state in s.mb after a step of length dt: commits the history of joints, contacts

@@ -201,6 +201,13 @@ TEST(DynamicSeat, HelicopterSampleIsConvergedInTheStep) {
   EXPECT_GT(stroke, 0.01);  // it strokes
   EXPECT_NEAR(peak(*coarse.recording, "seat.absorber.e11.stroke"), stroke, 0.02 * stroke);
   EXPECT_NEAR(peak(*coarse.recording, "trooper.lumbar.force.z"), lumbar, 0.01 * lumbar);
+  // The seated occupant's contact loads at t = 0 (the report's 1 g preload table) carry its
+  // weight, 729.5 N, less what the harness takes (the quasi-static seat: 626 N). The dynamic seat
+  // once recorded them with the sled frozen, against the occupant's 9.1 m/s: 20.6 kN.
+  double preload = 0.0;
+  for (const auto& [contact, load] : coarse.recording->facts.initial_loads) preload += load;
+  EXPECT_GT(preload, 0.5 * 729.5);
+  EXPECT_LT(preload, 1.1 * 729.5);
 }
 
 // A dynamic seat needs mass on every free node: a node joined only by an absorber has none, and
