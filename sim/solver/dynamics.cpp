@@ -262,11 +262,10 @@ bool rides_on_seat(const MultiBeltModel& b) {
   return std::any_of(b.path.begin(), b.path.end(), [](const MultiBeltPoint& p) { return p.node >= 0; });
 }
 
-// The seat-carried cushions and belts where the seat now is, the occupants in their current pose:
-// the cushion planes placed, their contacts located (and their forces evaluated when `forces`),
-// the belts on seat-node anchors evaluated. in_range: each contact's in-range status to keep, or
-// null for the status the geometry gives.
-void refresh_seat_carried(const Model& m, State& s, const std::vector<char>* in_range, bool forces) {
+// The seat-carried cushion planes placed where the seat now is and their contacts located (their
+// forces evaluated when `forces`). in_range: each contact's in-range status to keep, or null for
+// the status the geometry gives.
+void relocate_seat_carried(const Model& m, State& s, const std::vector<char>* in_range, bool forces) {
   for (size_t i = 0; i < m.surfaces.size(); ++i)
     if (m.surfaces[i].quad) place_surface(m, s, i);
   for (size_t i = 0; i < m.contacts.size(); ++i) {
@@ -276,6 +275,14 @@ void refresh_seat_carried(const Model& m, State& s, const std::vector<char>* in_
     if (in_range) s.contact_result[i].point.in_range = (*in_range)[i];
     if (forces) contact_force(m, s, i);
   }
+}
+
+// The seat-carried cushions and belts where the seat now is, the occupants in their current pose:
+// the cushion planes placed, their contacts located (and their forces evaluated when `forces`),
+// the belts on seat-node anchors evaluated. in_range: each contact's in-range status to keep, or
+// null for the status the geometry gives.
+void refresh_seat_carried(const Model& m, State& s, const std::vector<char>* in_range, bool forces) {
+  relocate_seat_carried(m, s, in_range, forces);
   for (size_t i = 0; i < m.belts.size() && s.belts_active; ++i)
     if (rides_on_seat(m.belts[i])) belt_force(m, s, i);
   for (size_t k = 0; k < m.multi_belts.size() && s.belts_active; ++k)
@@ -289,6 +296,15 @@ void refresh_seat_carried(const Model& m, State& s, const std::vector<char>* in_
 Eigen::VectorXd elastic_load_on_seat(const Model& m, State& s, const std::vector<char>& in_range0) {
   refresh_seat_carried(m, s, &in_range0, false);
   return seat_load(m, s, CushionPart::Elastic);
+}
+
+// The workspace after the seat has moved under occupants that have not: the accepted state's
+// evaluation (same t, q, v and sled mode) holds for everything but the seat-carried cushions and
+// belts, so only those are located again; the forces are all evaluated again, the commit before
+// the seat's step having changed the histories they depend on.
+void seat_moved(const Model& m, State& s) {
+  relocate_seat_carried(m, s, nullptr, false);
+  fwd_force(m, s, s.mb.q, s.mb.v);
 }
 
 // The loads on a dynamic seat's lumped masses in the sled frame S at sled state k (S, N): weight
@@ -353,8 +369,7 @@ void solve_seat(const Model& m, State& s, SledMode mode) {
       throw DivergenceError(s.mb.t, e.body(), e.quantity(), e.value());
     }
   }
-  fwd_position(m, s, s.mb.t, s.mb.q, s.mb.v, mode);  // everything where the seat now is
-  fwd_force(m, s, s.mb.q, s.mb.v);
+  seat_moved(m, s);
 }
 
 // The occupants' load on a moving seat (nodal loads in S) with the occupants held at their
@@ -396,8 +411,7 @@ void advance_seat(const Model& m, State& s) {
   } catch (const DivergenceError& e) {  // on the run's clock, not the seat's (which includes the warp)
     throw DivergenceError(s.mb.t, e.body(), e.quantity(), e.value());
   }
-  fwd_position(m, s, s.mb.t, s.mb.q, s.mb.v, SledMode::Pulse);  // everything where the seat now is
-  fwd_force(m, s, s.mb.q, s.mb.v);
+  seat_moved(m, s);
 }
 
 }  // namespace
