@@ -70,7 +70,7 @@ void BM_Simulate_Somta12_Seated_0p2s(benchmark::State& st) {
 }
 
 // The SOM-TA validation case, CAMI A83-085 (samples/cami-a83-085): three 12-segment occupants
-// settled for 0.5 s on the coupled FE seat, then the 0.3 s pulse (dopri5), channels every 0.1 ms.
+// settled for 0.5 s on the coupled FE seat, then the 0.3 s pulse (bs3 capped at 0.1 ms), channels every 0.1 ms.
 // The target is well under 1 s on one core.
 void BM_Simulate_CamiA83085(benchmark::State& st) {
   const Model m = build_model(sim::load_deck(std::string(SEATSIM_SOURCE_DIR) + "/samples/cami-a83-085/deck.yaml"));

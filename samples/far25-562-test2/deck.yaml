@@ -209,7 +209,12 @@ pulse:
 
 solver:
   t_end: 0.3
-  integrator: dopri5
+  # Bogacki-Shampine 3(2): the seat caps the step at dt_max anyway, where a third-order pair with
+  # looser tolerances takes half of dopri5's evaluations; against dopri5 at half the step its peaks
+  # are as close as dopri5's at this one (docs/solver.md, "Integrators").
+  integrator: bs3
+  rtol: 1.0e-4
+  atol: 1.0e-6
   dt: 1.0e-4
   # The FE seat is solved at the accepted steps and stands still in between: a lag of one step
   # that the error estimate does not see. 0.1 ms (SOM-TA's smallest step) converges it

@@ -38,7 +38,7 @@ TEST(FeSampleDecks, CamiA83085Checks) {
   expect_contains(r.output, "surfaces: 8");
   // The 16-point table as decoded: 15 legible points, peak 9.9 g at 0.0667 s.
   expect_contains(r.output, "x: 15 points over 0.264 s, peak -9.9 g at 0.0667 s");
-  expect_contains(r.output, "solver:  dopri5, t_end 0.3 s");
+  expect_contains(r.output, "solver:  bs3, t_end 0.3 s");
   expect_contains(r.output, "views: left right front oblique");
   expect_contains(r.output, "criteria: far25.562");
 }
