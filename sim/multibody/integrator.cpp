@@ -215,7 +215,10 @@ void EmbeddedRungeKutta::advance(const AccelerationFn& f, MbState& s, double t_e
   while (t_end - s.t > t_eps) {
     if (++attempts > opt_.max_steps)
       throw DivergenceError(s.t, "", "EmbeddedRungeKutta::advance: step attempts", static_cast<double>(attempts));
-    const bool last = h_ >= t_end - s.t;
+    // Reach t_end in one step when it is at most 10 % beyond the step the controller asks for
+    // (and within h_max, to round-off), rather than with a sliver of a step after it; the error
+    // estimate still judges that step. Landing exactly keeps a caller's time grid free of drift.
+    const bool last = t_end - s.t <= std::min(1.1 * h_, opt_.h_max) + t_eps;
     const double h = last ? t_end - s.t : h_;
     double err = 0.0;
     const bool ok = attempt(f, s, h, err);

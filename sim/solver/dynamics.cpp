@@ -491,6 +491,11 @@ void equilibrate_seat(const Model& m, State& s) {
 void accept_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
   mb::check_state(m.tree, s.mb);
   evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
+  accept_evaluated_step(m, s, dt, mode, work);
+}
+
+void accept_evaluated_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
+  mb::check_state(m.tree, s.mb);
   mb::check_acceleration(m.tree, s.mb.t, s.qdd);
   for (size_t i = 0; i < m.resistances.size(); ++i) commit_joint_resistance(m.tree, s.data, m.resistances[i], s.resistance[i], s.mb.q);
   for (size_t i = 0; i < m.contacts.size(); ++i) {

@@ -32,6 +32,12 @@ void equilibrate_seat(const Model& m, State& s);
 void accept_step(const Model& m, State& s, double dt, SledMode mode = SledMode::Pulse,
                  std::optional<double> work = std::nullopt);
 
+// accept_step for a workspace that already holds the evaluation at s.mb with the history as it
+// stands (the integrator's last stage was at the accepted state, and nothing has been evaluated
+// since): the same result without evaluating again.
+void accept_evaluated_step(const Model& m, State& s, double dt, SledMode mode = SledMode::Pulse,
+                           std::optional<double> work = std::nullopt);
+
 // Initial state: configuration, histories, zero-load belt lengths and energy reference.
 State initial_state(const Model& m);
 

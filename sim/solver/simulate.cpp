@@ -18,26 +18,43 @@ namespace {
 // Called with the state s at each channel sample k (t_k = k·Δt_sample).
 using SampleFn = std::function<void(long k)>;
 
+// Whether an adaptive pair steps onto every channel sample instead of sampling its continuous
+// extension: when dt_max is at most the channel interval, landing costs at most one shortened step
+// per sample (none when dt_max divides it), and a sample at a step's end is the accepted state's
+// own evaluation, with the history committed and a quasi-static seat solved at that very time, as
+// the fixed-step integrators sample.
+bool lands_on_samples(const Model& m) { return m.solver.dt_max <= m.output.channel_interval * (1.0 + 1e-9); }
+
 // Integrates s with the deck's integrator and hands each channel sample to a SampleFn.
 //
 // dopri5 and bs3 step freely and sample by their continuous extension: a sample inside a step
 // sees the history of the step's start, as the stages did, so the channels show the ODE the
-// integrator solved (the quasi-static seat too, solved at the accepted steps). The fixed-step
-// integrators (rk4, adams) land on every sample instead.
+// integrator solved (the quasi-static seat too, solved at the accepted steps); unless dt_max
+// bounds the step by the channel interval anyway (lands_on_samples). The fixed-step integrators
+// (rk4, adams) land on every sample.
 class Stepper {
  public:
   Stepper(const Model& m, State& s) : m_(m), s_(s) {
     f_ = [this](double t, const mb::VecX& q, const mb::VecX& v, mb::VecX& vdot) {
       if (!(fresh_ && t == s_.mb.t && q == s_.mb.q && v == s_.mb.v)) evaluate(m_, s_, t, q, v);
       fresh_ = false;
+      evaluated_.t = t;
+      evaluated_.q = q;
+      evaluated_.v = v;
+      evaluated_valid_ = true;
       vdot = s_.qdd;
     };
     accepted_ = [this](const mb::MbState& st) {
-      if (adaptive_) emit_samples_inside_step(st.t);
+      if (adaptive_ && !landing_) emit_samples_inside_step(st.t);
       // The external work by the integrator's quadrature where it has one (rk4, dopri5).
       const std::optional<double> work = adams_ ? std::nullopt : std::optional(st.integral - integral_last_);
       integral_last_ = st.integral;
-      accept_step(m_, s_, st.t - t_last_, SledMode::Pulse, work);
+      // An embedded pair's last stage is its solution: the workspace may hold the accepted state.
+      if (evaluated_valid_ && st.t == evaluated_.t && st.q == evaluated_.q && st.v == evaluated_.v)
+        accept_evaluated_step(m_, s_, st.t - t_last_, SledMode::Pulse, work);
+      else
+        accept_step(m_, s_, st.t - t_last_, SledMode::Pulse, work);
+      evaluated_valid_ = false;
       fresh_ = true;  // accept_step left the evaluation at the accepted state (dynamics.h)
       dt_min_ = std::min(dt_min_, st.t - t_last_);
       dt_max_ = std::max(dt_max_, st.t - t_last_);
@@ -52,6 +69,7 @@ class Stepper {
       a.h_max = o.dt_max;
       a.h_initial = o.dt;
       adaptive_.emplace(m.tree, a, o.integrator == "bs3" ? mb::bogacki_shampine_32() : mb::dormand_prince_45());
+      landing_ = lands_on_samples(m);
     } else if (o.integrator == "adams") {
       // SOM-TA's Adams-Moulton PC, at the fixed step that lands on every channel sample.
       const double dc = m.output.channel_interval;
@@ -76,7 +94,7 @@ class Stepper {
     on_sample_ = on_sample;
     next_ = 1;
     t_last_ = s_.mb.t;
-    if (adaptive_) {
+    if (adaptive_ && !landing_) {
       adaptive_->advance(f_, s_.mb, sample_time(n), accepted_);
       return;
     }
@@ -85,6 +103,10 @@ class Stepper {
       on_sample(next_);
     }
   }
+
+  // The workspace holds the evaluation at s.mb with the history as committed: a sample taken
+  // now need not evaluate again.
+  bool workspace_current() const { return fresh_; }
 
   long steps() const { return adaptive_ ? adaptive_->stats().accepted : adams_ ? adams_->stats().accepted : steps_; }
   long rejected() const { return adaptive_ ? adaptive_->stats().rejected : adams_ ? adams_->stats().rejected : 0; }
@@ -101,6 +123,7 @@ class Stepper {
     if (next_ > n_ || sample_time(next_) > t_end + t_eps) return;
     const mb::MbState at_end = s_.mb;
     const double work_committed = s_.work_external;
+    evaluated_valid_ = false;  // the samples evaluate in the workspace
     for (; next_ <= n_ && sample_time(next_) <= t_end + t_eps; ++next_) {
       adaptive_->interpolate(std::min(sample_time(next_), t_end), s_.mb);
       s_.work_external = work_committed + (s_.mb.integral - integral_last_);
@@ -110,9 +133,14 @@ class Stepper {
     s_.work_external = work_committed;
   }
 
-  // Fixed steps (rk4, adams at fixed step): the largest step <= dt that lands on t_next.
+  // Fixed steps (rk4, adams at fixed step): the largest step <= dt that lands on t_next; an
+  // adaptive pair that lands on the samples steps freely up to t_next.
   void advance_to(double t_next) {
     t_last_ = s_.mb.t;
+    if (adaptive_) {
+      adaptive_->advance(f_, s_.mb, t_next, accepted_);
+      return;
+    }
     if (adams_) {
       adams_->advance(f_, s_.mb, t_next, accepted_);
       s_.mb.t = t_next;  // a fixed step that divides the sample interval lands on it (to round-off)
@@ -140,6 +168,9 @@ class Stepper {
   long n_ = 0, next_ = 1;  // samples to take, the next one
   double dt_sample_ = 0.0;
   bool fresh_ = false;  // the workspace holds the evaluation at s.mb (after accept_step)
+  bool landing_ = false;  // an adaptive pair stepping onto every sample (lands_on_samples)
+  mb::MbState evaluated_;  // the state of the workspace's last evaluation by f_ ...
+  bool evaluated_valid_ = false;  // ... while nothing else has evaluated or committed since
   double t_last_ = 0.0, dt_min_ = 1e300, dt_max_ = 0.0;
   double integral_last_ = 0.0;  // MbState::integral at the last accepted step
   long steps_ = 0;
@@ -156,8 +187,8 @@ std::string seat_coupling_text(const Model& m, const State& s) {
 }
 
 // Channels need the accelerations and the joint forces of the sampled state.
-void prepare_sample(const Model& m, State& s) {
-  evaluate(m, s, s.mb.t, s.mb.q, s.mb.v);
+void prepare_sample(const Model& m, State& s, bool workspace_current = false) {
+  if (!workspace_current) evaluate(m, s, s.mb.t, s.mb.q, s.mb.v);
   mb::rnea(m.tree, s.mb.q, s.mb.v, s.qdd, s.f_ext_W, s.data);
 }
 
@@ -190,7 +221,7 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
   double worst_balance = 0.0;
   try {
     stepper.run(nsample, dt_sample, [&](long k) {
-      prepare_sample(m, s);
+      prepare_sample(m, s, stepper.workspace_current());
       recorder.sample(m, s);
       if (k % print_every == 0) recorder.snapshot(m, s);
       const double e = mechanical_energy(m, s);

@@ -131,6 +131,31 @@ TEST(DormandPrince, MeetsToleranceOnOscillator) {
   EXPECT_THROW(nan_dp.advance(nan_accel, s3, 1.0), DivergenceError);
 }
 
+// Advanced onto a grid k·Δt with h_max = Δt (how a run lands its steps on the channel samples),
+// each advance() ends exactly on its grid time, not a round-off short of it (a time left at
+// 0.29999999999999849 instead of 0.3 once made a report differ from its rebuild), and takes one
+// step per grid interval where the controller would step at h_max: the 10 % stretch takes a last
+// step slightly longer than asked for instead of adding a sliver step.
+TEST(DormandPrince, LandsExactlyOnAGridOfItsMaximumStep) {
+  Oscillator o;
+  AdaptiveOptions opt;
+  opt.atol = 1e-4;
+  opt.rtol = 1e-4;
+  const double dt = 1e-3;
+  opt.h_max = opt.h_initial = dt;
+  for (const EmbeddedPair& pair : {dormand_prince_45(), bogacki_shampine_32()}) {
+    EmbeddedRungeKutta integ(o.tree, opt, pair);
+    MbState s = o.start();
+    const long n = 3000;
+    for (long k = 1; k <= n; ++k) {
+      integ.advance(o.accel(), s, static_cast<double>(k) * dt);
+      ASSERT_EQ(s.t, static_cast<double>(k) * dt) << "grid time " << k;
+    }
+    EXPECT_EQ(integ.stats().accepted, n);
+    EXPECT_EQ(integ.stats().rejected, 0);
+  }
+}
+
 // The integrand quadrature (MbState::integral): the spring's power on the mass, P = −k x v, has
 // the exact integral W(t) = (k/2)·x0²·sin²(ωt). RK4 integrates it with its own weights: 4th order
 // (halving h divides the error by 16, within [14, 18] at ωh ≤ 0.05), where a trapezoid over the
