@@ -30,8 +30,8 @@ double angle_of(const Circle& k, const Eigen::Vector3d& y) {
 
 }  // namespace
 
-std::optional<PlanarWrap> planar_wrap(const Eigen::Vector3d& start_W, const Eigen::Vector3d& end_W,
-                                      const WrapObstacle& obstacle, const Eigen::Vector3d& plane_n_W, int nodes) {
+bool planar_wrap(const Eigen::Vector3d& start_W, const Eigen::Vector3d& end_W, const WrapObstacle& obstacle,
+                 const Eigen::Vector3d& plane_n_W, int nodes, PlanarWrap& out) {
   const contact::Ellipsoid& e = obstacle.ellipsoid;
   const Eigen::Vector3d& a = e.semi_axes;
   auto to_y = [&](const Eigen::Vector3d& x_W) -> Eigen::Vector3d { return (e.R_WE.transpose() * (x_W - e.p_WE)).cwiseQuotient(a); };
@@ -40,13 +40,13 @@ std::optional<PlanarWrap> planar_wrap(const Eigen::Vector3d& start_W, const Eige
   // The plane in y-space: normal m (a covector: n_E scaled by a), through yS.
   const Eigen::Vector3d m = (e.R_WE.transpose() * plane_n_W).cwiseProduct(a).normalized();
   const double h = m.dot(yS);
-  PlanarWrap out;
   auto straight = [&] {
     out.nodes_W.resize(nodes);
     for (int i = 0; i < nodes; ++i) out.nodes_W[i] = start_W + (end_W - start_W) * (static_cast<double>(i) / (nodes - 1));
     out.touching.assign(nodes, -1);
     out.length = (end_W - start_W).norm();
-    return out;
+    out.arc_mid_W.reset();
+    return true;
   };
   Circle k;
   k.c = h * m;
@@ -54,8 +54,8 @@ std::optional<PlanarWrap> planar_wrap(const Eigen::Vector3d& start_W, const Eige
   // The guide direction: the wrap side, projected into the plane.
   const Eigen::Vector3d g_raw = obstacle.wrap_side_E.cwiseQuotient(a);
   Eigen::Vector3d g = g_raw - g_raw.dot(m) * m;
-  if (r2 <= 0.0) return straight();          // the plane misses the ellipsoid, and so does the line in it
-  if (g.norm() < 1e-12) return std::nullopt;  // the wrap side is normal to the plane: no side to choose
+  if (r2 <= 0.0) return straight();   // the plane misses the ellipsoid, and so does the line in it
+  if (g.norm() < 1e-12) return false;  // the wrap side is normal to the plane: no side to choose
   k.r = std::sqrt(r2);
   k.u = g.normalized();
   k.v = m.cross(k.u);
@@ -69,32 +69,53 @@ std::optional<PlanarWrap> planar_wrap(const Eigen::Vector3d& start_W, const Eige
   // is continuous: the arc shrinks to nothing exactly when the line becomes tangent.
   const Eigen::Vector3d wS = yS - k.c, wP = yP - k.c;
   const double dS = wS.norm(), dP = wP.norm();
-  if (dS <= k.r * (1.0 + 1e-12) || dP <= k.r * (1.0 + 1e-12)) return std::nullopt;  // an end inside the section
+  if (dS <= k.r * (1.0 + 1e-12) || dP <= k.r * (1.0 + 1e-12)) return false;  // an end inside the section
   const double phiS = angle_of(k, yS), phiP = angle_of(k, yP);
-  if ((phiS > 0.0) == (phiP > 0.0)) return std::nullopt;  // both ends on one side of the guide: ambiguous
+  if ((phiS > 0.0) == (phiP > 0.0)) return false;  // both ends on one side of the guide: ambiguous
   const double sigma = phiS > 0.0 ? 1.0 : -1.0;
   const double tS = sigma * phiS - std::acos(k.r / dS);  // ψ of the start's tangent point
   const double tP = sigma * phiP + std::acos(k.r / dP);  // ψ of the end's tangent point
   if (tS <= tP) return straight();
   const double t1 = sigma * tS, span = sigma * (tP - tS);  // θ from the start's tangent point
-  // Nodes: start, n−2 on the arc (T1 … T2 evenly in θ), end.
+  // Nodes: start, n−2 on the arc (T1 … T2 evenly in θ), end. Equal steps in θ: each node is the
+  // last one turned by δ (two sines for the arc instead of two per node; round-off ~n·ε).
   out.nodes_W.resize(nodes);
   out.touching.assign(nodes, 0);
   out.nodes_W.front() = start_W;
   out.nodes_W.back() = end_W;
   out.touching.front() = out.touching.back() = -1;
-  for (int i = 1; i < nodes - 1; ++i) out.nodes_W[i] = to_W(k.at(t1 + span * (i - 1) / (nodes - 3)));
+  const double delta = span / (nodes - 3);
+  const double cos_d = std::cos(delta), sin_d = std::sin(delta);
+  double c = std::cos(t1), s = std::sin(t1);
+  for (int i = 1; i < nodes - 1; ++i) {
+    out.nodes_W[i] = to_W(k.c + k.r * (k.u * c + k.v * s));
+    const double c_next = c * cos_d - s * sin_d;
+    s = s * cos_d + c * sin_d;
+    c = c_next;
+  }
   out.arc_mid_W = to_W(k.at(t1 + 0.5 * span));
-  // Exact length: straight parts plus ∫|dX/dθ| dθ over the arc.
+  // Exact length: straight parts plus ∫|dX/dθ| dθ over the arc, the Gauss points at mid ± x_j·half
+  // by the angle sums (one sine and cosine per pair of points).
   double arc = 0.0;
   const double half = 0.5 * span, mid = t1 + half;
-  for (size_t j = 0; j < kGaussX.size(); ++j)
+  const double cos_m = std::cos(mid), sin_m = std::sin(mid);
+  for (size_t j = 0; j < kGaussX.size(); ++j) {
+    const double cos_x = std::cos(half * kGaussX[j]), sin_x = std::sin(half * kGaussX[j]);
     for (double sgn : {-1.0, 1.0}) {
-      const double th = mid + sgn * half * kGaussX[j];
-      arc += kGaussW[j] * (e.R_WE * k.tangent(th).cwiseProduct(a)).norm();
+      const double sin_th = sin_m * cos_x + sgn * cos_m * sin_x, cos_th = cos_m * cos_x - sgn * sin_m * sin_x;
+      const Eigen::Vector3d tangent_y = k.r * (-k.u * sin_th + k.v * cos_th);
+      arc += kGaussW[j] * (e.R_WE * tangent_y.cwiseProduct(a)).norm();
     }
+  }
   arc *= std::abs(half);
   out.length = (out.nodes_W[1] - start_W).norm() + arc + (end_W - out.nodes_W[nodes - 2]).norm();
+  return true;
+}
+
+std::optional<PlanarWrap> planar_wrap(const Eigen::Vector3d& start_W, const Eigen::Vector3d& end_W,
+                                      const WrapObstacle& obstacle, const Eigen::Vector3d& plane_n_W, int nodes) {
+  PlanarWrap out;
+  if (!planar_wrap(start_W, end_W, obstacle, plane_n_W, nodes, out)) return std::nullopt;
   return out;
 }
 

@@ -35,4 +35,9 @@ struct PlanarWrap {
 std::optional<PlanarWrap> planar_wrap(const Eigen::Vector3d& start_W, const Eigen::Vector3d& end_W,
                                       const WrapObstacle& obstacle, const Eigen::Vector3d& plane_n_W, int nodes);
 
+// The same into `out`, reusing its vectors' storage (a belt solves its path at every evaluation);
+// false, with `out` untouched, where the other returns nullopt.
+bool planar_wrap(const Eigen::Vector3d& start_W, const Eigen::Vector3d& end_W, const WrapObstacle& obstacle,
+                 const Eigen::Vector3d& plane_n_W, int nodes, PlanarWrap& out);
+
 }  // namespace sim::restraint

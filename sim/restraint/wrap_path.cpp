@@ -163,13 +163,16 @@ double solve_path(const Eigen::Vector3d& start_W, const Eigen::Vector3d& end_W,
   }
   if (plane.active() && obstacles.size() == 1) {
     // One obstacle in a section plane: the taut path in closed form (planar_wrap.h).
-    if (std::optional<PlanarWrap> w = planar_wrap(start_W, end_W, obstacles[0], plane.n, n)) {
-      p = std::move(w->nodes_W);
-      state.arc_mid_W = w->arc_mid_W;
-      state.touching = std::move(w->touching);
+    // Into the state's own vectors (their storage reused; untouched if the closed form fails).
+    PlanarWrap w{std::move(p), std::move(state.touching), 0.0, state.arc_mid_W};
+    const bool solved = planar_wrap(start_W, end_W, obstacles[0], plane.n, n, w);
+    p = std::move(w.nodes_W);
+    state.touching = std::move(w.touching);
+    if (solved) {
+      state.arc_mid_W = w.arc_mid_W;
       state.converged = true;
       state.sweeps = 0;
-      return w->length;
+      return w.length;
     }
   }
   state.arc_mid_W.reset();
