@@ -354,7 +354,12 @@ void solve_seat(const Model& m, State& s, SledMode mode) {
       // expression holding the temporary load after it is destroyed.
       [&](const fe::SeatState&) -> Eigen::VectorXd { return rate_part + elastic_load_on_seat(m, s, in_range0); },
       m.seat->load_dofs};
-  occupants.tolerance = std::max(1.0, 1e-6 * total.lpNorm<Eigen::Infinity>());  // ≥ 1 N: cushion edges
+  // Equilibrium to 0.1 % of the largest nodal load the occupants put on the seat (Abaqus's default
+  // force criterion is 0.5 % of the average force), at least 1 N (cushion edges make the load jump
+  // below that). The coupling itself is good to about the load's change over a step (the seat
+  // lags the occupants by one: docs/solver.md), tens of N in a crash: a 1 N residual there bought
+  // nothing but Newton iterations (docs/performance.md, "Seat solve tolerance").
+  occupants.tolerance = std::max(1.0, 1e-3 * total.lpNorm<Eigen::Infinity>());
   const fe::SeatCheckpoint committed = fe::checkpoint(*s.seat);
   try {
     fe::SolveOptions coupled = options;
