@@ -211,6 +211,7 @@ Section manifest_section(const sim::Recording& rec, const ReportOptions& opt) {
         {"Outcome", f.diverged ? "diverged: " + f.divergence_message : "completed"},
     }));
   } else s.blocks.push_back(key_value_table("Solver", {
+      {"Integrator", f.integrator.empty() ? "not recorded" : f.integrator},
       {"Accepted steps", std::to_string(f.steps)},
       {"Rejected steps", std::to_string(f.rejected_steps)},
       {"Seat coupling", f.seat_coupling.empty() ? "no finite-element seat" : f.seat_coupling},

@@ -54,6 +54,7 @@ std::string summary_json(const sim::Recording& rec) {
               {"rejected_steps", f.rejected_steps},
               {"seat_lagged_solves", f.seat_lagged_solves},
               {"seat_coupling", f.seat_coupling},
+              {"integrator", f.integrator},
               {"dt_min_s", f.dt_min},
               {"dt_max_s", f.dt_max}};
   j["energy_balance"] = {{"max_error_fraction", f.energy_error}};

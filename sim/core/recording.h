@@ -66,6 +66,7 @@ struct RunFacts {
   double energy_error = 0.0;      // max |balance error| / max energy scale, 1
   long seat_lagged_solves = 0;    // FE seat steps solved under the step's loads, not coupled (solve_seat)
   std::string seat_coupling;      // how an FE seat was coupled, for the manifest; empty without one
+  std::string integrator;         // the integrator and its settings, for the manifest
   bool diverged = false;
   std::string divergence_message;
   std::map<std::string, std::string> pulse;  // label -> value text, for the manifest

@@ -176,7 +176,7 @@ json to_json(const RunFacts& f) {
   json j{{"deck_path", f.deck_path}, {"deck_hash", f.deck_hash}, {"program_version", f.program_version},
           {"steps", f.steps}, {"rejected_steps", f.rejected_steps}, {"dt_min", f.dt_min}, {"dt_max", f.dt_max},
           {"t_end", f.t_end}, {"energy_error", f.energy_error}, {"seat_lagged_solves", f.seat_lagged_solves},
-          {"seat_coupling", f.seat_coupling}, {"diverged", f.diverged},
+          {"seat_coupling", f.seat_coupling}, {"integrator", f.integrator}, {"diverged", f.diverged},
           {"divergence_message", f.divergence_message}, {"pulse", f.pulse}, {"initial_loads", f.initial_loads},
           {"impacts", impacts_json(f.impacts)}};
   if (const auto& c = f.static_collapse)
@@ -199,6 +199,7 @@ RunFacts facts_from_json(const json& j) {
   f.energy_error = j.at("energy_error");
   f.seat_lagged_solves = j.value("seat_lagged_solves", 0L);
   f.seat_coupling = j.value("seat_coupling", std::string());
+  f.integrator = j.value("integrator", std::string());
   f.diverged = j.at("diverged");
   f.divergence_message = j.at("divergence_message");
   f.pulse = j.at("pulse").get<std::map<std::string, std::string>>();

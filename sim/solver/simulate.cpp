@@ -186,6 +186,23 @@ std::string seat_coupling_text(const Model& m, const State& s) {
          " µs";
 }
 
+// The integrator and its settings, for the manifest: "bs3 (Bogacki–Shampine 3(2)), rtol 0.0001,
+// atol 1e-06, steps ≤ 100 µs, landing on every 100 µs channel sample".
+std::string integrator_text(const Model& m) {
+  const SolverSpec& o = m.solver;
+  const auto us = [](double t) { return number_text(t * 1e6, 6) + " µs"; };
+  const std::string sample = us(m.output.channel_interval) + " channel sample";
+  if (o.integrator == "dopri5" || o.integrator == "bs3") {
+    const std::string name = o.integrator == "bs3" ? "bs3 (Bogacki–Shampine 3(2))" : "dopri5 (Dormand–Prince 5(4))";
+    return name + ", rtol " + number_text(o.rtol, 3) + ", atol " + number_text(o.atol, 3) + ", steps ≤ " + us(o.dt_max) +
+           ", " +
+           (lands_on_samples(m) ? "landing on every " + sample : "channels from its continuous extension");
+  }
+  if (o.integrator == "adams")
+    return "adams (Adams–Moulton 4 predictor–corrector, SOM-TA), fixed step landing on every " + sample;
+  return "rk4, fixed step ≤ " + us(o.dt) + " landing on every " + sample;
+}
+
 // Channels need the accelerations and the joint forces of the sampled state.
 void prepare_sample(const Model& m, State& s, bool workspace_current = false) {
   if (!workspace_current) evaluate(m, s, s.mb.t, s.mb.q, s.mb.v);
@@ -238,6 +255,7 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
   rec.facts.rejected_steps = stepper.rejected();
   rec.facts.seat_lagged_solves = s.seat_lagged_solves;
   if (m.seat) rec.facts.seat_coupling = seat_coupling_text(m, s);
+  rec.facts.integrator = integrator_text(m);
   rec.facts.dt_min = stepper.dt_min() < 1e300 ? stepper.dt_min() : 0.0;
   rec.facts.dt_max = stepper.dt_max();
   rec.facts.t_end = s.mb.t;

@@ -24,6 +24,7 @@ sim::Recording sample_recording() {
   r.facts.deck_path = "deck.yaml";
   r.facts.steps = 12;
   r.facts.t_end = 0.01;
+  r.facts.integrator = "bs3 (Bogacki–Shampine 3(2)), rtol 0.0001, atol 1e-06, steps ≤ 100 µs, landing on every 100 µs channel sample";
   for (int k = 0; k < 2; ++k) {
     const double t = 0.01 * k;
     sim::Snapshot s;
