@@ -21,6 +21,7 @@ packages=(
   poppler-utils             # pdftotext/pdftoppm: report tests
   libxml2-utils             # xmllint: report tests check the HTML is well formed
   calculix-ccx              # an independent FE code the beam tests compare with
+  chromium                  # headless browser: the report test screenshots report.html
 )
 
 missing=()
