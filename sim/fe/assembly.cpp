@@ -18,6 +18,12 @@ void scatter(const std::array<int, 2>& nodes, const Vector12d& f, const Matrix12
   }
 }
 
+// The precomputed linear response of beam e, or nullptr when it integrates its sections.
+const std::optional<ElasticBasic>* linear_basic(const SeatModel& m, int e) {
+  if (static_cast<size_t>(e) >= m.beam_elastic.size() || !m.beam_elastic[e]) return nullptr;
+  return &m.beam_elastic[e];
+}
+
 void assemble_beam(const SeatModel& m, SeatState& s, int e, bool want_tangent) {
   const std::array<int, 2>& nodes = m.beam_node[e];
   const Eigen::Matrix3d& R_i = s.node_R_W[nodes[0]];
@@ -32,9 +38,14 @@ void assemble_beam(const SeatModel& m, SeatState& s, int e, bool want_tangent) {
   }
   BeamTrial& trial = s.ws.beam_trial[e];
   BasicResponse basic;
+  const std::optional<ElasticBasic>* elastic = linear_basic(m, e);
   try {
-    basic = beam_basic_response(m.section[m.beam_section[e]], m.material[m.beam_material[e]], m.beam_length0[e],
-                                m.beam_release[e], s.beam_history[e], basic_deformation(frame, m.beam_length0[e]), trial);
+    const Vector7d d = basic_deformation(frame, m.beam_length0[e]);
+    if (elastic != nullptr)
+      basic = elastic_basic_response(**elastic, m.beam_release[e], d, trial);
+    else
+      basic = beam_basic_response(m.section[m.beam_section[e]], m.material[m.beam_material[e]], m.beam_length0[e],
+                                  m.beam_release[e], s.beam_history[e], d, trial);
   } catch (const std::domain_error& err) {
     throw std::domain_error("element " + std::to_string(m.beam_id[e]) + ": " + err.what());
   }
@@ -96,6 +107,8 @@ void commit(const SeatModel& m, SeatState& s) {
     r.peak_stress = r.peak_plastic_strain = 0.0;
     const Section& section = m.section[m.beam_section[e]];
     const Material& material = m.material[m.beam_material[e]];
+    // A linear element left its section state to be formed from the deformation, here.
+    if (linear_basic(m, e) != nullptr) beam_trial_sections(section, material, m.beam_length0[e], h, t);
     for (int end = 0; end < 2; ++end) {
       h.fibre[end] = t.fibre[end];
       for (size_t k = 0; k < t.stress[end].size(); ++k) {

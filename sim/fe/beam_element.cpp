@@ -187,6 +187,47 @@ BasicResponse beam_basic_response(const Section& section, const Material& materi
   return r;
 }
 
+bool basic_response_is_linear(const Section& section, const Material& material, bool local_buckling) {
+  return material.elastic() && (!local_buckling || !std::isfinite(local_buckling_stress(section, material)));
+}
+
+ElasticBasic elastic_basic(const Section& section, const Material& material, double length0, const Eigen::MatrixXd& P) {
+  BeamTrial scratch;
+  const BeamHistory history = initial_beam_history(section, static_cast<int>(P.cols()));
+  const BasicResponse r = basic_unreleased(section, material, length0, history, Vector7d::Zero(), scratch);
+  ElasticBasic e;
+  e.K = r.K;
+  e.A.resize(P.cols(), 7);
+  if (P.cols() == 0) return e;
+  const Eigen::MatrixXd KP = r.K * P;
+  const Eigen::MatrixXd Krr = P.transpose() * KP;
+  const Eigen::MatrixXd PtK = P.transpose() * r.K;
+  const Eigen::MatrixXd Krr_inv_PtK = Krr.fullPivLu().solve(PtK);
+  e.A = -Krr_inv_PtK;
+  e.K -= KP * Krr_inv_PtK;  // eq. 71
+  return e;
+}
+
+BasicResponse elastic_basic_response(const ElasticBasic& e, const Eigen::MatrixXd& P, const Vector7d& d,
+                                     BeamTrial& trial) {
+  BasicResponse r;
+  r.f.noalias() = e.K * d;
+  r.K = e.K;
+  if (P.cols() == 0) {
+    trial.deformation = d;
+    return r;
+  }
+  trial.release.noalias() = e.A * d;
+  trial.deformation = d;
+  trial.deformation.noalias() += P * trial.release;
+  return r;
+}
+
+void beam_trial_sections(const Section& section, const Material& material, double length0, const BeamHistory& history,
+                         BeamTrial& trial) {
+  basic_unreleased(section, material, length0, history, trial.deformation, trial);
+}
+
 CorotationalFrame corotational_frame(const Eigen::Matrix3d& R_WE0, const Eigen::Vector3d& p_i_W,
                                      const Eigen::Vector3d& p_j_W, const Eigen::Matrix3d& R_i,
                                      const Eigen::Matrix3d& R_j, double weight_i) {

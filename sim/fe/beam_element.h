@@ -68,6 +68,35 @@ BasicResponse beam_basic_response(const Section& section, const Material& materi
                                   const Eigen::MatrixXd& release_basis, const BeamHistory& history,
                                   const Vector7d& d, BeamTrial& trial);
 
+// An elastic element whose section never buckles (no buckling diameter, or local buckling off)
+// responds linearly in its basic deformations: with K the unreleased 7×7 stiffness of
+// beam_basic_response, the released deformations are α = A·d, A = −(Pᵀ·K·P)⁻¹·Pᵀ·K, and the
+// condensed response is f = K*·d, K* = K − K·P·(Pᵀ·K·P)⁻¹·Pᵀ·K (eq. 71). Both maps are constant,
+// so they are formed once per element (seat_builder) instead of at every evaluation.
+struct ElasticBasic {
+  Matrix7d K = Matrix7d::Zero();                                           // K*
+  Eigen::Matrix<double, Eigen::Dynamic, 7, Eigen::ColMajor, 7, 7> A;  // (n_released × 7)
+};
+
+// True when beam_basic_response is linear for this section and material over the whole history:
+// elastic material and a section whose radial scales stay 1 (eq. 77 never applies).
+bool basic_response_is_linear(const Section& section, const Material& material, bool local_buckling);
+
+// K* and A of an element for which basic_response_is_linear (radial scales 1).
+ElasticBasic elastic_basic(const Section& section, const Material& material, double length0,
+                           const Eigen::MatrixXd& release_basis);
+
+// beam_basic_response of a linear element from its precomputed maps: fills trial.release and
+// trial.deformation only; the section stresses, resultants and torque follow from the deformation
+// when they are needed (beam_trial_sections).
+BasicResponse elastic_basic_response(const ElasticBasic& elastic, const Eigen::MatrixXd& release_basis,
+                                     const Vector7d& d, BeamTrial& trial);
+
+// Section state of a trial from its total deformation trial.deformation (d + P·α): fibres,
+// stresses, resultants and torque, as beam_basic_response leaves them at convergence.
+void beam_trial_sections(const Section& section, const Material& material, double length0,
+                         const BeamHistory& history, BeamTrial& trial);
+
 // Current co-rotated frame of an element (Battini & Pacoste 2002): r₁ along the chord,
 // q = (w_i·R_i + w_j·R_j)·R_E0·e₂, r₃ = r₁ × q / |r₁ × q|, r₂ = r₃ × r₁, w_i + w_j = 1.
 // w_i = w_j = ½ normally; an end with released moments does not steer the frame (its weight is

@@ -77,6 +77,10 @@ void add_beams(const SeatSpec& spec, const IdMap& nodes, const IdMap& sections, 
     m.beam_release.push_back(release_basis(b.release_i, b.release_j));
     m.beam_frame_weight.push_back(frame_weight_i(b.release_i, b.release_j));
     if (m.beam_release.back().cols() >= 6) fail(owner + ": releases leave the element without stiffness");
+    if (basic_response_is_linear(m.section[sec], m.material[mat], m.local_buckling))
+      m.beam_elastic.push_back(elastic_basic(m.section[sec], m.material[mat], length, m.beam_release.back()));
+    else
+      m.beam_elastic.push_back(std::nullopt);
     ++m.nbeam;
   }
 }

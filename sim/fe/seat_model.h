@@ -5,6 +5,7 @@
 // displacements from the initial position; rotations are increments of spin, the node triad being
 // updated multiplicatively R ← exp(S(Δw))·R (large rotations).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct SeatModel {
   std::vector<std::array<Eigen::Vector3d, 2>> beam_offset0_W;  // (nbeam) node → end arms at t0, m
   std::vector<Eigen::MatrixXd> beam_release;     // (nbeam) release basis (7 × nreleased)
   std::vector<double> beam_frame_weight;         // (nbeam) w_i of the co-rotated frame (beam_element.h)
+  // (nbeam, or empty) precomputed linear basic response of the elements it applies to
+  // (basic_response_is_linear); the others integrate their sections at every evaluation.
+  std::vector<std::optional<ElasticBasic>> beam_elastic;
   bool local_buckling = true;                    // eq. 77 on thin tubes
   double buckling_exponent = 0.5;                // K of eq. 77
 

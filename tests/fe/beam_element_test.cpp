@@ -190,6 +190,68 @@ TEST(BeamElement, TangentMatchesFiniteDifferencesWithBallEnd) {
   expect_consistent_tangent(el);
 }
 
+// The precomputed linear response (elastic_basic) against the general path (section integration
+// and Newton condensation) at a large rotation, for an unreleased element and for released ends.
+void expect_elastic_fast_path_matches(const Element& el) {
+  ASSERT_TRUE(basic_response_is_linear(el.section, el.material, false));
+  const Eigen::Vector3d p_i(0.1, 0.2, 0.3);
+  const Eigen::Matrix3d R_i = rotation_from_vector(Eigen::Vector3d(0.4, -0.3, 0.7));
+  const Eigen::Matrix3d R_j = rotation_from_vector(Eigen::Vector3d(0.5, -0.2, 0.85));
+  const Eigen::Vector3d p_j = p_i + 1.002 * el.length0 * (rotation_from_vector(Eigen::Vector3d(0.45, -0.25, 0.76)) * el.R_WE0.col(0)) +
+                              Eigen::Vector3d(0.0, 0.004, -0.003);
+  const CorotationalFrame fr = corotational_frame(el.R_WE0, p_i, p_j, R_i, R_j, el.weight_i);
+  const Vector7d d = basic_deformation(fr, el.length0);
+  BeamTrial general, fast;
+  const BasicResponse g = beam_basic_response(el.section, el.material, el.length0, el.P, el.history, d, general);
+  const ElasticBasic elastic = elastic_basic(el.section, el.material, el.length0, el.P);
+  const BasicResponse f = elastic_basic_response(elastic, el.P, d, fast);
+  // Same equations in another order: round-off of the largest entry (the condensation's Newton
+  // stops at its tolerance, 1e-12·EA·L, far below 1e-9 of these forces).
+  EXPECT_LT((f.f - g.f).cwiseAbs().maxCoeff(), 1e-9 * g.f.cwiseAbs().maxCoeff()) << f.f.transpose() << "\n" << g.f.transpose();
+  EXPECT_LT((f.K - g.K).cwiseAbs().maxCoeff(), 1e-12 * g.K.cwiseAbs().maxCoeff());
+  EXPECT_LT((fast.deformation - general.deformation).cwiseAbs().maxCoeff(), 1e-12 * d.cwiseAbs().maxCoeff());
+  EXPECT_EQ(fast.release.size(), general.release.size());
+  // The section state formed afterwards from the deformation is the general path's.
+  beam_trial_sections(el.section, el.material, el.length0, el.history, fast);
+  for (int end = 0; end < 2; ++end) {
+    ASSERT_EQ(fast.stress[end].size(), general.stress[end].size());
+    double peak = 0.0, diff = 0.0;
+    for (size_t k = 0; k < fast.stress[end].size(); ++k) {
+      peak = std::max(peak, std::abs(general.stress[end][k]));
+      diff = std::max(diff, std::abs(fast.stress[end][k] - general.stress[end][k]));
+    }
+    EXPECT_GT(peak, 1e6);  // a loaded state (MPa)
+    EXPECT_LT(diff, 1e-9 * peak);
+    EXPECT_LT((fast.resultant[end] - general.resultant[end]).norm(), 1e-9 * general.resultant[end].norm());
+  }
+  // The global response built on either.
+  Vector12d fw_g, fw_f;
+  Matrix12d Kw_g, Kw_f;
+  corotational_response(fr, g, fw_g, &Kw_g);
+  corotational_response(fr, f, fw_f, &Kw_f);
+  EXPECT_LT((fw_f - fw_g).cwiseAbs().maxCoeff(), 1e-9 * fw_g.cwiseAbs().maxCoeff());
+  EXPECT_LT((Kw_f - Kw_g).cwiseAbs().maxCoeff(), 1e-9 * Kw_g.cwiseAbs().maxCoeff());
+}
+
+TEST(BeamElement, ElasticFastPathMatchesTheGeneralPath) { expect_elastic_fast_path_matches(Element{}); }
+
+TEST(BeamElement, ElasticFastPathMatchesTheGeneralPathWithReleases) {
+  Element ball;
+  ball.release({false, false, false, false, false, false}, {false, false, false, true, true, true});
+  expect_elastic_fast_path_matches(ball);
+  Element pinned;  // moments at i, a slide and a twist release: 4 released columns
+  pinned.release({false, true, false, true, false, true}, {false, false, false, false, false, false});
+  expect_elastic_fast_path_matches(pinned);
+}
+
+TEST(BeamElement, OnlyElasticNonBucklingElementsAreLinear) {
+  const Material elastic = elastic_material(70e9, 0.33, 2700.0);
+  EXPECT_TRUE(basic_response_is_linear(rectangular_tube(0.04, 0.03, 0.002), elastic, false));
+  EXPECT_TRUE(basic_response_is_linear(solid_round(0.01), elastic, true));  // no buckling diameter
+  EXPECT_FALSE(basic_response_is_linear(round_tube(0.03, 0.001), elastic, true));  // a thin tube may buckle
+  EXPECT_FALSE(basic_response_is_linear(solid_round(0.01), trilinear_material(70e9, 0.33, 2700.0, 50e6, 5e9), false));
+}
+
 TEST(BeamElement, ReleaseBasisDropsRedundantColumns) {
   // Fy released with both Mz released spans only the two θz columns.
   const Eigen::MatrixXd P = release_basis({false, true, false, false, false, true}, {false, false, false, false, false, true});

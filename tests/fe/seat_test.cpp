@@ -143,6 +143,46 @@ TEST(Builder, RejectsBadReferencesAndDuplicates) {
   EXPECT_EQ(message(e), "absorber 21: node 40 does not exist (nodes 1..26)");
 }
 
+// The elastic seat (as the CAMI deck runs it) takes the precomputed linear element response; the
+// same load history solved through the general section integration ends in the same state.
+TEST(CamiSeat, ElasticFastPathFollowsTheGeneralPath) {
+  cami::Options elastic;
+  elastic.plastic = false;
+  const SeatModel fast = build_seat_model(cami::seat(elastic));
+  SeatModel general = fast;
+  for (const auto& e : fast.beam_elastic) ASSERT_TRUE(e.has_value());
+  general.beam_elastic.clear();
+  SeatState sf = initial_state(fast), sg = initial_state(general);
+  SolveOptions options;
+  options.reuse_tangent = true;
+  for (int k = 0; k <= 40; ++k) {
+    const double t = 1e-3 + 1e-3 * k;
+    const double shape = std::sin(kPi * k / 40.0);
+    Eigen::VectorXd load = zero_load(fast);
+    for (int occ = 0; occ < 3; ++occ) {
+      for (int id : cami::kPanNodes[occ]) add_nodal_load(fast, load, node(fast, id), {0, 0, -400 * kPoundForce / 4 * shape});
+      for (int id : cami::kBeltNodes[occ]) add_nodal_load(fast, load, node(fast, id), {1500 * kPoundForce / 2 * shape, 0, 0});
+    }
+    solve_equilibrium(fast, sf, t, load, options);
+    solve_equilibrium(general, sg, t, load, options);
+  }
+  // The iterates differ by round-off, and so do the converged states (measured: 2e-16 m of 0.25 m);
+  // 1e-10 allows for a Newton path that takes one more or one fewer iteration.
+  double u_scale = 0.0, u_diff = 0.0;
+  for (int n = 0; n < fast.nnode; ++n) {
+    u_scale = std::max(u_scale, sg.node_u_W[n].norm());
+    u_diff = std::max(u_diff, (sf.node_u_W[n] - sg.node_u_W[n]).norm());
+  }
+  EXPECT_GT(u_scale, 1e-3);
+  EXPECT_LT(u_diff, 1e-10 * u_scale);
+  for (int e = 0; e < fast.nbeam; ++e) {
+    const BeamResult &a = sf.beam_result[e], &b = sg.beam_result[e];
+    EXPECT_NEAR(a.peak_stress, b.peak_stress, 1e-9 * b.peak_stress + 1.0) << "element " << fast.beam_id[e];
+    EXPECT_LT((a.end_i_E - b.end_i_E).norm(), 1e-9 * b.end_i_E.norm() + 1e-6) << "element " << fast.beam_id[e];
+  }
+  EXPECT_NEAR(sf.absorber_stroke[0] + sf.absorber_stroke[1], sg.absorber_stroke[0] + sg.absorber_stroke[1], 1e-9);
+}
+
 }  // namespace
 }  // namespace sim::fe
 
