@@ -16,24 +16,33 @@ void check_quad(const SeatModel& m, const Quad& q) {
     if (n < 0 || n >= m.nnode) throw std::invalid_argument("quad: node index out of range");
 }
 
-}  // namespace
-
-Eigen::Vector3d quad_point(const SeatModel& m, const SeatState& s, const Quad& q, double xi, double eta) {
-  check_quad(m, q);
+// The bilinear point (ξ, η) of corners c.
+Eigen::Vector3d bilinear_point(const std::array<Eigen::Vector3d, 4>& c, double xi, double eta) {
   const std::array<double, 4> w = bilinear_weights(xi, eta);
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  for (int k = 0; k < 4; ++k) p += w[k] * node_position(m, s, q[k]);
+  for (int k = 0; k < 4; ++k) p += w[k] * c[k];
   return p;
 }
 
-Eigen::Vector2d quad_coordinates(const SeatModel& m, const SeatState& s, const Quad& q, const Eigen::Vector3d& p_W) {
+std::array<Eigen::Vector3d, 4> corners(const SeatModel& m, const SeatState& s, const Quad& q) {
   check_quad(m, q);
   std::array<Eigen::Vector3d, 4> c;
   for (int k = 0; k < 4; ++k) c[k] = node_position(m, s, q[k]);
+  return c;
+}
+
+}  // namespace
+
+Eigen::Vector3d quad_point(const SeatModel& m, const SeatState& s, const Quad& q, double xi, double eta) {
+  return bilinear_point(corners(m, s, q), xi, eta);
+}
+
+Eigen::Vector2d quad_coordinates(const SeatModel& m, const SeatState& s, const Quad& q, const Eigen::Vector3d& p_W) {
+  const std::array<Eigen::Vector3d, 4> c = corners(m, s, q);
   Eigen::Vector2d x(0.5, 0.5);
   for (int iter = 0; iter < 20; ++iter) {
     const double xi = x(0), eta = x(1);
-    const Eigen::Vector3d r = quad_point(m, s, q, xi, eta) - p_W;
+    const Eigen::Vector3d r = bilinear_point(c, xi, eta) - p_W;
     Eigen::Matrix<double, 3, 2> J;
     J.col(0) = (1 - eta) * (c[1] - c[0]) + eta * (c[3] - c[2]);
     J.col(1) = (1 - xi) * (c[2] - c[0]) + xi * (c[3] - c[1]);
