@@ -39,6 +39,11 @@ Eigen::Vector3d quad_point(const SeatModel& m, const SeatState& s, const Quad& q
 
 Eigen::Vector2d quad_coordinates(const SeatModel& m, const SeatState& s, const Quad& q, const Eigen::Vector3d& p_W) {
   const std::array<Eigen::Vector3d, 4> c = corners(m, s, q);
+  // Newton on ½|r|²: the Hessian is JᵀJ plus r·∂²p/∂ξ∂η off the diagonal (the twist of a warped
+  // quad, t = r₀ − r₁ − f₀ + f₁), which Gauss–Newton leaves out and then converges only linearly
+  // (6–7 iterations on the seat's pans). Where that term makes the Hessian indefinite (a point
+  // far off a strongly warped quad) the Gauss–Newton step is taken. Same stationary point.
+  const Eigen::Vector3d twist = c[0] - c[1] - c[2] + c[3];
   Eigen::Vector2d x(0.5, 0.5);
   for (int iter = 0; iter < 20; ++iter) {
     const double xi = x(0), eta = x(1);
@@ -46,7 +51,10 @@ Eigen::Vector2d quad_coordinates(const SeatModel& m, const SeatState& s, const Q
     Eigen::Matrix<double, 3, 2> J;
     J.col(0) = (1 - eta) * (c[1] - c[0]) + eta * (c[3] - c[2]);
     J.col(1) = (1 - xi) * (c[2] - c[0]) + xi * (c[3] - c[1]);
-    const Eigen::Vector2d dx = (J.transpose() * J).ldlt().solve(-J.transpose() * r);
+    Eigen::Matrix2d H = J.transpose() * J;
+    const double h12 = r.dot(twist);
+    if (H.determinant() > h12 * h12) H(0, 1) += h12, H(1, 0) += h12;
+    const Eigen::Vector2d dx = H.ldlt().solve(-J.transpose() * r);
     x += dx;
     if (dx.norm() < 1e-13) break;
   }

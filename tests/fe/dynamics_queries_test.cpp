@@ -199,3 +199,31 @@ TEST(Dynamics, DampedResponseSettlesOnTheStaticSolution) {
 
 }  // namespace
 }  // namespace sim::fe
+
+namespace sim::fe {
+namespace {
+
+// A warped pan (one corner lifted and pushed) and points off it: the coordinates are those of
+// the nearest point of the bilinear surface, Jᵀ·r = 0.
+TEST(Coupling, QuadCoordinatesOfAPointOffAWarpedQuadAreStationary) {
+  const SeatModel m = build_seat_model(cami::seat());
+  SeatState s = initial_state(m);
+  const Quad pan = {m.node_index(7), m.node_index(16), m.node_index(5), m.node_index(14)};
+  s.node_u_W[pan[3]] = Eigen::Vector3d(0.02, -0.01, 0.08);
+  for (const Eigen::Vector3d& off : {Eigen::Vector3d(0.0, 0.0, 0.05), Eigen::Vector3d(0.03, 0.02, -0.2)}) {
+    const Eigen::Vector3d p = quad_point(m, s, pan, 0.7, 0.35) + off;
+    const Eigen::Vector2d x = quad_coordinates(m, s, pan, p);
+    const Eigen::Vector3d r = quad_point(m, s, pan, x(0), x(1)) - p;
+    const double h = 1e-6;
+    const Eigen::Vector3d d_xi = (quad_point(m, s, pan, x(0) + h, x(1)) - quad_point(m, s, pan, x(0) - h, x(1))) / (2 * h);
+    const Eigen::Vector3d d_eta = (quad_point(m, s, pan, x(0), x(1) + h) - quad_point(m, s, pan, x(0), x(1) - h)) / (2 * h);
+    // Bilinear: central differences are exact up to round-off (~1e-10 of the 0.5 m edges).
+    EXPECT_LT(std::abs(r.dot(d_xi)), 1e-10) << off.transpose();
+    EXPECT_LT(std::abs(r.dot(d_eta)), 1e-10) << off.transpose();
+    EXPECT_GT(x(0), 0.0);
+    EXPECT_LT(x(0), 1.0);
+  }
+}
+
+}  // namespace
+}  // namespace sim::fe
