@@ -287,20 +287,26 @@ void corotational_response(const CorotationalFrame& fr, const BasicResponse& bas
   Eigen::Matrix<double, 6, 6> Ba = Eigen::Matrix<double, 6, 6>::Zero();
   Ba.block<3, 3>(0, 0) = tangent_inverse(fr.theta_i);
   Ba.block<3, 3>(3, 3) = tangent_inverse(fr.theta_j);
-  Eigen::Matrix<double, 7, 12> B;
-  B.row(0) = r;
-  B.bottomRows<6>() = Ba * P;
 
   const double N = basic.f(0);
   const Eigen::Matrix<double, 6, 1> m = basic.f.tail<6>();
-  const Eigen::Matrix<double, 6, 1> mbar = Ba.transpose() * m;  // moments conjugate to the spins
-  const Vector12d f_local = B.transpose() * basic.f;
+  Eigen::Matrix<double, 6, 1> mbar;  // moments conjugate to the spins, B_aᵀ·m
+  mbar.head<3>().noalias() = Ba.block<3, 3>(0, 0).transpose() * m.head<3>();
+  mbar.tail<3>().noalias() = Ba.block<3, 3>(3, 3).transpose() * m.tail<3>();
+  // f = Bᵀ·f_basic = rᵀ·N + Pᵀ·m̄ (B itself only for the tangent).
+  Vector12d f_local;
+  f_local.noalias() = P.transpose() * mbar;
+  f_local(0) -= N;
+  f_local(6) += N;
 
   const Eigen::Matrix3d R = fr.R_WR;
   for (int b = 0; b < 4; ++b) f_W.segment<3>(3 * b) = R * f_local.segment<3>(3 * b);
   if (K_W == nullptr) return;
 
   // 1. Material part.
+  Eigen::Matrix<double, 7, 12> B;
+  B.row(0) = r;
+  B.bottomRows<6>() = Ba * P;
   Matrix12d K = B.transpose() * basic.K * B;
   // 2. Chord rotation: δr₁ = (I − r₁r₁ᵀ)/l·(δp_j − δp_i), times N.
   const Eigen::Matrix3d D3 = Eigen::Vector3d(0.0, 1.0, 1.0).asDiagonal() * (1.0 / l);
