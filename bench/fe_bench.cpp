@@ -23,8 +23,10 @@ Eigen::VectorXd occupant_load(const SeatModel& m, double forward_lb) {
 }
 
 // Each iteration is one step of a 1 ms occupant step: the belt load changes by a few lb.
-void QuasiStaticStep(benchmark::State& bench, bool reuse_tangent) {
-  const SeatModel m = build_seat_model(cami::seat());
+void QuasiStaticStep(benchmark::State& bench, bool reuse_tangent, bool plastic = true) {
+  cami::Options seat_options;
+  seat_options.plastic = plastic;
+  const SeatModel m = build_seat_model(cami::seat(seat_options));
   SeatState s = initial_state(m);
   solve_equilibrium(m, s, 1e-3, zero_load(m));  // floor warp
   SolveOptions options;
@@ -42,9 +44,12 @@ void QuasiStaticStep(benchmark::State& bench, bool reuse_tangent) {
 
 void BM_SeatQuasiStaticNewton(benchmark::State& bench) { QuasiStaticStep(bench, false); }
 void BM_SeatQuasiStaticModifiedNewton(benchmark::State& bench) { QuasiStaticStep(bench, true); }
+// The elastic seat, as the CAMI deck runs it (elements flagged elastic).
+void BM_SeatQuasiStaticModifiedNewtonElastic(benchmark::State& bench) { QuasiStaticStep(bench, true, false); }
 
 BENCHMARK(BM_SeatQuasiStaticNewton)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SeatQuasiStaticModifiedNewton)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SeatQuasiStaticModifiedNewtonElastic)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

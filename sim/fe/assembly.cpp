@@ -108,7 +108,8 @@ void commit(const SeatModel& m, SeatState& s) {
     const Section& section = m.section[m.beam_section[e]];
     const Material& material = m.material[m.beam_material[e]];
     // A linear element left its section state to be formed from the deformation, here.
-    if (linear_basic(m, e) != nullptr) beam_trial_sections(section, material, m.beam_length0[e], h, t);
+    if (const std::optional<ElasticBasic>* elastic = linear_basic(m, e))
+      elastic_trial_sections(**elastic, section, material, m.beam_length0[e], h, t);
     for (int end = 0; end < 2; ++end) {
       h.fibre[end] = t.fibre[end];
       for (size_t k = 0; k < t.stress[end].size(); ++k) {

@@ -197,6 +197,8 @@ ElasticBasic elastic_basic(const Section& section, const Material& material, dou
   const BasicResponse r = basic_unreleased(section, material, length0, history, Vector7d::Zero(), scratch);
   ElasticBasic e;
   e.K = r.K;
+  e.section_S = integrate_section(section, material, Eigen::Vector3d::Zero(), history.fibre[0], history.radial_scale[0],
+                                  scratch.fibre[0], scratch.stress[0]).S;
   e.A.resize(P.cols(), 7);
   if (P.cols() == 0) return e;
   const Eigen::MatrixXd KP = r.K * P;
@@ -223,9 +225,23 @@ BasicResponse elastic_basic_response(const ElasticBasic& e, const Eigen::MatrixX
   return r;
 }
 
-void beam_trial_sections(const Section& section, const Material& material, double length0, const BeamHistory& history,
-                         BeamTrial& trial) {
-  basic_unreleased(section, material, length0, history, trial.deformation, trial);
+void elastic_trial_sections(const ElasticBasic& elastic, const Section& section, const Material& material,
+                            double length0, const BeamHistory& history, BeamTrial& trial) {
+  // integrate_section's elastic branch without its section sums (they are elastic.section_S).
+  const size_t n = section.points.size();
+  for (int end = 0; end < 2; ++end) {
+    const Eigen::Vector3d e = strain_matrix(end, length0) * trial.deformation;
+    trial.fibre[end] = history.fibre[end];
+    trial.stress[end].resize(n);
+    const std::vector<double>& scale = history.radial_scale[end];
+    for (size_t k = 0; k < n; ++k) {
+      const SectionPoint& p = section.points[k];
+      const double y = -scale[k] * p.y, z = scale[k] * p.z;
+      trial.stress[end][k] = material.E * (e[0] + y * e[1] + z * e[2]);
+    }
+    trial.resultant[end] = elastic.section_S * e;
+  }
+  trial.torque = material.G * section.J / length0 * (trial.deformation(kTxJ) - trial.deformation(kTxI));
 }
 
 CorotationalFrame corotational_frame(const Eigen::Matrix3d& R_WE0, const Eigen::Vector3d& p_i_W,
@@ -304,10 +320,15 @@ void corotational_response(const CorotationalFrame& fr, const BasicResponse& bas
   if (K_W == nullptr) return;
 
   // 1. Material part.
-  Eigen::Matrix<double, 7, 12> B;
+  Eigen::Matrix<double, 7, 12> B;  // B_a is block diagonal: one 3 × 3 block per end
   B.row(0) = r;
-  B.bottomRows<6>() = Ba * P;
-  Matrix12d K = B.transpose() * basic.K * B;
+  B.middleRows<3>(1).noalias() = Ba.block<3, 3>(0, 0) * P.topRows<3>();
+  B.bottomRows<3>().noalias() = Ba.block<3, 3>(3, 3) * P.bottomRows<3>();
+  // Small fixed sizes: coefficient-based products (Eigen sends products of more than ~20 in
+  // rows + cols + depth to its blocked GEMM, whose packing dominates at these sizes).
+  const Eigen::Matrix<double, 7, 12> KB = basic.K.lazyProduct(B);
+  Matrix12d K;
+  K.noalias() = B.transpose().lazyProduct(KB);
   // 2. Chord rotation: δr₁ = (I − r₁r₁ᵀ)/l·(δp_j − δp_i), times N.
   const Eigen::Matrix3d D3 = Eigen::Vector3d(0.0, 1.0, 1.0).asDiagonal() * (1.0 / l);
   K.block<3, 3>(0, 0) += N * D3;
@@ -315,15 +336,17 @@ void corotational_response(const CorotationalFrame& fr, const BasicResponse& bas
   K.block<3, 3>(0, 6) -= N * D3;
   K.block<3, 3>(6, 0) -= N * D3;
   // 3. Variation of T_s⁻ᵀ at fixed m: Pᵀ·K_h·P.
-  Eigen::Matrix<double, 6, 6> Kh = Eigen::Matrix<double, 6, 6>::Zero();
-  Kh.block<3, 3>(0, 0) = tangent_inverse_transpose_derivative(fr.theta_i, m.head<3>()) * Ba.block<3, 3>(0, 0);
-  Kh.block<3, 3>(3, 3) = tangent_inverse_transpose_derivative(fr.theta_j, m.tail<3>()) * Ba.block<3, 3>(3, 3);
-  K += P.transpose() * Kh * P;
+  Eigen::Matrix<double, 6, 12> KhP;  // K_h is block diagonal too
+  const Eigen::Matrix3d Kh_i = tangent_inverse_transpose_derivative(fr.theta_i, m.head<3>()) * Ba.block<3, 3>(0, 0);
+  const Eigen::Matrix3d Kh_j = tangent_inverse_transpose_derivative(fr.theta_j, m.tail<3>()) * Ba.block<3, 3>(3, 3);
+  KhP.topRows<3>().noalias() = Kh_i * P.topRows<3>();
+  KhP.bottomRows<3>().noalias() = Kh_j * P.bottomRows<3>();
+  K.noalias() += P.transpose().lazyProduct(KhP);
   // 4. Rotation of the frame carrying the moment part n = Pᵀ·m̄: −Q·Gᵀ, Q = [S(n₁); …; S(n₄)].
   const Vector12d n = P.transpose() * mbar;
   Eigen::Matrix<double, 12, 3> Q;
   for (int b = 0; b < 4; ++b) Q.block<3, 3>(3 * b, 0) = skew(n.segment<3>(3 * b));
-  K -= Q * Gt;
+  K.noalias() -= Q.lazyProduct(Gt);
   // 5. Variation of G at fixed m̄: −Σ_k v_k·∂G[:,k]/∂d̄, v = m̄_i + m̄_j.
   const Eigen::Vector3d v = mbar.head<3>() + mbar.tail<3>();
   auto dq = [&](const Eigen::Vector3d& qk, int node) {  // ∂q̄_k/∂d̄ = −S(q̄_k)·(Sel_k − Gᵀ)
@@ -367,7 +390,8 @@ void offset_to_nodes(const Eigen::Vector3d& r_i_W, const Eigen::Vector3d& r_j_W,
   const Vector12d f_end = f_W;
   f_W = T.transpose() * f_end;
   if (K_W == nullptr) return;
-  *K_W = T.transpose() * (*K_W) * T;
+  const Matrix12d KT = K_W->lazyProduct(T);
+  K_W->noalias() = T.transpose().lazyProduct(KT);
   K_W->block<3, 3>(3, 3) += skew(f_end.segment<3>(0)) * skew(r_i_W);  // δ(r × F) from δr = −S(r)·δw
   K_W->block<3, 3>(9, 9) += skew(f_end.segment<3>(6)) * skew(r_j_W);
 }

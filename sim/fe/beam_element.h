@@ -76,6 +76,7 @@ BasicResponse beam_basic_response(const Section& section, const Material& materi
 struct ElasticBasic {
   Matrix7d K = Matrix7d::Zero();                                           // K*
   Eigen::Matrix<double, Eigen::Dynamic, 7, Eigen::ColMajor, 7, 7> A;  // (n_released × 7)
+  Eigen::Matrix3d section_S = Eigen::Matrix3d::Zero();                     // ds/de of either end section
 };
 
 // True when beam_basic_response is linear for this section and material over the whole history:
@@ -88,14 +89,15 @@ ElasticBasic elastic_basic(const Section& section, const Material& material, dou
 
 // beam_basic_response of a linear element from its precomputed maps: fills trial.release and
 // trial.deformation only; the section stresses, resultants and torque follow from the deformation
-// when they are needed (beam_trial_sections).
+// when they are needed (elastic_trial_sections).
 BasicResponse elastic_basic_response(const ElasticBasic& elastic, const Eigen::MatrixXd& release_basis,
                                      const Vector7d& d, BeamTrial& trial);
 
-// Section state of a trial from its total deformation trial.deformation (d + P·α): fibres,
-// stresses, resultants and torque, as beam_basic_response leaves them at convergence.
-void beam_trial_sections(const Section& section, const Material& material, double length0,
-                         const BeamHistory& history, BeamTrial& trial);
+// Section state of a linear element's trial from its total deformation trial.deformation
+// (d + P·α): point stresses σ = E·ε, resultants, torque and the (unchanged) fibre states, the
+// values beam_basic_response leaves.
+void elastic_trial_sections(const ElasticBasic& elastic, const Section& section, const Material& material,
+                            double length0, const BeamHistory& history, BeamTrial& trial);
 
 // Current co-rotated frame of an element (Battini & Pacoste 2002): r₁ along the chord,
 // q = (w_i·R_i + w_j·R_j)·R_E0·e₂, r₃ = r₁ × q / |r₁ × q|, r₂ = r₃ × r₁, w_i + w_j = 1.

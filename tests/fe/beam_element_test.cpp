@@ -212,7 +212,7 @@ void expect_elastic_fast_path_matches(const Element& el) {
   EXPECT_LT((fast.deformation - general.deformation).cwiseAbs().maxCoeff(), 1e-12 * d.cwiseAbs().maxCoeff());
   EXPECT_EQ(fast.release.size(), general.release.size());
   // The section state formed afterwards from the deformation is the general path's.
-  beam_trial_sections(el.section, el.material, el.length0, el.history, fast);
+  elastic_trial_sections(elastic, el.section, el.material, el.length0, el.history, fast);
   for (int end = 0; end < 2; ++end) {
     ASSERT_EQ(fast.stress[end].size(), general.stress[end].size());
     double peak = 0.0, diff = 0.0;
@@ -223,7 +223,9 @@ void expect_elastic_fast_path_matches(const Element& el) {
     EXPECT_GT(peak, 1e6);  // a loaded state (MPa)
     EXPECT_LT(diff, 1e-9 * peak);
     EXPECT_LT((fast.resultant[end] - general.resultant[end]).norm(), 1e-9 * general.resultant[end].norm());
+    EXPECT_EQ(fast.fibre[end].size(), general.fibre[end].size());
   }
+  EXPECT_NEAR(fast.torque, general.torque, 1e-9 * g.f.cwiseAbs().maxCoeff());  // 0 with a twist release
   // The global response built on either.
   Vector12d fw_g, fw_f;
   Matrix12d Kw_g, Kw_f;
