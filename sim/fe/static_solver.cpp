@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -152,13 +151,16 @@ Eigen::MatrixXd load_stiffness(const SeatModel& m, SeatState& s, const Configura
 
 // Nodes that a load stiffness couples (its DoFs' nodes and the nodes it loads), sorted.
 std::vector<int> coupled_nodes(const SeatModel& m, const ConfigurationLoad& load, const Eigen::MatrixXd& K) {
-  std::set<int> nodes;
+  std::vector<char> coupled(m.nnode, 0);  // (every solve: a mark per node, not a std::set)
   for (int d : load.dofs) {
-    nodes.insert(d / 6);
+    coupled[d / 6] = 1;
     for (int r = 0; r < m.ndof(); ++r)
-      if (K(r, d) != 0.0) nodes.insert(r / 6);
+      if (K(r, d) != 0.0) coupled[r / 6] = 1;
   }
-  return {nodes.begin(), nodes.end()};
+  std::vector<int> nodes;
+  for (int n = 0; n < m.nnode; ++n)
+    if (coupled[n]) nodes.push_back(n);
+  return nodes;
 }
 
 // Newton under the step's external load, with a backtracking line search on |r| (a plastic or
