@@ -187,6 +187,63 @@ BasicResponse beam_basic_response(const Section& section, const Material& materi
   return r;
 }
 
+bool basic_response_is_linear(const Section& section, const Material& material, bool local_buckling) {
+  return material.elastic() && (!local_buckling || !std::isfinite(local_buckling_stress(section, material)));
+}
+
+ElasticBasic elastic_basic(const Section& section, const Material& material, double length0, const Eigen::MatrixXd& P) {
+  BeamTrial scratch;
+  const BeamHistory history = initial_beam_history(section, static_cast<int>(P.cols()));
+  const BasicResponse r = basic_unreleased(section, material, length0, history, Vector7d::Zero(), scratch);
+  ElasticBasic e;
+  e.K = r.K;
+  e.section_S = integrate_section(section, material, Eigen::Vector3d::Zero(), history.fibre[0], history.radial_scale[0],
+                                  scratch.fibre[0], scratch.stress[0]).S;
+  e.A.resize(P.cols(), 7);
+  if (P.cols() == 0) return e;
+  const Eigen::MatrixXd KP = r.K * P;
+  const Eigen::MatrixXd Krr = P.transpose() * KP;
+  const Eigen::MatrixXd PtK = P.transpose() * r.K;
+  const Eigen::MatrixXd Krr_inv_PtK = Krr.fullPivLu().solve(PtK);
+  e.A = -Krr_inv_PtK;
+  e.K -= KP * Krr_inv_PtK;  // eq. 71
+  return e;
+}
+
+BasicResponse elastic_basic_response(const ElasticBasic& e, const Eigen::MatrixXd& P, const Vector7d& d,
+                                     BeamTrial& trial) {
+  BasicResponse r;
+  r.f.noalias() = e.K * d;
+  r.K = e.K;
+  if (P.cols() == 0) {
+    trial.deformation = d;
+    return r;
+  }
+  trial.release.noalias() = e.A * d;
+  trial.deformation = d;
+  trial.deformation.noalias() += P * trial.release;
+  return r;
+}
+
+void elastic_trial_sections(const ElasticBasic& elastic, const Section& section, const Material& material,
+                            double length0, const BeamHistory& history, BeamTrial& trial) {
+  // integrate_section's elastic branch without its section sums (they are elastic.section_S).
+  const size_t n = section.points.size();
+  for (int end = 0; end < 2; ++end) {
+    const Eigen::Vector3d e = strain_matrix(end, length0) * trial.deformation;
+    trial.fibre[end] = history.fibre[end];
+    trial.stress[end].resize(n);
+    const std::vector<double>& scale = history.radial_scale[end];
+    for (size_t k = 0; k < n; ++k) {
+      const SectionPoint& p = section.points[k];
+      const double y = -scale[k] * p.y, z = scale[k] * p.z;
+      trial.stress[end][k] = material.E * (e[0] + y * e[1] + z * e[2]);
+    }
+    trial.resultant[end] = elastic.section_S * e;
+  }
+  trial.torque = material.G * section.J / length0 * (trial.deformation(kTxJ) - trial.deformation(kTxI));
+}
+
 CorotationalFrame corotational_frame(const Eigen::Matrix3d& R_WE0, const Eigen::Vector3d& p_i_W,
                                      const Eigen::Vector3d& p_j_W, const Eigen::Matrix3d& R_i,
                                      const Eigen::Matrix3d& R_j, double weight_i) {
@@ -246,21 +303,32 @@ void corotational_response(const CorotationalFrame& fr, const BasicResponse& bas
   Eigen::Matrix<double, 6, 6> Ba = Eigen::Matrix<double, 6, 6>::Zero();
   Ba.block<3, 3>(0, 0) = tangent_inverse(fr.theta_i);
   Ba.block<3, 3>(3, 3) = tangent_inverse(fr.theta_j);
-  Eigen::Matrix<double, 7, 12> B;
-  B.row(0) = r;
-  B.bottomRows<6>() = Ba * P;
 
   const double N = basic.f(0);
   const Eigen::Matrix<double, 6, 1> m = basic.f.tail<6>();
-  const Eigen::Matrix<double, 6, 1> mbar = Ba.transpose() * m;  // moments conjugate to the spins
-  const Vector12d f_local = B.transpose() * basic.f;
+  Eigen::Matrix<double, 6, 1> mbar;  // moments conjugate to the spins, B_aᵀ·m
+  mbar.head<3>().noalias() = Ba.block<3, 3>(0, 0).transpose() * m.head<3>();
+  mbar.tail<3>().noalias() = Ba.block<3, 3>(3, 3).transpose() * m.tail<3>();
+  // f = Bᵀ·f_basic = rᵀ·N + Pᵀ·m̄ (B itself only for the tangent).
+  Vector12d f_local;
+  f_local.noalias() = P.transpose() * mbar;
+  f_local(0) -= N;
+  f_local(6) += N;
 
   const Eigen::Matrix3d R = fr.R_WR;
   for (int b = 0; b < 4; ++b) f_W.segment<3>(3 * b) = R * f_local.segment<3>(3 * b);
   if (K_W == nullptr) return;
 
   // 1. Material part.
-  Matrix12d K = B.transpose() * basic.K * B;
+  Eigen::Matrix<double, 7, 12> B;  // B_a is block diagonal: one 3 × 3 block per end
+  B.row(0) = r;
+  B.middleRows<3>(1).noalias() = Ba.block<3, 3>(0, 0) * P.topRows<3>();
+  B.bottomRows<3>().noalias() = Ba.block<3, 3>(3, 3) * P.bottomRows<3>();
+  // Small fixed sizes: coefficient-based products (Eigen sends products of more than ~20 in
+  // rows + cols + depth to its blocked GEMM, whose packing dominates at these sizes).
+  const Eigen::Matrix<double, 7, 12> KB = basic.K.lazyProduct(B);
+  Matrix12d K;
+  K.noalias() = B.transpose().lazyProduct(KB);
   // 2. Chord rotation: δr₁ = (I − r₁r₁ᵀ)/l·(δp_j − δp_i), times N.
   const Eigen::Matrix3d D3 = Eigen::Vector3d(0.0, 1.0, 1.0).asDiagonal() * (1.0 / l);
   K.block<3, 3>(0, 0) += N * D3;
@@ -268,15 +336,17 @@ void corotational_response(const CorotationalFrame& fr, const BasicResponse& bas
   K.block<3, 3>(0, 6) -= N * D3;
   K.block<3, 3>(6, 0) -= N * D3;
   // 3. Variation of T_s⁻ᵀ at fixed m: Pᵀ·K_h·P.
-  Eigen::Matrix<double, 6, 6> Kh = Eigen::Matrix<double, 6, 6>::Zero();
-  Kh.block<3, 3>(0, 0) = tangent_inverse_transpose_derivative(fr.theta_i, m.head<3>()) * Ba.block<3, 3>(0, 0);
-  Kh.block<3, 3>(3, 3) = tangent_inverse_transpose_derivative(fr.theta_j, m.tail<3>()) * Ba.block<3, 3>(3, 3);
-  K += P.transpose() * Kh * P;
+  Eigen::Matrix<double, 6, 12> KhP;  // K_h is block diagonal too
+  const Eigen::Matrix3d Kh_i = tangent_inverse_transpose_derivative(fr.theta_i, m.head<3>()) * Ba.block<3, 3>(0, 0);
+  const Eigen::Matrix3d Kh_j = tangent_inverse_transpose_derivative(fr.theta_j, m.tail<3>()) * Ba.block<3, 3>(3, 3);
+  KhP.topRows<3>().noalias() = Kh_i * P.topRows<3>();
+  KhP.bottomRows<3>().noalias() = Kh_j * P.bottomRows<3>();
+  K.noalias() += P.transpose().lazyProduct(KhP);
   // 4. Rotation of the frame carrying the moment part n = Pᵀ·m̄: −Q·Gᵀ, Q = [S(n₁); …; S(n₄)].
   const Vector12d n = P.transpose() * mbar;
   Eigen::Matrix<double, 12, 3> Q;
   for (int b = 0; b < 4; ++b) Q.block<3, 3>(3 * b, 0) = skew(n.segment<3>(3 * b));
-  K -= Q * Gt;
+  K.noalias() -= Q.lazyProduct(Gt);
   // 5. Variation of G at fixed m̄: −Σ_k v_k·∂G[:,k]/∂d̄, v = m̄_i + m̄_j.
   const Eigen::Vector3d v = mbar.head<3>() + mbar.tail<3>();
   auto dq = [&](const Eigen::Vector3d& qk, int node) {  // ∂q̄_k/∂d̄ = −S(q̄_k)·(Sel_k − Gᵀ)
@@ -320,7 +390,8 @@ void offset_to_nodes(const Eigen::Vector3d& r_i_W, const Eigen::Vector3d& r_j_W,
   const Vector12d f_end = f_W;
   f_W = T.transpose() * f_end;
   if (K_W == nullptr) return;
-  *K_W = T.transpose() * (*K_W) * T;
+  const Matrix12d KT = K_W->lazyProduct(T);
+  K_W->noalias() = T.transpose().lazyProduct(KT);
   K_W->block<3, 3>(3, 3) += skew(f_end.segment<3>(0)) * skew(r_i_W);  // δ(r × F) from δr = −S(r)·δw
   K_W->block<3, 3>(9, 9) += skew(f_end.segment<3>(6)) * skew(r_j_W);
 }
