@@ -9,6 +9,7 @@
 #include "sim/multibody/integrator.h"
 #include "sim/multibody/kinematics.h"
 #include "sim/solver/dynamics.h"
+#include "sim/solver/last_evaluation.h"
 #include "sim/solver/occupant_builder.h"
 
 namespace sim::solver {
@@ -81,8 +82,15 @@ void seat_occupants(const Model& m, State& s, RunFacts& facts) {
     s.mb.v.setZero();
     s.belts_active = false;
     s.seating_damping = settling_damping(m, s);
+    // With the sled frozen an evaluation does not depend on the time, only on (q, v): the first
+    // stage after an acceptance is the acceptance's own evaluation (fresh), and an acceptance at
+    // the last stage's state takes that stage's (last).
+    bool fresh = false;
+    LastEvaluation last;
     const mb::AccelerationFn f = [&](double t, const mb::VecX& q, const mb::VecX& v, mb::VecX& vdot) {
-      evaluate(m, s, t, q, v, SledMode::Frozen);
+      if (!(fresh && q == s.mb.q && v == s.mb.v)) evaluate(m, s, t, q, v, SledMode::Frozen);
+      fresh = false;
+      last.record(t, q, v);
       vdot = s.qdd;
     };
     // Seating happens before t = 0: the integrator's clock runs, the model's stays at t_start.
@@ -90,10 +98,14 @@ void seat_occupants(const Model& m, State& s, RunFacts& facts) {
     double t_prev = 0.0;
     const mb::AcceptedStepFn accepted = [&](const mb::MbState& st) {
       const double t_integrator = st.t;
+      const bool evaluated = last.holds(st);
       s.mb.t = t_start;
-      accept_step(m, s, t_integrator - t_prev, SledMode::Frozen);
+      if (evaluated) accept_evaluated_step(m, s, t_integrator - t_prev, SledMode::Frozen);
+      else accept_step(m, s, t_integrator - t_prev, SledMode::Frozen);
       s.mb.t = t_integrator;
       t_prev = t_integrator;
+      last.forget();
+      fresh = true;
     };
     mb::EmbeddedRungeKutta dopri(m.tree, settling_integrator(m.solver));
     s.mb.t = 0.0;

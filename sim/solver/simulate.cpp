@@ -8,6 +8,7 @@
 #include "sim/multibody/integrator.h"
 #include "sim/multibody/rnea.h"
 #include "sim/solver/dynamics.h"
+#include "sim/solver/last_evaluation.h"
 #include "sim/solver/recorder.h"
 #include "sim/solver/seating.h"
 #include "sim/solver/static_collapse.h"
@@ -38,10 +39,7 @@ class Stepper {
     f_ = [this](double t, const mb::VecX& q, const mb::VecX& v, mb::VecX& vdot) {
       if (!(fresh_ && t == s_.mb.t && q == s_.mb.q && v == s_.mb.v)) evaluate(m_, s_, t, q, v);
       fresh_ = false;
-      evaluated_.t = t;
-      evaluated_.q = q;
-      evaluated_.v = v;
-      evaluated_valid_ = true;
+      last_evaluation_.record(t, q, v);
       vdot = s_.qdd;
     };
     accepted_ = [this](const mb::MbState& st) {
@@ -50,11 +48,11 @@ class Stepper {
       const std::optional<double> work = adams_ ? std::nullopt : std::optional(st.integral - integral_last_);
       integral_last_ = st.integral;
       // An embedded pair's last stage is its solution: the workspace may hold the accepted state.
-      if (evaluated_valid_ && st.t == evaluated_.t && st.q == evaluated_.q && st.v == evaluated_.v)
+      if (last_evaluation_.holds(st))
         accept_evaluated_step(m_, s_, st.t - t_last_, SledMode::Pulse, work);
       else
         accept_step(m_, s_, st.t - t_last_, SledMode::Pulse, work);
-      evaluated_valid_ = false;
+      last_evaluation_.forget();
       fresh_ = true;  // accept_step left the evaluation at the accepted state (dynamics.h)
       dt_min_ = std::min(dt_min_, st.t - t_last_);
       dt_max_ = std::max(dt_max_, st.t - t_last_);
@@ -123,7 +121,7 @@ class Stepper {
     if (next_ > n_ || sample_time(next_) > t_end + t_eps) return;
     const mb::MbState at_end = s_.mb;
     const double work_committed = s_.work_external;
-    evaluated_valid_ = false;  // the samples evaluate in the workspace
+    last_evaluation_.forget();  // the samples evaluate in the workspace
     for (; next_ <= n_ && sample_time(next_) <= t_end + t_eps; ++next_) {
       adaptive_->interpolate(std::min(sample_time(next_), t_end), s_.mb);
       s_.work_external = work_committed + (s_.mb.integral - integral_last_);
@@ -169,8 +167,7 @@ class Stepper {
   double dt_sample_ = 0.0;
   bool fresh_ = false;  // the workspace holds the evaluation at s.mb (after accept_step)
   bool landing_ = false;  // an adaptive pair stepping onto every sample (lands_on_samples)
-  mb::MbState evaluated_;  // the state of the workspace's last evaluation by f_ ...
-  bool evaluated_valid_ = false;  // ... while nothing else has evaluated or committed since
+  LastEvaluation last_evaluation_;  // of the workspace by f_
   double t_last_ = 0.0, dt_min_ = 1e300, dt_max_ = 0.0;
   double integral_last_ = 0.0;  // MbState::integral at the last accepted step
   long steps_ = 0;
