@@ -18,6 +18,17 @@ Eigen::Matrix<double, 6, 1> total_reaction(const SeatModel& m, const SeatState& 
   return r;
 }
 
+// Three occupants' loads on the CAMI seat: `down` on each pan (a quarter at each of its nodes),
+// `forward` pulled by each lap belt (half at each anchor node).
+Eigen::VectorXd occupant_load(const SeatModel& m, double down, double forward) {
+  Eigen::VectorXd load = zero_load(m);
+  for (int occ = 0; occ < 3; ++occ) {
+    for (int id : cami::kPanNodes[occ]) add_nodal_load(m, load, node(m, id), {0, 0, -down / 4});
+    for (int id : cami::kBeltNodes[occ]) add_nodal_load(m, load, node(m, id), {forward / 2, 0, 0});
+  }
+  return load;
+}
+
 TEST(CamiSeat, AssemblesWithTheListedSize) {
   const SeatModel m = build_seat_model(cami::seat());
   EXPECT_EQ(m.nnode, 26);
@@ -158,11 +169,7 @@ TEST(CamiSeat, ElasticFastPathFollowsTheGeneralPath) {
   for (int k = 0; k <= 40; ++k) {
     const double t = 1e-3 + 1e-3 * k;
     const double shape = std::sin(kPi * k / 40.0);
-    Eigen::VectorXd load = zero_load(fast);
-    for (int occ = 0; occ < 3; ++occ) {
-      for (int id : cami::kPanNodes[occ]) add_nodal_load(fast, load, node(fast, id), {0, 0, -400 * kPoundForce / 4 * shape});
-      for (int id : cami::kBeltNodes[occ]) add_nodal_load(fast, load, node(fast, id), {1500 * kPoundForce / 2 * shape, 0, 0});
-    }
+    const Eigen::VectorXd load = occupant_load(fast, 400 * kPoundForce * shape, 1500 * kPoundForce * shape);
     solve_equilibrium(fast, sf, t, load, options);
     solve_equilibrium(general, sg, t, load, options);
   }
@@ -201,11 +208,7 @@ TEST(CamiSeat, FollowsAnOccupantLoadHistoryStepByStep) {
   for (int k = 1; k <= 300; ++k) {
     const double t = 1e-3 + 1e-3 * k;
     const double shape = std::sin(kPi * k / 300.0);
-    Eigen::VectorXd load = zero_load(m);
-    for (int occ = 0; occ < 3; ++occ) {
-      for (int id : cami::kPanNodes[occ]) add_nodal_load(m, load, node(m, id), {0, 0, -400 * kPoundForce / 4 * shape});
-      for (int id : cami::kBeltNodes[occ]) add_nodal_load(m, load, node(m, id), {1800 * kPoundForce / 2 * shape, 0, 0});
-    }
+    const Eigen::VectorXd load = occupant_load(m, 400 * kPoundForce * shape, 1800 * kPoundForce * shape);
     ASSERT_NO_THROW(solve_equilibrium(m, s, t, load, options)) << "step " << k;
     const double stroke = absorber_stroke(s, 0) + absorber_stroke(s, 1);
     ASSERT_GE(stroke, previous_stroke);  // strokes never shrink (rigid-plastic)
