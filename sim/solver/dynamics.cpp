@@ -493,14 +493,11 @@ void equilibrate_seat(const Model& m, State& s) {
   fwd_acceleration(m, s);  // solve_seat left positions and forces at s.mb
 }
 
-void accept_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
-  mb::check_state(m.tree, s.mb);
-  evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
-  accept_evaluated_step(m, s, dt, mode, work);
-}
+namespace {
 
-void accept_evaluated_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
-  mb::check_state(m.tree, s.mb);
+// accept_step after its evaluation: the history committed at the evaluated state, the seat's
+// step, the external work, and the workspace left as the next step's first evaluation needs it.
+void commit_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
   mb::check_acceleration(m.tree, s.mb.t, s.qdd);
   for (size_t i = 0; i < m.resistances.size(); ++i) commit_joint_resistance(m.tree, s.data, m.resistances[i], s.resistance[i], s.mb.q);
   for (size_t i = 0; i < m.contacts.size(); ++i) {
@@ -526,6 +523,19 @@ void accept_evaluated_step(const Model& m, State& s, double dt, SledMode mode, s
     fwd_acceleration(m, s);  // solve_seat left positions and forces at s.mb
   else
     evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
+}
+
+}  // namespace
+
+void accept_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
+  mb::check_state(m.tree, s.mb);
+  evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
+  commit_step(m, s, dt, mode, work);
+}
+
+void accept_evaluated_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
+  mb::check_state(m.tree, s.mb);
+  commit_step(m, s, dt, mode, work);
 }
 
 }  // namespace sim::solver

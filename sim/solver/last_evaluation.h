@@ -1,8 +1,9 @@
 #pragma once
-// The state an integrator's stage last evaluated the workspace at, so that the acceptance of a
-// step can take an embedded pair's last stage (evaluated at the new state, which is the step's
-// solution) instead of evaluating again (accept_evaluated_step, dynamics.h). Valid until anything
-// else evaluates in the workspace or commits history: forget() then.
+// The state the workspace (State's evaluate() fields) holds the evaluation of, with the history as
+// committed: recorded by an integrator's stage, and by a step's acceptance, which leaves the
+// evaluation at the accepted state (dynamics.h). A stage, a sample or an acceptance at that state
+// then takes it instead of evaluating again (an embedded pair's last stage is at its solution).
+// Valid until anything else evaluates in the workspace: forget() then.
 #include "sim/multibody/integrator.h"
 
 namespace sim::solver {
@@ -16,8 +17,9 @@ class LastEvaluation {
     valid_ = true;
   }
   void forget() { valid_ = false; }
-  // Whether the workspace holds the evaluation at s (exactly: same t, q and v).
-  bool holds(const mb::MbState& s) const { return valid_ && s.t == t_ && s.q == q_ && s.v == v_; }
+  // Whether the workspace holds the evaluation at (t, q, v), exactly.
+  bool holds(double t, const mb::VecX& q, const mb::VecX& v) const { return valid_ && t == t_ && q == q_ && v == v_; }
+  bool holds(const mb::MbState& s) const { return holds(s.t, s.q, s.v); }
 
  private:
   double t_ = 0.0;

@@ -82,14 +82,12 @@ void seat_occupants(const Model& m, State& s, RunFacts& facts) {
     s.mb.v.setZero();
     s.belts_active = false;
     s.seating_damping = settling_damping(m, s);
-    // With the sled frozen an evaluation does not depend on the time, only on (q, v): the first
-    // stage after an acceptance is the acceptance's own evaluation (fresh), and an acceptance at
-    // the last stage's state takes that stage's (last).
-    bool fresh = false;
+    // The first stage after an acceptance takes the acceptance's evaluation, and an acceptance
+    // at the last stage's state that stage's (the acceptance evaluates at the model's time, the
+    // stages at the integrator's: with the sled frozen an evaluation does not depend on it).
     LastEvaluation last;
     const mb::AccelerationFn f = [&](double t, const mb::VecX& q, const mb::VecX& v, mb::VecX& vdot) {
-      if (!(fresh && q == s.mb.q && v == s.mb.v)) evaluate(m, s, t, q, v, SledMode::Frozen);
-      fresh = false;
+      if (!last.holds(t, q, v)) evaluate(m, s, t, q, v, SledMode::Frozen);
       last.record(t, q, v);
       vdot = s.qdd;
     };
@@ -104,8 +102,7 @@ void seat_occupants(const Model& m, State& s, RunFacts& facts) {
       else accept_step(m, s, t_integrator - t_prev, SledMode::Frozen);
       s.mb.t = t_integrator;
       t_prev = t_integrator;
-      last.forget();
-      fresh = true;
+      last.record(st.t, st.q, st.v);
     };
     mb::EmbeddedRungeKutta dopri(m.tree, settling_integrator(m.solver));
     s.mb.t = 0.0;

@@ -37,8 +37,7 @@ class Stepper {
  public:
   Stepper(const Model& m, State& s) : m_(m), s_(s) {
     f_ = [this](double t, const mb::VecX& q, const mb::VecX& v, mb::VecX& vdot) {
-      if (!(fresh_ && t == s_.mb.t && q == s_.mb.q && v == s_.mb.v)) evaluate(m_, s_, t, q, v);
-      fresh_ = false;
+      if (!last_evaluation_.holds(t, q, v)) evaluate(m_, s_, t, q, v);
       last_evaluation_.record(t, q, v);
       vdot = s_.qdd;
     };
@@ -52,8 +51,7 @@ class Stepper {
         accept_evaluated_step(m_, s_, st.t - t_last_, SledMode::Pulse, work);
       else
         accept_step(m_, s_, st.t - t_last_, SledMode::Pulse, work);
-      last_evaluation_.forget();
-      fresh_ = true;  // accept_step left the evaluation at the accepted state (dynamics.h)
+      last_evaluation_.record(st.t, st.q, st.v);  // accept_step left the evaluation at the accepted state
       dt_min_ = std::min(dt_min_, st.t - t_last_);
       dt_max_ = std::max(dt_max_, st.t - t_last_);
       t_last_ = st.t;
@@ -104,7 +102,7 @@ class Stepper {
 
   // The workspace holds the evaluation at s.mb with the history as committed: a sample taken
   // now need not evaluate again.
-  bool workspace_current() const { return fresh_; }
+  bool workspace_current() const { return last_evaluation_.holds(s_.mb); }
 
   long steps() const { return adaptive_ ? adaptive_->stats().accepted : adams_ ? adams_->stats().accepted : steps_; }
   long rejected() const { return adaptive_ ? adaptive_->stats().rejected : adams_ ? adams_->stats().rejected : 0; }
@@ -165,9 +163,8 @@ class Stepper {
   SampleFn on_sample_;
   long n_ = 0, next_ = 1;  // samples to take, the next one
   double dt_sample_ = 0.0;
-  bool fresh_ = false;  // the workspace holds the evaluation at s.mb (after accept_step)
   bool landing_ = false;  // an adaptive pair stepping onto every sample (lands_on_samples)
-  LastEvaluation last_evaluation_;  // of the workspace by f_
+  LastEvaluation last_evaluation_;  // what the workspace holds
   double t_last_ = 0.0, dt_min_ = 1e300, dt_max_ = 0.0;
   double integral_last_ = 0.0;  // MbState::integral at the last accepted step
   long steps_ = 0;
