@@ -19,9 +19,9 @@ void scatter(const std::array<int, 2>& nodes, const Vector12d& f, const Matrix12
 }
 
 // The precomputed linear response of beam e, or nullptr when it integrates its sections.
-const std::optional<ElasticBasic>* linear_basic(const SeatModel& m, int e) {
+const ElasticBasic* linear_basic(const SeatModel& m, int e) {
   if (static_cast<size_t>(e) >= m.beam_elastic.size() || !m.beam_elastic[e]) return nullptr;
-  return &m.beam_elastic[e];
+  return &*m.beam_elastic[e];
 }
 
 void assemble_beam(const SeatModel& m, SeatState& s, int e, bool want_tangent) {
@@ -38,11 +38,11 @@ void assemble_beam(const SeatModel& m, SeatState& s, int e, bool want_tangent) {
   }
   BeamTrial& trial = s.ws.beam_trial[e];
   BasicResponse basic;
-  const std::optional<ElasticBasic>* elastic = linear_basic(m, e);
+  const ElasticBasic* elastic = linear_basic(m, e);
   try {
     const Vector7d d = basic_deformation(frame, m.beam_length0[e]);
     if (elastic != nullptr)
-      basic = elastic_basic_response(**elastic, m.beam_release[e], d, trial);
+      basic = elastic_basic_response(*elastic, m.beam_release[e], d, trial);
     else
       basic = beam_basic_response(m.section[m.beam_section[e]], m.material[m.beam_material[e]], m.beam_length0[e],
                                   m.beam_release[e], s.beam_history[e], d, trial);
@@ -108,8 +108,8 @@ void commit(const SeatModel& m, SeatState& s) {
     const Section& section = m.section[m.beam_section[e]];
     const Material& material = m.material[m.beam_material[e]];
     // A linear element left its section state to be formed from the deformation, here.
-    if (const std::optional<ElasticBasic>* elastic = linear_basic(m, e))
-      elastic_trial_sections(**elastic, section, material, m.beam_length0[e], h, t);
+    if (const ElasticBasic* elastic = linear_basic(m, e))
+      elastic_trial_sections(*elastic, section, material, m.beam_length0[e], h, t);
     for (int end = 0; end < 2; ++end) {
       h.fibre[end] = t.fibre[end];
       for (size_t k = 0; k < t.stress[end].size(); ++k) {

@@ -215,12 +215,9 @@ BasicResponse elastic_basic_response(const ElasticBasic& e, const Eigen::MatrixX
   BasicResponse r;
   r.f.noalias() = e.K * d;
   r.K = e.K;
-  if (P.cols() == 0) {
-    trial.deformation = d;
-    return r;
-  }
-  trial.release.noalias() = e.A * d;
   trial.deformation = d;
+  if (P.cols() == 0) return r;
+  trial.release.noalias() = e.A * d;
   trial.deformation.noalias() += P * trial.release;
   return r;
 }
