@@ -148,8 +148,8 @@ Unit parse_unit(std::string_view text, UnitSystem system) {
       if (k < s.size() && s[k] == '-') ++k;
       size_t digits = k;
       while (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]))) ++k;
-      if (k == digits) throw std::invalid_argument("bad exponent in unit '" + std::string(text) + "'");
-      exponent = std::stoi(std::string(s.substr(j + 1, k - j - 1)));
+      if (k == digits || k - digits > 2) throw std::invalid_argument("bad exponent in unit '" + std::string(text) + "'");
+      exponent = std::stoi(std::string(s.substr(j + 1, k - j - 1)));  // at most two digits: no overflow
       j = k;
     }
     const Unit atom = atom_unit(symbol, system, text);

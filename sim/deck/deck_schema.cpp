@@ -8,6 +8,7 @@ namespace sim::deck {
 namespace {
 
 using Q = sim::Quantity;
+constexpr double kDegreeInRadians = 0.017453292519943295;
 
 // A small builder so that each field reads as one line.
 struct F {
@@ -17,6 +18,7 @@ struct F {
   F& gt0() { f.min = 0.0; f.min_exclusive = true; return *this; }
   F& ge0() { f.min = 0.0; return *this; }
   F& range(double lo, double hi) { f.min = lo; f.max = hi; return *this; }
+  F& ident() { f.identifier = true; return *this; }
   operator Field() const { return f; }
 };
 
@@ -220,7 +222,7 @@ const Schema& arc_beam_schema() {
 const Schema& joint_schema() {
   static const Schema s = with_provenance({"joint", "The joint of a segment to its parent.",
       {
-          str("name", "Joint name (e.g. lumbar, neck_lower, knee_right).").req(),
+          str("name", "Joint name (e.g. lumbar, neck_lower, knee_right).").req().ident(),
           integer("number", "The source's joint number."),
           enm("type", {"ball", "hinge", "cardan", "flexion_torsion", "fixed", "arc_beam", "free"},
               "ball: 3 rotations (quaternion, no singularity); hinge: 1 rotation about axis; cardan: φ x, θ y′, "
@@ -243,7 +245,7 @@ const Schema& joint_schema() {
 const Schema& ellipsoid_schema() {
   static const Schema s = with_provenance({"ellipsoid", "A contact surface fixed to a segment (also drawn in frames).",
       {
-          str("name", "Name, unique in the occupant (e.g. head, knee_right).").req(),
+          str("name", "Name, unique in the occupant (e.g. head, knee_right).").req().ident(),
           enm("shape", {"ellipsoid", "sphere", "cylinder"}, "Shape (SOM-TA uses all three).").def("ellipsoid"),
           vec3("center", Q::Length, "Centre in the segment frame.").def("[0, 0, 0]"),
           vec3("semi_axes", Q::Length, "ellipsoid: semi-axes a, b, c along its x, y, z."),
@@ -260,7 +262,7 @@ const Schema& ellipsoid_schema() {
 const Schema& accelerometer_schema() {
   static const Schema s = with_provenance({"accelerometer", "A virtual accelerometer at a point of a segment.",
       {
-          str("name", "Name (head, chest, pelvis...).").req(),
+          str("name", "Name (head, chest, pelvis...).").req().ident(),
           str("segment", "Segment it is fixed to.").req(),
           vec3("point", Q::Length, "Position in the segment frame.").def("[0, 0, 0]"),
       }});
@@ -272,7 +274,7 @@ const Schema& load_cell_schema() {
       "mount segment exerts on the other side, about the joint centre, in cell axes whose z points from the "
       "joint into the mount segment (so Fz is positive in tension, SAE J211).",
       {
-          str("name", "Channel name: lumbar, neck, femur_left, femur_right ...").req(),
+          str("name", "Channel name: lumbar, neck, femur_left, femur_right ...").req().ident(),
           str("joint", "The joint it measures.").req(),
           enm("mount", {"child", "parent"}, "The segment the cell sits in.").def("child"),
           vec3("axis", Q::Dimensionless, "Cell z in the mount segment frame (absent: toward its mass centre)."),
@@ -283,7 +285,7 @@ const Schema& load_cell_schema() {
 const Schema& segment_schema() {
   static const Schema s = with_provenance({"segment", "One rigid segment of an occupant.",
       {
-          str("name", "Name, unique in the occupant.").req(),
+          str("name", "Name, unique in the occupant.").req().ident(),
           integer("number", "The source's segment number."),
           str("parent", "Parent segment; ~ for the root (free 6-DOF joint).").req(),
           qty("mass", Q::Mass, "Mass (give mass or weight).").gt0(),
@@ -367,7 +369,7 @@ const Schema& seating_schema() {
 const Schema& occupant_schema() {
   static const Schema s{"occupant", "One occupant in the deck.",
       {
-          str("name", "Occupant name used in channel names (e.g. left, center, right).").req(),
+          str("name", "Occupant name used in channel names (e.g. left, center, right).").req().ident(),
           name_or_map("model", occupant_definition_schema(), "A standard occupant (hybrid3-50th, "
                       "somta-part572-50th-3d, somta-human-50th-3d, tti-95th-male, tti-5th-female, tti-6yr-child), "
                       "a path to an occupant file, or an inline definition.").req(),
@@ -562,7 +564,7 @@ const Schema& seat_schema() {
 const Schema& surface_schema() {
   static const Schema s{"surface", "A flat rectangle or a triangle mesh the occupant can touch.",
       {
-          str("name", "Surface name.").req(),
+          str("name", "Surface name.").req().ident(),
           enm("kind", {"cushion", "floor", "footrest", "headrest", "seat_in_front", "plane"}, "What it is.").def("plane"),
           list_of("corners", Kind::Vec3, Q::Length, "Three consecutive corners P1, P2, P3 of a rectangle "
                   "(the fourth is P1 + P3 − P2), in S; the normal (P2 − P1) × (P3 − P2) points toward the occupant."),
@@ -583,7 +585,7 @@ const Schema& surface_schema() {
 const Schema& contact_schema() {
   static const Schema s{"contact", "A contact pair: occupant ellipsoids against a surface or another ellipsoid.",
       {
-          str("name", "Name used in channels (default body/surface)."),
+          str("name", "Name used in channels (default body/surface).").ident(),
           list_of("bodies", Kind::String, Q::Dimensionless, "Ellipsoids as occupant.ellipsoid; "
                   "occupant.* for all of an occupant's.").req(),
           str("surface", "Surface name (or give `other`)."),
@@ -629,7 +631,7 @@ const Schema& retractor_schema() {
 const Schema& belt_schema() {
   static const Schema s{"belt", "A restraint: lap belt, shoulder belt, harness or general multi-segment belt.",
       {
-          str("name", "Belt name.").req(),
+          str("name", "Belt name.").req().ident(),
           str("occupant", "Occupant it restrains.").req(),
           enm("type", {"lap", "shoulder_left", "shoulder_right", "harness", "multi"}, "Configuration: "
               "shoulder_left runs over the left shoulder.").req(),
@@ -720,11 +722,12 @@ const Schema& solver_schema() {
 const Schema& view_schema() {
   static const Schema s{"view", "A named camera view.",
       {
-          str("name", "View name (the folder frames/<name>/).").req(),
+          str("name", "View name (the folder frames/<name>/).").req().ident(),
           enm("preset", {"left", "right", "front", "rear", "top", "oblique", "custom"}, "Direction.").def("left"),
           enm("projection", {"orthographic", "perspective"}, "Projection.").def("orthographic"),
           boolean("ride_on_sled", "The camera is fixed to the sled.").def("false"),
-          qty("fov", Q::Angle, "Vertical field of view (perspective).").def("30 deg").gt0(),
+          qty("fov", Q::Angle, "Vertical field of view (perspective), 1 to 170 deg.").def("30 deg")
+              .range(1.0 * kDegreeInRadians, 170.0 * kDegreeInRadians),
           qty("visible_height", Q::Length, "Visible height (orthographic); absent: fit the event.").gt0(),
           vec3("eye", Q::Length, "custom: camera position."),
           vec3("target", Q::Length, "custom: point looked at."),
@@ -804,6 +807,9 @@ const Schema& deck_schema() {
           str("title", "Title printed on every frame and the report.").req(),
           str("description", "What the case is."),
           enm("units", {"SI", "english"}, "SI (m, kg, s, N) or english (in, lbf, s; g = 386.09 in/s²).").def("SI"),
+          boolean("confine", "Read files (includes, occupant files, meshes, test data) only from the deck's "
+                  "folder tree, by relative paths, as `--confine` does; a deck can only narrow what it may "
+                  "read, never widen it.").def("false"),
           map("environment", environment_schema(), "Gravity."),
           list("occupants", occupant_schema(), "One to three occupants."),
           map("seat", seat_schema(), "The seat."),

@@ -8,6 +8,7 @@
 #include "sim/deck/readers.h"
 #include "sim/deck/schema.h"
 #include "sim/deck/value.h"
+#include "sim/spec/run_limits.h"
 
 #ifndef SEATSIM_DATA_DIR
 #define SEATSIM_DATA_DIR "data"
@@ -46,6 +47,21 @@ UnitSystem read_units(const YAML::Node& root) {
   return u.IsDefined() && u.IsScalar() && u.Scalar() == "english" ? UnitSystem::English : UnitSystem::SI;
 }
 
+// A free text of at most `limit` characters (a title is laid out on every page and frame).
+std::string text_within(const deck::Value& v, size_t limit) {
+  std::string text = v.text();
+  if (text.size() > limit)
+    v.fail("expected at most " + std::to_string(limit) + " characters, found " + std::to_string(text.size()));
+  return text;
+}
+
+// The deck's own `confine: true`, read before validation (a malformed value is reported by it).
+bool confines_itself(const YAML::Node& root) {
+  const YAML::Node c = root["confine"];
+  bool b = false;
+  return c.IsDefined() && c.IsScalar() && YAML::convert<bool>::decode(c, b) && b;
+}
+
 }  // namespace
 
 std::filesystem::path default_data_dir() { return SEATSIM_DATA_DIR; }
@@ -68,13 +84,21 @@ DeckSpec load_deck(const std::filesystem::path& path, const LoadOptions& given) 
   if (!root.IsMap())
     throw InputError({resolved.string(), 1, 1}, "", "expected a deck (a mapping with title, pulse, solver...), found " +
                                                         std::string(root.IsNull() ? "an empty file" : "something else"));
+  // Set before validation, which follows the includes.
+  Confinement confinement;
+  if (options.confine || confines_itself(root)) {
+    std::vector<std::filesystem::path> folders = options.allowed;
+    folders.push_back(resolved.has_parent_path() ? resolved.parent_path() : std::filesystem::path("."));
+    confinement = Confinement::to(folders);
+    context.confinement = &confinement;
+  }
   const deck::Value deck = deck::Value::root(root, resolved, deck::deck_schema(), read_units(root), &context);
   deck::validate(deck);
 
   DeckSpec spec;
   spec.path = resolved;
-  spec.title = deck["title"].text();
-  spec.description = deck["description"].available() ? deck["description"].text() : "";
+  spec.title = text_within(deck["title"], kMaxTitleLength);
+  spec.description = deck["description"].available() ? text_within(deck["description"], kMaxDescriptionLength) : "";
   spec.units = deck["units"].choice() == "english" ? UnitSystem::English : UnitSystem::SI;
   spec.gravity = deck["environment"]["gravity"].quantity();
   spec.pulse = deck::read_pulse(deck["pulse"]);
@@ -85,6 +109,13 @@ DeckSpec load_deck(const std::filesystem::path& path, const LoadOptions& given) 
   for (const deck::Value& v : deck["surfaces"].items()) spec.surfaces.push_back(deck::read_surface(v));
   for (const deck::Value& v : deck["contacts"].items()) spec.contacts.push_back(deck::read_contact(v, spec.occupants));
   for (const deck::Value& v : deck["belts"].items()) spec.belts.push_back(deck::read_belt(v));
+  for (const char* key : {"pulse", "seat", "occupants", "surfaces", "contacts", "belts"}) {
+    const deck::Value section = deck[key];
+    if (!section.present()) continue;
+    spec.places[key] = section.where();
+    if (section.node().IsSequence())
+      for (const deck::Value& item : section.items()) spec.places[item.path()] = item.where();
+  }
   spec.regulation = deck["criteria"]["regulation"].choice();
   spec.dual_upper_torso_straps = deck["criteria"]["dual_upper_torso_straps"].flag();
   for (const deck::Value& v : deck["test_data"].items()) spec.test_data.push_back(deck::read_test_data(v));

@@ -3,6 +3,7 @@
 // convert to SI, resolve references. Any problem throws sim::InputError naming file, line,
 // column and key path; nothing is half-loaded.
 #include <filesystem>
+#include <vector>
 
 #include "sim/spec/deck_spec.h"
 
@@ -10,6 +11,10 @@ namespace sim {
 
 struct LoadOptions {
   std::filesystem::path data_dir;  // where standard occupants live (data/occupants/); empty: built-in default
+  // Confinement (sim/core/input_file.h): files named inside the deck are read only from the
+  // deck's folder tree and `allowed` folders. A deck's own `confine: true` confines it too.
+  bool confine = false;
+  std::vector<std::filesystem::path> allowed;
 };
 
 DeckSpec load_deck(const std::filesystem::path& path, const LoadOptions& options = {});

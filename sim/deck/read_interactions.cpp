@@ -83,6 +83,7 @@ SurfaceSpec read_surface(const Value& v) {
   } else if (mesh) {
     s.mesh = (v.file().parent_path() / v["mesh"].text()).lexically_normal();
     if (!std::filesystem::exists(s.mesh)) v["mesh"].fail("cannot find mesh file '" + s.mesh.string() + "'");
+    (void)v["mesh"].named_file(kMaxMeshBytes);
   }
   s.mesh_scale = v["mesh_scale"].quantity();
   s.mesh_offset = v["mesh_offset"].vec3();

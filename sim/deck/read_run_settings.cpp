@@ -1,10 +1,35 @@
 // Pulse, solver, output and test data: how the run is driven and what it writes.
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "sim/deck/readers.h"
+#include "sim/spec/run_limits.h"
 
 namespace sim::deck {
+namespace {
+
+std::string seconds(double t) {
+  std::ostringstream s;
+  s << t << " s";
+  return s.str();
+}
+
+std::string count_text(double n) {
+  std::ostringstream s;
+  if (n < 1e7) s << std::llround(n);
+  else s << std::setprecision(3) << n;
+  return s.str();
+}
+
+// A count that an interval sets (samples, snapshots) must stay within `limit`.
+void check_count(const Value& interval, double count, double limit, const std::string& what, double t_end) {
+  if (count <= limit) return;
+  interval.fail(count_text(count) + " " + what + " over t_end = " + seconds(t_end) + ", more than the " +
+                count_text(limit) + " seatsim records; lengthen the interval or shorten t_end");
+}
+
+}  // namespace
 
 PulseSpec read_pulse(const Value& v) {
   PulseSpec p;
@@ -44,14 +69,18 @@ SolverSpec read_solver(const Value& v) {
   s.threads = static_cast<int>(v["threads"].integer());
   if (!(s.dt_min <= s.dt_max)) v["dt_min"].fail("expected dt_min <= dt_max, found dt_min > dt_max");
   if (!(s.dt < s.t_end)) v["dt"].fail("expected a step shorter than t_end");
+  const bool fixed = s.integrator == "rk4" || s.integrator == "adams";
+  const double steps = s.t_end / (fixed ? s.dt : s.dt_max);
+  if (steps > kMaxSteps)
+    v[fixed ? "dt" : "dt_max"].fail(count_text(steps) + " steps over t_end = " + seconds(s.t_end) + (fixed ? "" : " at least") +
+                                    ", more than the " + count_text(kMaxSteps) + " seatsim takes in one run; " +
+                                    "shorten t_end or lengthen the step");
   return s;
 }
 
 ViewSpec read_view(const Value& v) {
   ViewSpec view;
   view.name = v["name"].text();
-  if (view.name.find_first_of("/\\ ") != std::string::npos || view.name == "." || view.name == "..")
-    v["name"].fail("a view name is a folder name: no '/', '\\' or blanks");
   view.preset = v["preset"].choice();
   view.perspective = v["projection"].choice() == "perspective";
   view.ride_on_sled = v["ride_on_sled"].flag();
@@ -76,17 +105,17 @@ OutputSpec read_output(const Value& v, double t_end) {
   OutputSpec o;
   o.print_interval = v["print_interval"].quantity();
   o.channel_interval = v["channel_interval"].quantity();
-  auto seconds = [](double t) {
-    std::ostringstream s;
-    s << t << " s";
-    return s.str();
-  };
+  check_count(v["channel_interval"], t_end / o.channel_interval, kMaxChannelSamples, "samples a channel", t_end);
+  check_count(v["print_interval"], t_end / o.print_interval, kMaxSnapshots, "snapshots (frames a view)", t_end);
   if (o.print_interval > t_end)
     v["print_interval"].fail("expected at most t_end (" + seconds(t_end) + "), found " + seconds(o.print_interval));
   if (o.channel_interval > o.print_interval)
     v["channel_interval"].fail("expected at most the print interval (" + seconds(o.print_interval) + "), found " +
                                seconds(o.channel_interval));
-  for (const Value& view : v["views"].items()) {
+  const std::vector<Value> views = v["views"].items();
+  if (views.size() > kMaxViews)
+    views[kMaxViews].fail("expected at most " + std::to_string(kMaxViews) + " views, found " + std::to_string(views.size()));
+  for (const Value& view : views) {
     o.views.push_back(read_view(view));
     for (size_t i = 0; i + 1 < o.views.size(); ++i)
       if (o.views[i].name == o.views.back().name) view["name"].fail("duplicate view name '" + o.views.back().name + "'");
@@ -113,6 +142,7 @@ TestDataSpec read_test_data(const Value& v) {
   TestDataSpec t;
   t.file = (v.file().parent_path() / v["file"].text()).lexically_normal();
   if (!std::filesystem::exists(t.file)) v["file"].fail("cannot find test data file '" + t.file.string() + "'");
+  (void)v["file"].named_file(kMaxTestDataBytes);
   t.format = v["format"].present() ? v["format"].choice() : (t.file.extension() == ".mme" ? "iso-mme" : "csv");
   for (const Value& c : v["channels"].items()) t.channels.emplace_back(c["test"].text(), c["sim"].text());
   return t;

@@ -46,6 +46,8 @@ struct Field {
   bool min_exclusive = false;         // min is a strict bound (a mass must be > 0)
   std::optional<double> max;          // upper bound in SI
   bool allow_include = true;          // the value may be `!include file.yaml`
+  bool identifier = false;            // String: a name that becomes part of file and channel names
+                                      // (sim/core/file_name.h says which characters)
 };
 
 struct Schema {

@@ -5,11 +5,17 @@
 #include <cmath>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+
+#include "sim/core/file_name.h"
+#include "sim/core/input_file.h"
+#include "sim/core/utf8.h"
+#include "sim/deck/yaml_structure.h"
 
 namespace sim::deck {
 namespace {
@@ -73,6 +79,21 @@ std::string format_bound(double si_value, const Field& f, UnitSystem units) {
   return s.str();
 }
 
+// NUL bytes and invalid UTF-8 are refused at their byte offset: a deck is UTF-8 text, and such
+// bytes would travel on into names, file names and JSON.
+void check_text_encoding(std::string_view text, const std::filesystem::path& file) {
+  const std::optional<size_t> bad = first_invalid_utf8(text);
+  if (!bad) return;
+  const size_t line_start = text.rfind('\n', *bad == 0 ? 0 : *bad - 1);
+  const int column = static_cast<int>(*bad - (line_start == std::string_view::npos || *bad == 0 ? 0 : line_start + 1)) + 1;
+  char byte[8];
+  std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[*bad]));
+  throw InputError({file.string(), line_at_offset(text, *bad), column}, "",
+                   "byte offset " + std::to_string(*bad) + ": " +
+                       (text[*bad] == '\0' ? std::string("a NUL byte") : "invalid UTF-8 (byte " + std::string(byte) + ")") +
+                       "; a deck file must be UTF-8 text");
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -84,17 +105,23 @@ YAML::Node LoadContext::load(const std::filesystem::path& path, const std::files
   full = full.lexically_normal();
   for (const std::filesystem::path& f : chain)
     if (f == full) throw InputError(where, key_path, "include cycle: '" + full.string() + "' includes itself");
-  std::ifstream in(full, std::ios::binary);
-  if (!in) throw InputError(where, key_path, "cannot open file '" + full.string() + "'");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  files.push_back({full, buffer.str()});
+  // Files named from inside a deck are confined; the deck itself and seatsim's own data are not.
+  const bool named_by_deck = !from.empty();
+  std::string content =
+      read_input_file({path, full, kMaxDeckFileBytes, named_by_deck ? confinement : nullptr, where, key_path});
+  check_text_encoding(content, full);
+  files.push_back({full, std::move(content)});
   if (resolved) *resolved = full;
+  YAML::Node node;
   try {
-    return YAML::Load(files.back().content);
+    check_yaml_structure(files.back().content, full, key_path);
+    node = YAML::Load(files.back().content);
   } catch (const YAML::ParserException& e) {
     throw InputError({full.string(), e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
   }
+  if (!key_path.empty() && node.IsNull())
+    throw InputError(where, key_path, "'" + full.string() + "' is empty (expected the value this key includes)");
+  return node;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -116,6 +143,13 @@ Value Value::root(YAML::Node node, std::filesystem::path file, const Schema& sch
 SourceLocation Value::where() const {
   if (node_.IsDefined() && node_.Mark().line >= 0) return location_of(node_, *file_);
   return parent_where_;
+}
+
+std::filesystem::path Value::named_file(std::uintmax_t max_bytes) const {
+  const std::string written = text();
+  const std::filesystem::path full = (file_->parent_path() / written).lexically_normal();
+  check_input_file({written, full, max_bytes, confinement(), where(), path_});
+  return full;
 }
 
 bool Value::is_string() const {
@@ -268,7 +302,7 @@ double Value::scalar_quantity(const YAML::Node& given, sim::Quantity q, const st
   double v = 0.0;
   if (parse_number(s, &v)) {
     if (!std::isfinite(v)) fail("expected " + what + ", found " + found(n));
-    return v * (own_unit ? own_unit->factor : default_factor(q, units_));
+    return within_magnitude(v * (own_unit ? own_unit->factor : default_factor(q, units_)), q, what, n);
   }
   const char* begin = s.c_str();
   char* end = nullptr;
@@ -284,7 +318,20 @@ double Value::scalar_quantity(const YAML::Node& given, sim::Quantity q, const st
   }
   if (!(unit.dim == info.dim))
     fail("expected " + what + ", found '" + s + "', which is " + with_article(describe_dimension(unit.dim)));
-  return v * unit.factor;
+  return within_magnitude(v * unit.factor, q, what, n);
+}
+
+// A value in SI no larger than any seat or crash can hold: lengths within kMaxLength (a cabin is
+// metres; the frames, the glTF export and the contact search work in single or double precision
+// over the scene), anything else within kMaxMagnitude (steel's modulus is 2e11 Pa).
+double Value::within_magnitude(double si, sim::Quantity q, const std::string& what, const YAML::Node& n) const {
+  constexpr double kMaxLength = 1e4, kMaxMagnitude = 1e20;
+  const bool length = quantity_info(q).dim == quantity_info(sim::Quantity::Length).dim;
+  const double bound = length ? kMaxLength : kMaxMagnitude;
+  if (std::isfinite(si) && std::abs(si) <= bound) return si;
+  std::ostringstream b;
+  b << bound << " " << quantity_info(q).si_unit;
+  fail("expected " + what + " of magnitude at most " + b.str() + ", found " + found(n));
 }
 
 double Value::child_quantity(const YAML::Node& n, sim::Quantity q) const {
@@ -490,7 +537,11 @@ void check_range(const Value& v, double si, const Field& f) {
 
 void validate_scalar(const Value& v, const Field& f, Kind kind) {
   switch (kind) {
-    case Kind::String: (void)v.text(); break;
+    case Kind::String:
+      if (const auto problem = f.identifier ? name_problem(v.text()) : std::nullopt)
+        v.fail("expected a name of at most " + std::to_string(kMaxNameLength) + " letters, digits, '_', '-', '+' or '.' "
+               "(it becomes part of file and channel names), but " + *problem);
+      break;
     case Kind::Bool: (void)v.flag(); break;
     case Kind::Integer: check_range(v, static_cast<double>(v.integer()), f); break;
     case Kind::Number: check_range(v, v.number(), f); break;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "sim/core/error.h"
+#include "sim/core/input_file.h"
 #include "sim/core/table.h"
 #include "sim/core/units.h"
 #include "sim/deck/schema.h"
@@ -33,9 +34,13 @@ struct LoadContext {
     std::string content;
   };
   std::vector<File> files;
-  // Parses `path` (relative paths are taken relative to `from`'s folder), recording it.
-  // Throws InputError at `where` (key `key_path`) when it cannot be read or parsed, or when it
-  // is already in `chain` (the files that include each other down to here: a cycle).
+  // Where files named inside the deck may be read from (nullptr: anywhere).
+  const Confinement* confinement = nullptr;
+  // Parses `path` (relative paths are taken relative to `from`'s folder; `from` empty: the deck
+  // itself or seatsim's own data, not confined), recording it. Throws InputError at `where` (key
+  // `key_path`) when it cannot be read (sim/core/input_file.h), is not UTF-8, is not one well-formed
+  // document (sim/deck/yaml_structure.h), is empty while `key_path` includes it, or is already in
+  // `chain` (the files that include each other down to here: a cycle).
   YAML::Node load(const std::filesystem::path& path, const std::filesystem::path& from,
                   const SourceLocation& where, const std::string& key_path, std::filesystem::path* resolved,
                   const std::vector<std::filesystem::path>& chain = {});
@@ -52,6 +57,11 @@ class Value {
   const std::filesystem::path& file() const { return *file_; }
   UnitSystem units() const { return units_; }
   const Field* field() const { return field_; }
+  // Where files this value names may be read from (nullptr: anywhere).
+  const Confinement* confinement() const { return context_ ? context_->confinement : nullptr; }
+  // Checks that the file this string value names (relative to its file's folder) may be read
+  // (sim/core/input_file.h) and returns its path.
+  std::filesystem::path named_file(std::uintmax_t max_bytes) const;
   // True when the key was written in the deck (false for an absent optional key).
   bool present() const { return node_.IsDefined() && !node_.IsNull(); }
   // True when written or when the schema gives a default.
@@ -94,6 +104,7 @@ class Value {
   // A child (key, element or entry) of this value: follows `!include`, picks the unit system.
   Value child(YAML::Node node, std::string path, const Field* field, Kind kind, const Schema* schema) const;
   YAML::Node resolved_node() const;          // node_, or the default when absent
+  double within_magnitude(double si, sim::Quantity q, const std::string& what, const YAML::Node& n) const;
   double scalar_quantity(const YAML::Node& n, sim::Quantity q, const std::string& what,
                          const std::optional<Unit>& unit = std::nullopt) const;
   // An annotated value {value: ..., unit: ..., assumed:, note:, source:} -> its value node and unit.

@@ -22,4 +22,9 @@ int OccupantModelSpec::find_segment(const std::string& segment_name) const {
   return -1;
 }
 
+SourceLocation DeckSpec::place_of(const std::string& key_path) const {
+  const auto it = places.find(key_path);
+  return it != places.end() ? it->second : SourceLocation{path.string(), 0, 0};
+}
+
 }  // namespace sim

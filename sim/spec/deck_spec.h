@@ -374,6 +374,12 @@ struct DeckSpec {
   std::string regulation = "far25.562";
   bool dual_upper_torso_straps = false;
   std::vector<TestDataSpec> test_data;
+  // Where each item of the deck was written ("occupants[0]", "seat", "contacts[2]"...), so that
+  // what only the model can find is still reported at its place.
+  std::map<std::string, SourceLocation> places;
+
+  // The place of `key_path` (file only when unknown).
+  SourceLocation place_of(const std::string& key_path) const;
 };
 
 }  // namespace sim

@@ -1,4 +1,4 @@
-# expect: missing_include.yaml:50:11: criteria: cannot open file 'no_such_criteria.yaml'
+# expect: missing_include.yaml:50:11: criteria: cannot read 'no_such_criteria.yaml': No such file or directory
 title: Deck loader base case
 description: A valid deck that the malformed corpus varies one fault at a time.
 units: SI

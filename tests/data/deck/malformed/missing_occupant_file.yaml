@@ -1,4 +1,4 @@
-# expect: missing_occupant_file.yaml:7:12: occupants[0].model: cannot open file 'missing_occupant.yaml'
+# expect: missing_occupant_file.yaml:7:12: occupants[0].model: cannot read 'missing_occupant.yaml': No such file or directory
 title: Deck loader base case
 description: A valid deck that the malformed corpus varies one fault at a time.
 units: SI
