@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/command.h"
+#include "app/confine_options.h"
 #include "app/model_summary.h"
 #include "sim/deck/load_deck.h"
 #include "sim/solver/build_model.h"
@@ -10,14 +11,19 @@
 namespace app {
 
 void add_check_command(CLI::App& root, const GlobalOptions&, int& exit_code) {
-  auto deck = std::make_shared<std::string>();
-  CLI::App* cmd = root.add_subcommand("check", "Validate a deck and print a summary of its model (writes nothing)");
-  cmd->add_option("DECK", *deck, "Input deck (YAML)")->required();
-  cmd->callback([deck, &exit_code] {
+  struct Args {
+    std::string deck;
+    ConfineArgs confine;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = root.add_subcommand("check", "Validate a deck, print a summary of its model and what a run will cost (writes nothing)");
+  cmd->add_option("DECK", a->deck, "Input deck (YAML)")->required();
+  add_confine_options(*cmd, a->confine);
+  cmd->callback([a, &exit_code] {
     exit_code = guarded([&] {
-      const sim::DeckSpec spec = sim::load_deck(*deck);
-      (void)sim::solver::build_model(spec);  // throws InputError as `run` would
-      std::cout << model_summary(spec);
+      const sim::DeckSpec spec = sim::load_deck(a->deck, load_options(a->confine));
+      const sim::solver::Model model = sim::solver::build_model(spec);  // throws InputError as `run` would
+      std::cout << model_summary(spec) << run_cost_summary(spec, model);
       return kExitOk;
     });
   });

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
+
+#include "sim/solver/run_cost.h"
 
 namespace app {
 namespace {
@@ -97,6 +100,21 @@ std::string model_summary(const sim::DeckSpec& d) {
   out << "\ncriteria: " << d.regulation << "\n";
   if (!d.test_data.empty()) out << "test data: " << d.test_data.size() << " file(s)\n";
   return out.str();
+}
+
+std::string run_cost_summary(const sim::DeckSpec& deck, const sim::solver::Model& model) {
+  const sim::solver::RunCost c = sim::solver::estimate_run_cost(model);
+  auto mb = [](double bytes) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(1) << bytes / 1e6 << " MB";
+    return s.str();
+  };
+  std::ostringstream s;
+  s << "cost: " << (c.steps_lower_bound ? "at least " : "") << std::llround(c.steps) << " steps; " << c.channels
+    << " channels of " << c.samples << " samples (about " << mb(c.channel_bytes) << "); " << c.snapshots << " snapshots";
+  if (deck.output.frames) s << ", " << c.frames << " frames (about " << mb(c.frame_bytes) << ")";
+  s << "\n";
+  return s.str();
 }
 
 }  // namespace app

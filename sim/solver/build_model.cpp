@@ -7,6 +7,7 @@
 
 #include "sim/core/number_text.h"
 #include "sim/pulse/standard_pulse.h"
+#include "sim/solver/criteria_roles.h"
 #include "sim/solver/occupant_builder.h"
 
 namespace sim::solver {
@@ -383,6 +384,30 @@ pulse::CrashPulse build_pulse(const PulseSpec& p, std::map<std::string, std::str
   return pulse;
 }
 
+namespace {
+
+std::string item(const char* list, size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; }
+
+// Runs one step of building the model. A model class that refuses a parameter the deck reader
+// did not check (std::invalid_argument and the like) is reported as bad input at the deck item
+// it came from, never as an internal message.
+template <class Build>
+void building(const DeckSpec& deck, const std::string& key_path, Build build) {
+  try {
+    build();
+  } catch (const InputError&) {
+    throw;
+  } catch (const DivergenceError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(deck.place_of(key_path), key_path, e.what());
+  }
+}
+
+}  // namespace
+
 Model build_model(const DeckSpec& deck) {
   Model m;
   m.title = deck.title;
@@ -400,16 +425,25 @@ Model build_model(const DeckSpec& deck) {
   } catch (const std::invalid_argument& e) {
     throw InputError({m.deck_path}, "pulse", e.what());
   }
-  for (size_t i = 0; i < deck.occupants.size(); ++i) add_occupant(deck.occupants[i], static_cast<int>(i), m.deck_path, m);
-  if (deck.seat.type == "rigid") add_rigid_seat(deck.seat, m);
-  if (deck.seat.type == "fe") m.seat = build_seat_coupling(deck.seat, m.deck_path);
-  for (const SurfaceSpec& s : deck.surfaces) add_surface(s, m);
-  for (const ContactSpec& c : deck.contacts) add_contacts(c, m.deck_path, m);
-  for (const BeltSpec& b : deck.belts) add_belt(b, m.deck_path, m);
-  if (m.seat) m.seat->load_dofs = seat_load_dofs(m);
-  mb::VecX q, v;
-  initial_configuration(m, q, v);
-  add_joint_resistances(q, m);
+  for (size_t i = 0; i < deck.occupants.size(); ++i)
+    building(deck, item("occupants", i), [&] { add_occupant(deck.occupants[i], static_cast<int>(i), m.deck_path, m); });
+  building(deck, "seat", [&] {
+    if (deck.seat.type == "rigid") add_rigid_seat(deck.seat, m);
+    if (deck.seat.type == "fe") m.seat = build_seat_coupling(deck.seat, m.deck_path);
+  });
+  for (size_t i = 0; i < deck.surfaces.size(); ++i) building(deck, item("surfaces", i), [&] { add_surface(deck.surfaces[i], m); });
+  for (size_t i = 0; i < deck.contacts.size(); ++i)
+    building(deck, item("contacts", i), [&] { add_contacts(deck.contacts[i], m.deck_path, m); });
+  for (size_t i = 0; i < deck.belts.size(); ++i) building(deck, item("belts", i), [&] { add_belt(deck.belts[i], m.deck_path, m); });
+  building(deck, "seat", [&] {
+    if (m.seat) m.seat->load_dofs = seat_load_dofs(m);
+  });
+  building(deck, "occupants", [&] {
+    mb::VecX q, v;
+    initial_configuration(m, q, v);
+    add_joint_resistances(q, m);
+  });
+  check_test_data(deck.test_data, deck.path.string(), m);
   return m;
 }
 

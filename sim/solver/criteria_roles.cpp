@@ -1,5 +1,6 @@
 #include "sim/solver/criteria_roles.h"
 
+#include "sim/solver/recorder.h"
 #include "sim/testdata/overlay.h"
 #include "sim/testdata/overlay_rating.h"
 #include "sim/testdata/test_data.h"
@@ -65,7 +66,13 @@ CriteriaMapping criteria_mapping(const Model& m) {
   return map;
 }
 
-void add_test_data(const std::vector<TestDataSpec>& specs, const std::string& deck_file, Recording& rec) {
+namespace {
+
+// Calls use(signal, sim channel, spec) for every channel a deck maps, after checking that the
+// test file has the test channel and `rec` the simulated one.
+template <class Use>
+void for_each_mapping(const std::vector<TestDataSpec>& specs, const std::string& deck_file, const Recording& rec,
+                      Use use) {
   for (size_t i = 0; i < specs.size(); ++i) {
     const TestDataSpec& spec = specs[i];
     const TestData data = read_test_data(spec.file.string());
@@ -75,10 +82,24 @@ void add_test_data(const std::vector<TestDataSpec>& specs, const std::string& de
       const TestSignal* signal = data.find(test);
       if (!signal) throw InputError({deck_file}, key + ".test", "no channel '" + test + "' in " + spec.file.string());
       if (!rec.find(sim_channel)) throw InputError({deck_file}, key + ".sim", "no simulated channel '" + sim_channel + "'");
-      rec.test_data.push_back(make_overlay(*signal, sim_channel, rec.time, std::nullopt));
-      rec.test_data.back().source = spec.file.filename().string();
+      use(*signal, sim_channel, spec);
     }
   }
+}
+
+}  // namespace
+
+void check_test_data(const std::vector<TestDataSpec>& specs, const std::string& deck_file, const Model& m) {
+  Recording declared;
+  const Recorder recorder(m, declared);  // declares every channel the run will have
+  for_each_mapping(specs, deck_file, declared, [](const TestSignal&, const std::string&, const TestDataSpec&) {});
+}
+
+void add_test_data(const std::vector<TestDataSpec>& specs, const std::string& deck_file, Recording& rec) {
+  for_each_mapping(specs, deck_file, rec, [&](const TestSignal& signal, const std::string& sim_channel, const TestDataSpec& spec) {
+    rec.test_data.push_back(make_overlay(signal, sim_channel, rec.time, std::nullopt));
+    rec.test_data.back().source = spec.file.filename().string();
+  });
   rate_overlays(rec);
 }
 

@@ -14,4 +14,8 @@ CriteriaMapping criteria_mapping(const Model& m);
 // unknown channel.
 void add_test_data(const std::vector<TestDataSpec>& specs, const std::string& deck_file, Recording& rec);
 
+// The same files read and the same channels checked, against the channels that model `m` will
+// record, before any solve (build_model calls it, so `check` refuses what `run` would).
+void check_test_data(const std::vector<TestDataSpec>& specs, const std::string& deck_file, const Model& m);
+
 }  // namespace sim::solver
