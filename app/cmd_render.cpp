@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/command.h"
+#include "app/output_folder.h"
 #include "app/outputs.h"
 #include "sim/io/recording_io.h"
 
@@ -40,11 +41,12 @@ void add_render_command(CLI::App& root, const GlobalOptions& global, int& exit_c
       o.width = a->width;
       o.height = a->height;
       o.quiet = global.quiet;
-      o.animation = !animation_up_to_date(a->out);
+      const OutputFolder folder = OutputFolder::reopen(a->out);
+      o.animation = !animation_up_to_date(folder.path());
       // The GL contexts (and their shader compiling) need no recording: made on another core
       // while this one reads it.
       std::future<render::RenderContexts> contexts = render::start_render_contexts(render_options(o));
-      const sim::Recording rec = sim::read_recording(a->out, {.channels = false});  // frames need no channels
+      const sim::Recording rec = sim::read_recording(folder.path(), {.channels = false});  // frames need no channels
       for (const std::string& name : a->views) {
         sim::ViewSpec v;
         bool found = false;
@@ -54,7 +56,7 @@ void add_render_command(CLI::App& root, const GlobalOptions& global, int& exit_c
         o.views.push_back(v);
       }
       render::RenderContexts ready = contexts.get();
-      write_products(rec, a->out, o, &ready);
+      write_products(rec, folder, o, &ready);
       if (!o.animation && !o.quiet) std::cerr << "seatsim: kept animation.glb (newer than recording.json)\n";
       return kExitOk;
     });

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/command.h"
+#include "app/output_folder.h"
 #include "app/minimum_pulse.h"
 #include "report/report.h"
 #include "sim/io/recording_io.h"
@@ -14,11 +15,13 @@ void add_report_command(CLI::App& root, const GlobalOptions& global, int& exit_c
   cmd->add_option("OUT", *out, "Output directory of `seatsim run`")->required();
   cmd->callback([out, &global, &exit_code] {
     exit_code = guarded([&] {
-      const sim::Recording rec = sim::read_recording(*out);
+      const OutputFolder folder = OutputFolder::reopen(*out);
+      const sim::Recording rec = sim::read_recording(folder.path());
       report::ReportOptions o;
-      o.frames = report::find_frames(std::filesystem::path(*out) / "frames");
+      o.frames = report::frames_from_files(folder.path(), folder.written_files());
       o.minimum_pulse = minimum_pulse(rec);
-      report::write_report(rec, *out, o);
+      report::write_report(rec, folder.path(), o);
+      folder.finish();
       if (!global.quiet) std::cerr << "seatsim: wrote " << *out << "/report.html, report.pdf, summary.json, junit.xml\n";
       return kExitOk;
     });
@@ -28,6 +31,7 @@ void add_report_command(CLI::App& root, const GlobalOptions& global, int& exit_c
 void add_compare_command(CLI::App& root, const GlobalOptions& global, int& exit_code) {
   struct Args {
     std::string a, b, out, label_a = "A", label_b = "B";
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = root.add_subcommand("compare", "Write one report with two finished runs overlaid (A against B)");
@@ -36,12 +40,15 @@ void add_compare_command(CLI::App& root, const GlobalOptions& global, int& exit_
   cmd->add_option("-o,--out", args->out, "Directory for the comparison report")->required();
   cmd->add_option("--label-a", args->label_a, "Legend label of run A");
   cmd->add_option("--label-b", args->label_b, "Legend label of run B");
+  cmd->add_flag("--force", args->force, "Write into a folder that holds files seatsim did not write (they are kept)");
   cmd->callback([args, &global, &exit_code] {
     exit_code = guarded([&] {
       const sim::Recording a = sim::read_recording(args->a), b = sim::read_recording(args->b);
       report::ReportOptions o;
       o.minimum_pulse = minimum_pulse(a);  // run A's standard (the comparison plots along its direction)
-      report::write_comparison(a, b, {args->label_a, args->label_b}, args->out, o);
+      const OutputFolder folder = OutputFolder::claim(args->out, args->force);
+      report::write_comparison(a, b, {args->label_a, args->label_b}, folder.path(), o);
+      folder.finish();
       if (!global.quiet) std::cerr << "seatsim: wrote " << args->out << "/report.html, report.pdf\n";
       return kExitOk;
     });

@@ -2,6 +2,9 @@
 #include <iostream>
 
 #include "app/command.h"
+#include "app/confine_options.h"
+#include "app/interrupt.h"
+#include "app/output_folder.h"
 #include "app/outputs.h"
 #include "app/progress.h"
 #include "seatsim/version.h"
@@ -22,17 +25,26 @@ struct RunArgs {
   bool fail_on_criteria = false;
   bool no_frames = false;
   bool no_report = false;
+  bool force = false;
   int threads = 0;
+  ConfineArgs confine;
 };
 
 int run(const RunArgs& a, const GlobalOptions& global) {
-  // Everything that can reject the input happens before OUT is touched.
-  const sim::DeckSpec deck = sim::load_deck(a.deck);
+  // Everything that can reject the input happens before OUT is touched, and OUT is claimed
+  // (checked, cleared of an earlier run's files, marked) before the solve.
+  const sim::DeckSpec deck = sim::load_deck(a.deck, load_options(a.confine));
   const sim::solver::Model model = sim::solver::build_model(deck);
+  const OutputFolder out = OutputFolder::claim(a.out, a.force);
+  install_interrupt_handlers();
   Progress progress(global.quiet);
-  sim::Recording rec = sim::solver::simulate(model, [&](double t, double t_end) { progress.update(t, t_end); });
+  sim::Recording rec = sim::solver::simulate(model, [&](double t, double t_end) {
+    progress.update(t, t_end);
+    return !interrupt_requested();
+  });
   rec.facts.program_version = seatsim::kVersion;
   rec.facts.deck_path = deck.path.filename().string();  // not the absolute path: outputs do not depend on where the deck is
+  if (rec.facts.interrupted) rec.facts.interruption = interrupt_signal_name() + ": " + rec.facts.interruption;
   rec.scene.subtitle = deck.seat.name.empty() ? deck.description : deck.seat.name;
   rec.scene.seat = deck.seat.type.empty() ? "none (surfaces only)"
                    : deck.seat.type == "fe" ? (deck.seat.name.empty() ? "finite-element seat" : deck.seat.name)
@@ -40,16 +52,21 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   sim::solver::add_test_data(deck.test_data, deck.path.string(), rec);
   if (model.regulation != "none" && rec.time.size() >= 2)  // none when the run diverged while seating
     sim::evaluate_criteria(rec, sim::solver::criteria_mapping(model), sim::find_regulation(model.regulation));
-  progress.done(rec.facts.diverged ? "" : "simulated " + std::to_string(rec.facts.steps) + " steps to t = " +
+  progress.done(!rec.facts.completed() ? "" : "simulated " + std::to_string(rec.facts.steps) + " steps to t = " +
                                                std::to_string(rec.facts.t_end) + " s");
-  sim::write_recording(rec, a.out);
+  sim::write_recording(rec, out.path());
+  if (rec.facts.interrupted) {
+    write_interrupted(rec, out);
+    return interrupt_exit_code();
+  }
   OutputOptions o;
   o.frames = deck.output.frames && !a.no_frames;
   o.animation = deck.output.animation;
   o.report = deck.output.report && !a.no_report;
   o.threads = a.threads ? a.threads : deck.solver.threads;
   o.quiet = global.quiet;
-  write_products(rec, a.out, o);
+  write_products(rec, out, o);
+  if (interrupt_requested()) return interrupt_exit_code();
   if (rec.facts.diverged) {
     std::cerr << "seatsim: " << rec.facts.divergence_message << "\n";
     return kExitDiverged;
@@ -70,6 +87,8 @@ void add_run_command(CLI::App& root, const GlobalOptions& global, int& exit_code
   cmd->add_flag("--no-frames", a->no_frames, "Do not render frames");
   cmd->add_flag("--no-report", a->no_report, "Do not write the report");
   cmd->add_option("--threads", a->threads, "Render threads (0: the deck's setting, else one per core)");
+  cmd->add_flag("--force", a->force, "Write into a folder that holds files seatsim did not write (they are kept and never read)");
+  add_confine_options(*cmd, a->confine);
   cmd->callback([a, &global, &exit_code] { exit_code = guarded([&] { return run(*a, global); }); });
 }
 

@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "app/interrupt.h"
 #include "app/minimum_pulse.h"
 #include "report/report.h"
 #include "seatsim/version.h"
@@ -37,18 +38,35 @@ void keep_freed_frame_buffers() {
 
 }  // namespace
 
-void write_products(const sim::Recording& rec, const std::filesystem::path& out_dir, const OutputOptions& o,
+void write_products(const sim::Recording& rec, const OutputFolder& out, const OutputOptions& o,
                     render::RenderContexts* contexts) {
   keep_freed_frame_buffers();
-  const render::RenderResult rr = render::render_recording(rec, out_dir, render_options(o), contexts);
+  render::RenderOptions ro = render_options(o);
+  ro.stop_requested = interrupt_requested;
+  const render::RenderResult rr = render::render_recording(rec, out.path(), ro, contexts);
+  if (rr.stopped || interrupt_requested()) {
+    sim::Recording stopped = rec;
+    stopped.facts.interrupted = true;
+    stopped.facts.interruption = interrupt_signal_name() + ": stopped while drawing the frames (the solve had completed)";
+    return write_interrupted(stopped, out);
+  }
   if (!o.quiet) std::cerr << "seatsim: " << render::describe(rr) << "\n";
-  if (!o.report) return;
-  report::ReportOptions po;
-  po.frames = report::find_frames(out_dir / "frames");
-  if (rr.frames_skipped) po.frames_skipped_reason = rr.skip_reason;
-  po.minimum_pulse = minimum_pulse(rec);
-  report::write_report(rec, out_dir, po);
-  if (!o.quiet) std::cerr << "seatsim: wrote " << (out_dir / "report.html").string() << ", report.pdf, summary.json, junit.xml\n";
+  if (o.report) {
+    report::ReportOptions po;
+    po.frames = report::frames_from_files(out.path(), out.written_files());
+    if (rr.frames_skipped) po.frames_skipped_reason = rr.skip_reason;
+    po.minimum_pulse = minimum_pulse(rec);
+    report::write_report(rec, out.path(), po);
+    if (!o.quiet) std::cerr << "seatsim: wrote " << (out.path() / "report.html").string() << ", report.pdf, summary.json, junit.xml\n";
+  }
+  out.finish();
+}
+
+void write_interrupted(const sim::Recording& rec, const OutputFolder& out) {
+  report::write_summary(rec, out.path());
+  out.finish();
+  std::cerr << "seatsim: " << rec.facts.interruption << "; kept what was computed in " << out.path().string()
+            << " (summary.json says completed: false)\n";
 }
 
 int failed_criteria(const sim::Recording& rec) {

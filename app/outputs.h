@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/output_folder.h"
 #include "render/render_recording.h"
 #include "sim/core/recording.h"
 #include "sim/core/view.h"
@@ -25,10 +26,16 @@ struct OutputOptions {
 // What render/ is asked for by these options.
 render::RenderOptions render_options(const OutputOptions& options);
 
-// Renders and reports into out_dir; prints one line per product unless quiet. `contexts`: GL
+// Renders and reports into `out`; prints one line per product unless quiet. `contexts`: GL
 // contexts made ahead by render::make_render_contexts(render_options(options)), or nullptr.
-void write_products(const sim::Recording& rec, const std::filesystem::path& out_dir, const OutputOptions& options,
+// An interrupt (app/interrupt.h) stops the frames and writes summary.json and junit.xml only,
+// saying so. Then finishes the folder (manifest.json).
+void write_products(const sim::Recording& rec, const OutputFolder& out, const OutputOptions& options,
                     render::RenderContexts* contexts = nullptr);
+
+// What a run stopped by an interrupt (rec.facts.interrupted) writes besides its recording:
+// summary.json and junit.xml with completed: false and why; then finishes the folder.
+void write_interrupted(const sim::Recording& rec, const OutputFolder& out);
 
 // Number of failed criteria of a Recording.
 int failed_criteria(const sim::Recording& rec);

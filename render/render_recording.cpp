@@ -1,5 +1,7 @@
 #include "render/render_recording.h"
 
+#include "sim/core/file_name.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -109,12 +111,10 @@ std::vector<sim::ViewSpec> resolve_views(const sim::Recording& rec, const Render
   if (views.empty()) views.push_back(sim::ViewSpec{});  // "side": orthographic, from the left
   std::set<std::string> names;
   for (auto& v : views) {
-    // The name is a folder name: frames/<name>/. Keep it to a portable, harmless set.
-    const bool safe = !v.name.empty() && v.name != "." && v.name != ".." &&
-                      std::all_of(v.name.begin(), v.name.end(), [](char ch) {
-                        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
-                      });
-    if (!safe) throw std::invalid_argument("view name '" + v.name + "' must be letters, digits, '_', '-' or '.'");
+    // The name is a folder name: frames/<name>/ (a deck's names are checked when it is loaded,
+    // a `render --view` name here).
+    if (const auto problem = sim::name_problem(v.name))
+      throw std::invalid_argument("a view name is a folder name of letters, digits, '_', '-', '+' or '.', but " + *problem);
     if (options.width) v.width = *options.width;
     if (options.height) v.height_px = *options.height;
     if (!names.insert(v.name).second) throw std::invalid_argument("two views are named '" + v.name + "'");
@@ -215,6 +215,7 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
   auto work = [&](int t) {
     try {
       for (size_t i = static_cast<size_t>(t); i < tasks.size(); i += static_cast<size_t>(n_threads)) {
+        if (options.stop_requested && options.stop_requested()) return;
         const Task& task = tasks[i];
         const ViewPlan& plan = plans[task.view];
         if (!options.frames && !keep[task.frame]) continue;
@@ -234,6 +235,10 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
   contexts.clear();  // GL done before any child process is started
+  if (options.stop_requested && options.stop_requested()) {
+    result.stopped = true;
+    return result;
+  }
 
   for (size_t v = 0; v < plans.size(); ++v) {
     ViewResult& vr = result.views[v];

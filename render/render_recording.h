@@ -3,6 +3,7 @@
 // frames/<view>/strip.png, frames/<view>/<view>.mp4 (ffmpeg on PATH), animation.glb.
 // A pure function of (Recording, options): same input, byte-identical files, any thread count.
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <optional>
 #include <string>
@@ -32,6 +33,7 @@ struct RenderOptions {
   BeamColouring beam_colouring = BeamColouring::Stress;
   SceneStyle style;
   std::string program_version;       // empty: this build's seatsim::kVersion
+  std::function<bool()> stop_requested;  // polled before each frame: true stops the rendering there
 };
 
 struct ViewResult {
@@ -50,6 +52,7 @@ struct RenderResult {
   std::filesystem::path gltf;          // empty when not written
   std::string renderer;                // GL_RENDERER of the contexts used
   std::vector<std::string> warnings;   // e.g. an ffmpeg failure; the frames are still good
+  bool stopped = false;                // RenderOptions::stop_requested stopped it: no strips, no video
 };
 
 // The views to draw: options.views, else SceneInfo::views, else one orthographic "left" view;

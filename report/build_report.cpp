@@ -18,6 +18,13 @@ namespace {
 
 std::string ms(double t) { return format_number(t * 1e3, 3) + " ms"; }
 
+// "completed", "diverged: ...", "interrupted: ...".
+std::string outcome_text(const sim::RunFacts& f) {
+  if (f.diverged) return "diverged: " + f.divergence_message;
+  if (f.interrupted) return "interrupted: " + f.interruption;
+  return "completed";
+}
+
 std::string percent(double fraction, int decimals = 1) {
   std::string s = format_fixed(fraction * 100.0, decimals) + " %";
   if (fraction > 0.0) s = "+" + s;
@@ -127,6 +134,10 @@ Section summary_section(const sim::Recording& rec, const ReportOptions& opt) {
     s.blocks.push_back(Paragraph{"DIVERGED: the solution diverged at t = " + ms(rec.facts.t_end) + ". " +
                                      rec.facts.divergence_message + " Results below cover the run up to that time.",
                                  Style::Fail});
+  } else if (rec.facts.interrupted) {
+    s.blocks.push_back(Paragraph{"INTERRUPTED: the run was stopped at t = " + ms(rec.facts.t_end) + " (" +
+                                     rec.facts.interruption + "). Results below cover the run up to that time.",
+                                 Style::Fail});
   } else if (const auto& c = rec.facts.static_collapse) {
     s.blocks.push_back(Paragraph{"Static analysis to collapse, " + std::to_string(rec.facts.steps) + " load increments: limit load " +
                                      display_value(c->limit_load, "N", units_of(rec, opt)) + " (load factor " +
@@ -140,7 +151,7 @@ Section summary_section(const sim::Recording& rec, const ReportOptions& opt) {
   if (n.failed > 0) {
     s.blocks.push_back(Paragraph{"FAIL: " + std::to_string(n.failed) + " of " + std::to_string(n.passed + n.failed) +
                                      " criteria with a limit are not met.", Style::Fail});
-  } else if (!rec.facts.diverged) {
+  } else if (rec.facts.completed()) {
     s.blocks.push_back(Paragraph{"PASS: all " + std::to_string(n.passed) + " criteria with a limit are met" +
                                      (n.reported ? " (" + std::to_string(n.reported) + " more reported without a limit)." : "."),
                                  Style::Pass});
@@ -208,7 +219,7 @@ Section manifest_section(const sim::Recording& rec, const ReportOptions& opt) {
     s.blocks.push_back(key_value_table("Solver", {
         {"Load increments", std::to_string(f.steps)},
         {"Seat solver", "displacement control (Batoz-Dhatt), Newton"},
-        {"Outcome", f.diverged ? "diverged: " + f.divergence_message : "completed"},
+        {"Outcome", outcome_text(f)},
     }));
   } else s.blocks.push_back(key_value_table("Solver", {
       {"Integrator", f.integrator.empty() ? "not recorded" : f.integrator},
@@ -219,7 +230,7 @@ Section manifest_section(const sim::Recording& rec, const ReportOptions& opt) {
       {"Step size", format_number(f.dt_min * 1e6, 3) + " µs to " + format_number(f.dt_max * 1e6, 3) + " µs"},
       {"End time", ms(f.t_end)},
       {"Energy balance error", format_number(f.energy_error * 100.0, 3) + " % of the largest energy term"},
-      {"Outcome", f.diverged ? "diverged: " + f.divergence_message : "completed"},
+      {"Outcome", outcome_text(f)},
   }));
   if (!f.initial_loads.empty()) s.blocks.push_back(initial_loads_table(f.initial_loads, units));
   if (!f.impacts.empty()) s.blocks.push_back(impacts_table(f.impacts, units));
@@ -543,8 +554,8 @@ Document build_document(const sim::Recording& rec, const ReportOptions& opt) {
   d.program = "seatsim " + rec.facts.program_version;
   d.deck_hash = rec.facts.deck_hash;
   const CriteriaCounts n = count_criteria(rec);
-  d.pass = n.failed == 0 && !rec.facts.diverged;
-  d.verdict = rec.facts.diverged ? "DIVERGED" : n.failed ? "FAIL" : "PASS";
+  d.pass = n.failed == 0 && rec.facts.completed();
+  d.verdict = rec.facts.diverged ? "DIVERGED" : rec.facts.interrupted ? "INTERRUPTED" : n.failed ? "FAIL" : "PASS";
   d.sections.push_back(summary_section(rec, opt));
   d.sections.push_back(manifest_section(rec, opt));
   d.sections.push_back(pulse_section(rec, opt));

@@ -55,13 +55,21 @@ struct ReportOptions {
   std::filesystem::path template_dir;
 };
 
-// Scans `frames_dir` (= OUT/frames) for <view>/strip.png and <view>/frame_NNNN.png, views in
-// name order. A missing folder gives an empty list.
+// The frames among `files` (paths relative to out_dir, e.g. a run's manifest): frames/<view>/
+// strip.png and frames/<view>/frame_NNNN.png, views in name order, frames in number order.
+std::vector<ViewFrames> frames_from_files(const std::filesystem::path& out_dir,
+                                          const std::vector<std::filesystem::path>& files);
+
+// frames_from_files of every file below `frames_dir` (= OUT/frames). A missing folder gives an
+// empty list. For tools and tests; a command takes the frames from its manifest.
 std::vector<ViewFrames> find_frames(const std::filesystem::path& frames_dir);
 
 // Writes the full report of one run into out_dir. Throws std::runtime_error naming the file
 // that could not be written.
 void write_report(const sim::Recording& rec, const std::filesystem::path& out_dir, const ReportOptions& options);
+
+// Writes only summary.json and junit.xml (a run stopped before its report).
+void write_summary(const sim::Recording& rec, const std::filesystem::path& out_dir);
 
 // Writes a report overlaying run `a` on run `b` (labels[0] for a, labels[1] for b) into out_dir.
 void write_comparison(const sim::Recording& a, const sim::Recording& b, const std::array<std::string, 2>& labels,

@@ -45,10 +45,13 @@ std::string summary_json(const sim::Recording& rec) {
   j["version"] = f.program_version;
   j["title"] = rec.scene.title;
   j["deck"] = {{"path", f.deck_path}, {"hash", f.deck_hash}, {"units", sim::unit_system_name(rec.scene.deck_units)}};
-  j["pass"] = n.failed == 0 && !f.diverged;
-  j["run"] = {{"completed", !f.diverged},
+  j["pass"] = n.failed == 0 && f.completed();
+  j["run"] = {{"completed", f.completed()},
+              {"reason", f.diverged ? "diverged: " + f.divergence_message
+                         : f.interrupted ? "interrupted: " + f.interruption : std::string()},
               {"diverged", f.diverged},
               {"divergence_message", f.divergence_message},
+              {"interrupted", f.interrupted},
               {"t_end_s", f.t_end},
               {"steps", f.steps},
               {"rejected_steps", f.rejected_steps},
@@ -126,16 +129,19 @@ std::string junit_xml(const sim::Recording& rec) {
               std::to_string(failures) + "\" errors=\"0\" skipped=\"0\">\n" + cases + "  </testsuite>\n";
   }
   const sim::RunFacts& f = rec.facts;
-  suites += "  <testsuite name=\"run\" tests=\"1\" failures=\"" + std::string(f.diverged ? "1" : "0") +
+  suites += "  <testsuite name=\"run\" tests=\"1\" failures=\"" + std::string(f.completed() ? "0" : "1") +
             "\" errors=\"0\" skipped=\"0\">\n    <testcase classname=\"seatsim.run\" name=\"solution_completed\"";
-  if (f.diverged)
-    suites += ">\n      <failure message=\"" + xml_escape("diverged: " + f.divergence_message) + "\" type=\"divergence\">" +
-              xml_escape(f.divergence_message) + "</failure>\n    </testcase>\n";
+  if (!f.completed()) {
+    const std::string why = f.diverged ? f.divergence_message : f.interruption;
+    suites += ">\n      <failure message=\"" + xml_escape((f.diverged ? "diverged: " : "interrupted: ") + why) +
+              "\" type=\"" + (f.diverged ? "divergence" : "interrupted") + "\">" + xml_escape(why) +
+              "</failure>\n    </testcase>\n";
+  }
   else
     suites += " />\n";
   suites += "  </testsuite>\n";
   const int tests = n.total + 1;
-  const int failures = n.failed + (f.diverged ? 1 : 0);
+  const int failures = n.failed + (f.completed() ? 0 : 1);
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"seatsim\" tests=\"" + std::to_string(tests) +
          "\" failures=\"" + std::to_string(failures) + "\" errors=\"0\">\n" + suites + "</testsuites>\n";
 }

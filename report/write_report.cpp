@@ -2,6 +2,7 @@
 // machine-readable verdicts. Every file goes through a temporary name (sim/core/atomic_file.h).
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -65,35 +66,48 @@ void write_document(const Document& doc, const fs::path& out_dir, const ReportOp
 
 }  // namespace
 
-std::vector<ViewFrames> find_frames(const fs::path& frames_dir) {
-  std::vector<ViewFrames> views;
-  std::error_code ec;
-  if (!fs::is_directory(frames_dir, ec)) return views;
+std::vector<ViewFrames> frames_from_files(const fs::path& out_dir, const std::vector<fs::path>& files) {
   static const std::regex frame_name(R"(frame_(\d+)\.png)");
-  std::vector<fs::path> dirs;
-  for (const fs::directory_entry& e : fs::directory_iterator(frames_dir))
-    if (e.is_directory()) dirs.push_back(e.path());
-  std::sort(dirs.begin(), dirs.end());
-  for (const fs::path& d : dirs) {
-    ViewFrames v;
-    v.view = d.filename().string();
-    if (fs::exists(d / "strip.png")) v.strip = d / "strip.png";
-    std::vector<std::pair<long, fs::path>> frames;
-    for (const fs::directory_entry& e : fs::directory_iterator(d)) {
-      std::smatch m;
-      const std::string name = e.path().filename().string();
-      if (std::regex_match(name, m, frame_name)) frames.emplace_back(std::stol(m[1].str()), e.path());
-    }
-    std::sort(frames.begin(), frames.end());
-    for (auto& [i, p] : frames) v.frames.push_back(p);
-    if (!v.strip.empty() || !v.frames.empty()) views.push_back(std::move(v));
+  std::map<std::string, ViewFrames> views;  // by view name, so in name order
+  std::map<std::string, std::vector<std::pair<long, fs::path>>> frames;
+  for (const fs::path& f : files) {
+    // frames/<view>/<file>
+    std::vector<std::string> parts;
+    for (const fs::path& part : f) parts.push_back(part.string());
+    if (parts.size() != 3 || parts[0] != "frames") continue;
+    const std::string& view = parts[1];
+    std::smatch m;
+    if (parts[2] == "strip.png") views[view].strip = out_dir / f;
+    else if (std::regex_match(parts[2], m, frame_name)) frames[view].emplace_back(std::stol(m[1].str()), out_dir / f);
+    else continue;
+    views[view].view = view;
   }
-  return views;
+  std::vector<ViewFrames> out;
+  for (auto& [name, v] : views) {
+    std::vector<std::pair<long, fs::path>>& list = frames[name];
+    std::sort(list.begin(), list.end());
+    for (auto& [i, p] : list) v.frames.push_back(p);
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+std::vector<ViewFrames> find_frames(const fs::path& frames_dir) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (!fs::is_directory(frames_dir, ec)) return {};
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(frames_dir))
+    if (e.is_regular_file()) files.push_back("frames" / fs::relative(e.path(), frames_dir));
+  return frames_from_files(frames_dir.parent_path(), files);
 }
 
 void write_report(const sim::Recording& rec, const fs::path& out_dir, const ReportOptions& options) {
   const Document doc = build_document(rec, options);
   write_document(doc, out_dir, options);
+  write_summary(rec, out_dir);
+}
+
+void write_summary(const sim::Recording& rec, const fs::path& out_dir) {
   sim::write_file_atomic(out_dir / "summary.json", summary_json(rec));
   sim::write_file_atomic(out_dir / "junit.xml", junit_xml(rec));
 }

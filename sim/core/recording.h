@@ -69,6 +69,10 @@ struct RunFacts {
   std::string integrator;         // the integrator and its settings, for the manifest
   bool diverged = false;
   std::string divergence_message;
+  bool interrupted = false;       // stopped before t_end on request (SIGINT, SIGTERM)
+  std::string interruption;       // why and when, e.g. "SIGTERM: stopped on request at t = 0.1 s"
+  // The run reached t_end.
+  bool completed() const { return !diverged && !interrupted; }
   std::map<std::string, std::string> pulse;  // label -> value text, for the manifest
   std::map<std::string, double> initial_loads;  // e.g. "center.cushion.pelvis_seat_pan_1" -> N at t = 0
   struct Impact {

@@ -177,7 +177,8 @@ json to_json(const RunFacts& f) {
           {"steps", f.steps}, {"rejected_steps", f.rejected_steps}, {"dt_min", f.dt_min}, {"dt_max", f.dt_max},
           {"t_end", f.t_end}, {"energy_error", f.energy_error}, {"seat_lagged_solves", f.seat_lagged_solves},
           {"seat_coupling", f.seat_coupling}, {"integrator", f.integrator}, {"diverged", f.diverged},
-          {"divergence_message", f.divergence_message}, {"pulse", f.pulse}, {"initial_loads", f.initial_loads},
+          {"divergence_message", f.divergence_message}, {"interrupted", f.interrupted},
+          {"interruption", f.interruption}, {"pulse", f.pulse}, {"initial_loads", f.initial_loads},
           {"impacts", impacts_json(f.impacts)}};
   if (const auto& c = f.static_collapse)
     j["static_collapse"] = {{"control", c->control}, {"limit_load_factor", c->limit_load_factor},
@@ -202,6 +203,8 @@ RunFacts facts_from_json(const json& j) {
   f.integrator = j.value("integrator", std::string());
   f.diverged = j.at("diverged");
   f.divergence_message = j.at("divergence_message");
+  f.interrupted = j.value("interrupted", false);
+  f.interruption = j.value("interruption", std::string());
   f.pulse = j.at("pulse").get<std::map<std::string, std::string>>();
   f.initial_loads = j.at("initial_loads").get<std::map<std::string, double>>();
   for (const json& i : j.value("impacts", json::array()))

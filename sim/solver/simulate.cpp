@@ -1,8 +1,11 @@
 #include "sim/solver/simulate.h"
 
+#include <sstream>
+
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <sstream>
 
 #include "sim/core/number_text.h"
 #include "sim/multibody/integrator.h"
@@ -197,6 +200,10 @@ std::string integrator_text(const Model& m) {
   return "rk4, fixed step ≤ " + us(o.dt) + " landing on every " + sample;
 }
 
+// Thrown by the sample callback when the progress callback asks to stop: it leaves the stepper
+// between two samples, so the recording stays whole.
+struct StopRequested {};
+
 // Channels need the accelerations and the joint forces of the sampled state.
 void prepare_sample(const Model& m, State& s, bool workspace_current = false) {
   if (!workspace_current) evaluate(m, s, s.mb.t, s.mb.q, s.mb.v);
@@ -204,6 +211,12 @@ void prepare_sample(const Model& m, State& s, bool workspace_current = false) {
 }
 
 }  // namespace
+
+std::string stopped_on_request(double t) {
+  std::ostringstream s;
+  s << "stopped on request at t = " << t << " s";
+  return s.str();
+}
 
 Recording simulate(const Model& m, const ProgressFn& progress) {
   if (m.seat && m.seat->static_collapse) return simulate_static_collapse(m, progress);
@@ -238,13 +251,16 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
       const double e = mechanical_energy(m, s);
       energy_scale = std::max({energy_scale, std::abs(e), std::abs(s.work_external)});
       worst_balance = std::max(worst_balance, std::abs(e - s.energy0 - s.work_external));
-      if (progress && k % 50 == 0) progress(s.mb.t, m.solver.t_end);
+      if (progress && k % 50 == 0 && !progress(s.mb.t, m.solver.t_end)) throw StopRequested{};
     });
   } catch (const DivergenceError& e) {
     rec.facts.diverged = true;
     rec.facts.divergence_message = e.what();
+  } catch (const StopRequested&) {
+    rec.facts.interrupted = true;
+    rec.facts.interruption = stopped_on_request(s.mb.t);
   }
-  if (progress) progress(s.mb.t, m.solver.t_end);
+  if (progress) (void)progress(s.mb.t, m.solver.t_end);
   rec.facts.steps = stepper.steps();
   rec.facts.rejected_steps = stepper.rejected();
   rec.facts.seat_lagged_solves = s.seat_lagged_solves;

@@ -3,16 +3,22 @@
 // Recording (channels every channel_interval, snapshots every print_interval).
 //
 // A diverging solution stops with a diagnostic (time, body, quantity) in RunFacts and keeps what
-// was recorded up to then; simulate() does not throw for it.
+// was recorded up to then; simulate() does not throw for it. So does a run that is stopped.
 #include <functional>
+#include <string>
 
 #include "sim/core/recording.h"
 #include "sim/solver/model.h"
 
 namespace sim::solver {
 
-// Called now and then with the time reached and the end time (s), for a progress line.
-using ProgressFn = std::function<void(double t, double t_end)>;
+// Called now and then with the time reached and the end time (s), for a progress line. Returns
+// false to stop the run there (an interrupt): the Recording then ends at the last sample and its
+// facts say that it was stopped (RunFacts::interrupted); simulate() does not throw for it.
+using ProgressFn = std::function<bool(double t, double t_end)>;
+
+// What RunFacts::interruption says of a run stopped at time t (s).
+std::string stopped_on_request(double t);
 
 Recording simulate(const Model& m, const ProgressFn& progress = {});
 

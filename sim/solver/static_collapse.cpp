@@ -8,6 +8,7 @@
 #include "sim/fe/static_solver.h"
 #include "sim/solver/dynamics.h"
 #include "sim/solver/recorder.h"
+#include "sim/solver/simulate.h"
 
 namespace sim::solver {
 
@@ -46,7 +47,11 @@ Recording simulate_static_collapse(const Model& m, const ProgressFn& progress) {
         result.limit_passed = true;
       }
       record(k);
-      if (progress) progress(k * dt, m.solver.t_end);
+      if (progress && !progress(k * dt, m.solver.t_end)) {
+        rec.facts.interrupted = true;
+        rec.facts.interruption = stopped_on_request(k * dt);
+        break;
+      }
     }
   } catch (const DivergenceError& e) {
     rec.facts.diverged = true;
