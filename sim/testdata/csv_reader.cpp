@@ -76,9 +76,12 @@ TestData read_csv(const std::string& path) {
   char sep = ',';
   std::string line;
   int line_no = 0;
+  std::size_t next_offset = 0;  // byte offset of the next line in the file
   bool header_done = false;
   while (std::getline(in, line)) {
     ++line_no;
+    require_utf8_line(line, path, line_no, next_offset);
+    next_offset += line.size() + 1;
     if (line_no == 1 && line.size() >= 3 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // BOM
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
@@ -112,6 +115,7 @@ TestData read_csv(const std::string& path) {
         throw InputError({path, line_no, static_cast<int>(k + 1)}, columns[k].name,
                          "'" + cells[k] + "' is not a number");
       v *= columns[k].unit.factor;
+      require_in_magnitude_limit(v, columns[k].unit.si_unit, {path, line_no, static_cast<int>(k + 1)}, columns[k].name);
       if (k == 0) {
         if (!data.signals[0].time.empty() && v < data.signals[0].time.back())
           throw InputError({path, line_no, 1}, columns[0].name, "time decreases");

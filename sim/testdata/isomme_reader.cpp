@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -33,19 +34,48 @@ bool parse_number(const std::string& text, double& out) {
   return ec == std::errc() && ptr == t.data() + t.size() && std::isfinite(out);
 }
 
-std::ifstream open(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "", "cannot open file");
-  return in;
-}
+// One ISO-MME file read line by line: knows the line number and the byte offset, and refuses a
+// line that is not UTF-8 (or holds a NUL) before anything else looks at it.
+class LineReader {
+ public:
+  explicit LineReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+    if (!in_) throw InputError({path, 0, 0}, "", "cannot open file");
+  }
 
-// Reads one line without its CR, and drops a UTF-8 BOM on the first line.
-bool next_line(std::istream& in, std::string& line, int& line_no) {
-  if (!std::getline(in, line)) return false;
-  ++line_no;
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line_no == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
-  return true;
+  // Reads one line without its CR, and drops a UTF-8 BOM on the first line.
+  bool next(std::string& line) {
+    line_start_ = next_offset_;
+    if (!std::getline(in_, line)) return false;
+    ++line_no_;
+    require_utf8_line(line, path_, line_no_, line_start_);
+    next_offset_ += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line_no_ == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
+    return true;
+  }
+
+  int line_no() const { return line_no_; }
+  // Byte offset of the start of the line last read (or of the end, after the last one).
+  std::uintmax_t line_start() const { return line_start_; }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  int line_no_ = 0;
+  std::uintmax_t line_start_ = 0, next_offset_ = 0;
+};
+
+// A declared count -> size_t, or InputError (path:line, key) saying what was expected: a whole
+// number from 0 to `most`.
+std::size_t declared_count(const std::string& value, std::size_t most, const SourceLocation& where,
+                           const std::string& key, const std::string& why_most) {
+  double n = 0.0;
+  if (!parse_number(value, n) || n < 0.0 || n != std::floor(n))
+    throw InputError(where, key, "expected a whole number from 0 to " + std::to_string(most) + ", found '" + value + "'");
+  if (n > static_cast<double>(most))
+    throw InputError(where, key, "expected a whole number from 0 to " + std::to_string(most) + " (" + why_most +
+                                     "), found " + value);
+  return static_cast<std::size_t>(n);
 }
 
 // "Name   :value" -> (Name, value). False for a line without ':'.
@@ -91,14 +121,13 @@ std::string find_file_nocase(const fs::path& dir, const std::string& name) {
 }  // namespace
 
 IsoMmeHeader read_isomme_header(const std::string& path) {
-  std::ifstream in = open(path);
+  LineReader in(path);
   IsoMmeHeader h;
   std::string line, name, value;
-  int line_no = 0;
-  while (next_line(in, line, line_no)) {
+  while (in.next(line)) {
     if (trim(line).empty()) continue;
     if (!split_field(line, name, value)) break;
-    h.emplace(name, IsoMmeField{value, line_no});  // the first occurrence wins
+    h.emplace(name, IsoMmeField{value, in.line_no()});  // the first occurrence wins
   }
   return h;
 }
@@ -115,19 +144,21 @@ std::optional<int> isomme_code_cfc(const std::string& code) {
 }
 
 TestSignal read_isomme_channel(const std::string& path) {
-  std::ifstream in = open(path);
+  LineReader in(path);
   IsoMmeHeader h;
   std::string line, name, value;
-  int line_no = 0;
   bool have_sample_line = false;
-  while (next_line(in, line, line_no)) {
+  while (in.next(line)) {
     if (trim(line).empty()) continue;
     if (!split_field(line, name, value)) {
       have_sample_line = true;
       break;
     }
-    h.emplace(name, IsoMmeField{value, line_no});
+    h.emplace(name, IsoMmeField{value, in.line_no()});
   }
+  // Bytes from the first sample line to the end of the file: what the samples must fit in.
+  std::error_code size_error;
+  const std::uintmax_t file_size = fs::file_size(path, size_error);
   TestSignal s;
   s.source = path;
   s.name = required(h, "Channel code", path).value;
@@ -137,9 +168,25 @@ TestSignal read_isomme_channel(const std::string& path) {
   if (!(dt > 0.0))
     throw InputError({path, h.at("Sampling interval").line, 0}, "Sampling interval", "must be positive");
   const double t0 = required_number(h, "Time of first sample", path);
-  const double count_d = required_number(h, "Number of samples", path);
-  if (count_d < 0.0 || count_d != std::floor(count_d) || count_d > 1e9)
-    throw InputError({path, h.at("Number of samples").line, 0}, "Number of samples", "must be a whole number");
+  // The declared count is checked before anything is allocated for it: against seatsim's limit,
+  // and against the bytes left (a sample takes at least 2, a digit and a line end; the last
+  // one may lack the line end).
+  const IsoMmeField& count_field = required(h, "Number of samples", path);
+  const SourceLocation count_where{path, count_field.line, 0};
+  double count_d = 0.0;
+  if (!parse_number(count_field.value, count_d) || count_d < 0.0 || count_d != std::floor(count_d))
+    throw InputError(count_where, "Number of samples", "expected a whole number, found '" + count_field.value + "'");
+  if (!size_error) {
+    const std::uintmax_t left = have_sample_line ? file_size - std::min(file_size, in.line_start()) : 0;
+    if (count_d > static_cast<double>((left + 1) / 2))
+      throw InputError(count_where, "Number of samples",
+                       "declares " + count_field.value + " samples, but only " + std::to_string(left) +
+                           " bytes follow the header (a sample takes at least 2: a digit and a line end)");
+  }
+  if (count_d > static_cast<double>(kMaxTestDataSamples))
+    throw InputError(count_where, "Number of samples",
+                     "expected at most " + std::to_string(kMaxTestDataSamples) +
+                         " samples (seatsim's limit for one channel), found " + count_field.value);
   const size_t count = static_cast<size_t>(count_d);
   DataUnit unit;
   const IsoMmeField& unit_field = required(h, "Unit", path);
@@ -158,47 +205,46 @@ TestSignal read_isomme_channel(const std::string& path) {
   s.values.reserve(count);
   bool pending = have_sample_line;
   while (s.values.size() < count) {
-    if (!pending && !next_line(in, line, line_no))
-      throw InputError({path, line_no, 0}, "", "truncated: " + std::to_string(s.values.size()) + " of " +
-                                                   std::to_string(count) + " samples");
+    if (!pending && !in.next(line))
+      throw InputError({path, in.line_no(), 0}, "", "truncated: " + std::to_string(s.values.size()) + " of " +
+                                                        std::to_string(count) + " samples");
     pending = false;
     if (trim(line).empty()) continue;
     double v = 0.0;
-    if (!parse_number(line, v))
-      throw InputError({path, line_no, 0}, "sample " + std::to_string(s.values.size() + 1),
-                       "'" + trim(line) + "' is not a number");
+    const std::string key = "sample " + std::to_string(s.values.size() + 1);
+    if (!parse_number(line, v)) throw InputError({path, in.line_no(), 0}, key, "'" + trim(line) + "' is not a number");
+    require_in_magnitude_limit(v * unit.factor, unit.si_unit, {path, in.line_no(), 0}, key);
     s.values.push_back(v * unit.factor);
   }
-  while (next_line(in, line, line_no))
+  while (in.next(line))
     if (!trim(line).empty())
-      throw InputError({path, line_no, 0}, "", "more samples than 'Number of samples' (" + std::to_string(count) + ")");
+      throw InputError({path, in.line_no(), 0}, "", "more samples than 'Number of samples' (" + std::to_string(count) + ")");
   s.time.resize(count);
   for (size_t k = 0; k < count; ++k) s.time[k] = t0 + static_cast<double>(k) * dt;
   return s;
 }
 
 IsoMmeChannelList read_isomme_channel_list(const std::string& path) {
-  std::ifstream in = open(path);
+  LineReader in(path);
   IsoMmeChannelList list;
   std::string line, name, value;
-  int line_no = 0;
   const std::string prefix = "Name of channel ";
-  while (next_line(in, line, line_no)) {
+  const std::string why = "ISO-MME channel files are numbered .001 to .999";
+  while (in.next(line)) {
     if (trim(line).empty()) continue;
-    if (!split_field(line, name, value)) throw InputError({path, line_no, 0}, "", "expected 'Name :value'");
+    const SourceLocation where{path, in.line_no(), 0};
+    if (!split_field(line, name, value)) throw InputError(where, "", "expected 'Name :value'");
     if (name == "Number of channels") {
-      double n = 0.0;
-      if (!parse_number(value, n) || n < 0.0) throw InputError({path, line_no, 0}, name, "'" + value + "' is not a count");
-      list.declared_count = static_cast<int>(n);
+      list.declared_count = static_cast<int>(declared_count(value, kIsoMmeMaxChannels, where, name, why));
     } else if (name.rfind(prefix, 0) == 0) {
-      double number = 0.0;
-      if (!parse_number(name.substr(prefix.size()), number) || number < 1.0)
-        throw InputError({path, line_no, 0}, name, "bad channel number");
+      const std::string number_text = name.substr(prefix.size());
+      const size_t number = declared_count(number_text, kIsoMmeMaxChannels, where, name, why);
+      if (number < 1) throw InputError(where, name, "expected a channel number from 1 to 999, found '" + number_text + "'");
       const std::string code = trim(value.substr(0, value.find('/')));  // "CODE / description"
       list.codes[static_cast<int>(number)] = code;
     }
   }
-  if (list.codes.empty()) throw InputError({path, line_no, 0}, "", "no 'Name of channel' lines");
+  if (list.codes.empty()) throw InputError({path, in.line_no(), 0}, "", "no 'Name of channel' lines");
   return list;
 }
 

@@ -11,6 +11,7 @@
 // authoritative: when the .chn names a different code for that file's number, the file's code
 // is used and a note says so. Units go to SI (parse_data_unit: "g" = 9.80665 m/s², "Nm" = N·m).
 // File extensions are matched case-insensitively (.CHN, .MME).
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <string>
@@ -19,6 +20,9 @@
 #include "sim/testdata/test_data.h"
 
 namespace sim {
+
+// Channel numbers and "Number of channels" run to 999: channel files are <test>.001 to .999.
+inline constexpr std::size_t kIsoMmeMaxChannels = 999;
 
 struct IsoMmeField {
   std::string value;
@@ -34,10 +38,14 @@ struct IsoMmeChannelList {
 };
 
 // One channel file -> a signal. Throws InputError (file, line) for a missing required field, a
-// bad number, NOVALUE in the samples, or fewer samples than "Number of samples" (truncated).
+// bad number, NOVALUE in the samples, fewer samples than "Number of samples" (truncated), a
+// "Number of samples" above kMaxTestDataSamples or larger than the bytes after the header can
+// hold (checked before anything is allocated), a sample beyond kMaxTestDataMagnitude, invalid
+// UTF-8 or a NUL byte (with its byte offset).
 TestSignal read_isomme_channel(const std::string& path);
 
-// Channel list (.chn). Throws InputError (file, line) when malformed.
+// Channel list (.chn). Throws InputError (file, line) when malformed, when "Number of channels"
+// or a channel number is not a whole number up to kIsoMmeMaxChannels, or for invalid UTF-8.
 IsoMmeChannelList read_isomme_channel_list(const std::string& path);
 
 // A whole test from its .mme (the channel list in Channel/ beside it) or from a .chn: every

@@ -1,10 +1,13 @@
 #include "sim/testdata/test_data.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 
 #include "sim/core/error.h"
+#include "sim/core/utf8.h"
 #include "sim/testdata/csv_reader.h"
 #include "sim/testdata/isomme_reader.h"
 
@@ -14,6 +17,26 @@ const TestSignal* TestData::find(std::string_view name) const {
   for (const TestSignal& s : signals)
     if (s.name == name) return &s;
   return nullptr;
+}
+
+void require_utf8_line(std::string_view line, const std::string& path, int line_no, std::size_t line_offset) {
+  const std::optional<std::size_t> bad = first_invalid_utf8(line);
+  if (!bad) return;
+  const auto byte = static_cast<unsigned char>(line[*bad]);
+  const std::string offset = "byte offset " + std::to_string(line_offset + *bad) + " of the file";
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "0x%02X", byte);
+  throw InputError({path, line_no, static_cast<int>(*bad + 1)}, "",
+                   byte == 0 ? "NUL byte at " + offset : "invalid UTF-8: byte " + std::string(hex) + " at " + offset);
+}
+
+void require_in_magnitude_limit(double value, const std::string& si_unit, const SourceLocation& where,
+                                const std::string& key) {
+  if (std::abs(value) <= kMaxTestDataMagnitude) return;
+  char text[96];
+  std::snprintf(text, sizeof text, "%g%s%s is beyond the magnitude limit %g for test data", value,
+                si_unit == "1" ? "" : " ", si_unit == "1" ? "" : si_unit.c_str(), kMaxTestDataMagnitude);
+  throw InputError(where, key, text);
 }
 
 TestData read_test_data(const std::string& path) {

@@ -1,12 +1,23 @@
 #pragma once
 // Measured time histories read from a test: CSV files and ISO-MME (ISO/TS 13499) data sets.
 // Every value is SI once read (units.h); times are seconds.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "sim/core/error.h"
+
 namespace sim {
+
+// The largest magnitude a sample may have once in SI. No measured quantity comes near it, and it
+// keeps every later computation finite: the highest power any criterion raises a value to is
+// HIC's 2.5, and n·(1e100)^2.5 stays far below DBL_MAX ≈ 1.8e308.
+inline constexpr double kMaxTestDataMagnitude = 1e100;
+
+// Most samples one channel (or CSV column) may declare: 20 million, 320 MB of time and values.
+inline constexpr std::size_t kMaxTestDataSamples = 20'000'000;
 
 struct TestSignal {
   std::string name;         // ISO-MME channel code ("11HEAD0000H3ACXA") or CSV column name
@@ -26,6 +37,15 @@ struct TestData {
   // nullptr when there is no signal of that name.
   const TestSignal* find(std::string_view name) const;
 };
+
+// Throws sim::InputError (path:line:column) when `line` holds an ill-formed UTF-8 sequence or a
+// NUL byte: "invalid UTF-8: byte 0xFF at byte offset 123 of the file" (offset 0-based, counted
+// from the start of the file; `line_offset` is where the line starts in it).
+void require_utf8_line(std::string_view line, const std::string& path, int line_no, std::size_t line_offset);
+
+// Throws sim::InputError (path:line:column, key) when |value| (SI) exceeds kMaxTestDataMagnitude.
+void require_in_magnitude_limit(double value, const std::string& si_unit, const SourceLocation& where,
+                                const std::string& key);
 
 // Reads a CSV (.csv, .txt), an ISO-MME test (.mme), channel list (.chn) or one channel file
 // (.001 ...), chosen by extension (case-insensitive). Throws sim::InputError with file and line.

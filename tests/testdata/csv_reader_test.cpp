@@ -71,6 +71,40 @@ TEST(CsvReader, ErrorsNameFileLineAndColumn) {
   EXPECT_EQ(error_of(""), ": no data");  // no line to point at
 }
 
+std::string csv_error(const std::string& text) {
+  const ScratchFile f("bad.csv", text);
+  try {
+    read_csv(f.path());
+  } catch (const InputError& e) {
+    return std::string(e.what()).substr(f.path().size());
+  }
+  return "no error";
+}
+
+// Text that is not UTF-8 (or holds a NUL) stopped nowhere and later broke the JSON output of
+// seatsim criteria and correlate (nlohmann type_error 316). It is an input error that names the
+// line, the column and the byte offset in the file.
+TEST(CsvReader, InvalidUtf8AndNulAreErrorsWithByteOffset) {
+  EXPECT_EQ(csv_error("time [s], a\xFF\xFE\xFD [N]\n0, 1\n"),
+            ":1:12: invalid UTF-8: byte 0xFF at byte offset 11 of the file");
+  EXPECT_EQ(csv_error("time [s], a [N]\n0, 1\n# caf\xC3\n0.1, 2\n"),
+            ":3:6: invalid UTF-8: byte 0xC3 at byte offset 26 of the file");
+  EXPECT_EQ(csv_error(std::string("time [s], a [N]\n0, 1\0\n", 22)), ":2:5: NUL byte at byte offset 20 of the file");
+  // A byte-order mark and well-formed multibyte names stay fine.
+  const ScratchFile ok("ok.csv", "\xEF\xBB\xBFtime [s], \xC3\xA9lan [N]\n0, 1\n0.1, 2\n");
+  EXPECT_EQ(read_csv(ok.path()).signals[0].name, "\xC3\xA9lan");
+}
+
+// Values near DBL_MAX overflowed the rating and the filters (seatsim correlate: SIGSEGV). No
+// measured quantity comes near ±1e100 in SI, so a larger value is an input error that points.
+TEST(CsvReader, ValuesBeyondTheMagnitudeLimitAreErrors) {
+  EXPECT_EQ(csv_error("time [s], a [N]\n0, 1\n0.1, 1e308\n"),
+            ":3:2: a: 1e+308 N is beyond the magnitude limit 1e+100 for test data");
+  EXPECT_EQ(csv_error("time [s], a [kN]\n0, -1e98\n"), ":2:2: a: -1e+101 N is beyond the magnitude limit 1e+100 for test data");
+  EXPECT_EQ(csv_error("time [s], a [N]\n1e200, 1\n"), ":2:1: time: 1e+200 s is beyond the magnitude limit 1e+100 for test data");
+  EXPECT_EQ(csv_error("time [s], a [N]\n0, 1e99\n0.1, 2\n"), "no error");
+}
+
 TEST(CsvReader, IrregularRealDataIsReadButCannotBeFiltered) {
   // mcycle: row, time in ms, head acceleration in g; times repeat (several readings per time).
   const TestData d = read_csv(kDir + "mcycle.csv");

@@ -138,5 +138,54 @@ TEST(IsoMmeReader, BadAndTruncatedFilesNameFileAndLine) {
   EXPECT_THROW(read_isomme_channel(kDir + "does_not_exist.001"), InputError);
 }
 
+// "Number of samples :1000000000" used to reserve 8 GB before a sample was read (std::bad_alloc
+// escaped seatsim criteria and correlate). The count is checked against the bytes that follow the
+// header (a sample takes at least two: a digit and a line end) and against the stated maximum.
+TEST(IsoMmeReader, DeclaredSampleCountIsCheckedBeforeAllocating) {
+  for (const int count : {1000000000, 999999999}) {
+    const ScratchFile f("huge.001", channel_header(count) + "1.0\n2.0\n");
+    const std::string e = error_of(f.path());
+    EXPECT_NE(e.find(f.path() + ":5: Number of samples: "), std::string::npos) << e;
+    EXPECT_NE(e.find("declares " + std::to_string(count) + " samples, but only 8 bytes follow the header"),
+              std::string::npos) << e;
+  }
+  // Above the limit in a file that could hold it (sparse: the size check passes, nothing is read).
+  const ScratchFile over("over.001", channel_header(30000000) + "1\n");
+  std::filesystem::resize_file(over.path(), 70'000'000);
+  EXPECT_NE(error_of(over.path()).find("expected at most 20000000"), std::string::npos) << error_of(over.path());
+  const ScratchFile frac("frac.001", "Channel code :X\nUnit :N\nSampling interval :1e-4\nTime of first sample :0\n"
+                                     "Number of samples :2.5\n1\n2\n");
+  EXPECT_NE(error_of(frac.path()).find(":5: Number of samples: expected a whole number"), std::string::npos)
+      << error_of(frac.path());
+  // Exactly as many bytes as the count needs is fine: "1\n2" holds two samples in 3 bytes.
+  const ScratchFile tight("tight.001", channel_header(2) + "1\n2");
+  EXPECT_EQ(read_isomme_channel(tight.path()).values.size(), 2u);
+}
+
+TEST(IsoMmeReader, ChannelCountsAreBounded) {
+  const ScratchFile many("many.chn", "Number of channels :1000000000\nName of channel 001 :X\n");
+  try {
+    read_isomme_channel_list(many.path());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(many.path() + ":1: Number of channels: expected a whole number from 0 to 999"),
+              std::string::npos) << e.what();
+  }
+  const ScratchFile number("number.chn", "Number of channels :1\nName of channel 1000000000 :X\n");
+  EXPECT_THROW(read_isomme_channel_list(number.path()), InputError);
+}
+
+// Invalid UTF-8 or NUL in a channel code (or anywhere in the file) used to reach the JSON output
+// and abort it (type_error 316).
+TEST(IsoMmeReader, InvalidUtf8AndNulAreErrorsWithByteOffset) {
+  const ScratchFile code("code.001", "Channel code :11HEAD\xFF\xFE\xFD\n" + channel_header(1).substr(channel_header(1).find('\n') + 1) + "1\n");
+  EXPECT_NE(error_of(code.path()).find(code.path() + ":1:21: invalid UTF-8: byte 0xFF at byte offset 20 of the file"),
+            std::string::npos) << error_of(code.path());
+  const ScratchFile nul("nul.001", channel_header(2) + std::string("1\n\0\n", 4));
+  EXPECT_NE(error_of(nul.path()).find(":7:1: NUL byte at byte offset"), std::string::npos) << error_of(nul.path());
+  const ScratchFile list("bad.chn", "Number of channels :1\nName of channel 001 :A\xED\xA0\x80\n");
+  EXPECT_THROW(read_isomme_channel_list(list.path()), InputError);
+}
+
 }  // namespace
 }  // namespace sim
