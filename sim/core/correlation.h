@@ -25,6 +25,8 @@ struct TestOverlay {
   std::vector<double> time;  // s
   std::vector<double> values;
   std::optional<CorrelationRating> rating;
+  std::string not_rated;     // why rating is empty when one was tried and cannot be formed (ISO/TS 18571
+                             // "not rated" reason); not kept in recording.json
 };
 
 }  // namespace sim

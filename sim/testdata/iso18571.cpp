@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "sim/testdata/overlay.h"
@@ -81,34 +82,58 @@ Shift best_shift(Curve t, Curve c, const Iso18571Options& o) {
 }
 
 // DTW with a Sakoe-Chiba band; returns ε_M = Σ|C_w − T_w| / Σ|T_w| along the optimal path.
+//
+// The forward pass keeps two rows of accumulated cost and, per band cell, which predecessor it
+// took (1 byte): the same choice the backtrack over the full cost matrix made (ties to (i−1, j),
+// then (i, j−1), then the diagonal), in n·(2r + 1) bytes instead of as many doubles. The path
+// stays inside the matrix and the band by construction: row 0 only steps left, column 0 only up.
 double warped_magnitude_error(const std::vector<double>& c, const std::vector<double>& t, double band) {
+  enum : unsigned char { kStart, kUp, kLeft, kDiagonal };
   const size_t n = c.size();
   const long radius = std::max<long>(0, static_cast<long>(std::ceil(band * static_cast<double>(n))) - 1);
   const long width = 2 * radius + 1;
-  const double inf = std::numeric_limits<double>::infinity();
-  // D[i][j] stored at row i, column j − i + radius.
-  std::vector<double> d(n * static_cast<size_t>(width), inf);
-  auto at = [&](long i, long j) -> double& { return d[static_cast<size_t>(i * width + (j - i + radius))]; };
-  auto get = [&](long i, long j) { return (i < 0 || j < 0 || std::labs(i - j) > radius) ? inf : at(i, j); };
   const long m = static_cast<long>(n);
-  for (long i = 0; i < m; ++i)
+  const double inf = std::numeric_limits<double>::infinity();
+  // Row i holds columns i − radius .. i + radius at positions 0 .. width − 1.
+  std::vector<double> previous(static_cast<size_t>(width), inf), current(static_cast<size_t>(width), inf);
+  std::vector<unsigned char> step(n * static_cast<size_t>(width), kStart);
+  for (long i = 0; i < m; ++i) {
+    std::fill(current.begin(), current.end(), inf);
     for (long j = std::max(0L, i - radius); j <= std::min(m - 1, i + radius); ++j) {
-      const double cost = (c[static_cast<size_t>(i)] - t[static_cast<size_t>(j)]) *
-                          (c[static_cast<size_t>(i)] - t[static_cast<size_t>(j)]);
-      if (i == 0 && j == 0) { at(i, j) = cost; continue; }
-      at(i, j) = cost + std::min({get(i - 1, j), get(i, j - 1), get(i - 1, j - 1)});
+      const long k = j - i + radius;
+      const double d = c[static_cast<size_t>(i)] - t[static_cast<size_t>(j)];
+      const double cost = d * d;
+      if (i == 0 && j == 0) {
+        current[static_cast<size_t>(k)] = cost;
+        continue;
+      }
+      // (i−1, j) is position k + 1 of the previous row, (i, j−1) position k − 1 of this one,
+      // (i−1, j−1) position k of the previous row.
+      const double up = (i > 0 && k + 1 < width) ? previous[static_cast<size_t>(k + 1)] : inf;
+      const double lt = (j > 0 && k > 0) ? current[static_cast<size_t>(k - 1)] : inf;
+      const double dg = (i > 0 && j > 0) ? previous[static_cast<size_t>(k)] : inf;
+      unsigned char choice;
+      double best;
+      if (i == 0) choice = kLeft, best = lt;
+      else if (j == 0) choice = kUp, best = up;
+      else if (up <= lt && up <= dg) choice = kUp, best = up;
+      else if (lt <= dg) choice = kLeft, best = lt;
+      else choice = kDiagonal, best = dg;
+      current[static_cast<size_t>(k)] = cost + best;
+      step[static_cast<size_t>(i * width + k)] = choice;
     }
-  // Back from the end; ties go to (i−1, j), then (i, j−1), then the diagonal.
+    std::swap(previous, current);
+  }
   double num = 0.0, den = 0.0;
   long i = m - 1, j = m - 1;
   while (true) {
     num += std::abs(c[static_cast<size_t>(i)] - t[static_cast<size_t>(j)]);
     den += std::abs(t[static_cast<size_t>(j)]);
     if (i == 0 && j == 0) break;
-    const double up = get(i - 1, j), lt = get(i, j - 1), dg = get(i - 1, j - 1);
-    if (up <= lt && up <= dg) --i;
-    else if (lt <= dg) --j;
-    else { --i; --j; }
+    const unsigned char choice = step[static_cast<size_t>(i * width + (j - i + radius))];
+    if (choice == kUp) --i;
+    else if (choice == kLeft) --j;
+    else --i, --j;
   }
   if (den == 0.0) return num == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
   return num / den;
@@ -136,6 +161,31 @@ std::vector<double> smoothed_slope(const std::vector<double>& x, double dt) {
   return out;
 }
 
+// The power of two that brings max(|a|, |b|) into [0.5, 1): multiplying by it is exact (no
+// rounding) for every value of a normal record, so the rating is bit-identical, and no sum of
+// squares of the scaled curves can overflow. 1 when both are zero.
+double power_of_two_scale(Curve a, Curve b) {
+  double peak = 0.0;
+  for (Curve x : {a, b})
+    for (double v : x) peak = std::max(peak, std::abs(v));
+  if (peak == 0.0) return 1.0;
+  int exponent = 0;
+  std::frexp(peak, &exponent);  // peak = f·2^exponent, f in [0.5, 1)
+  return std::ldexp(1.0, -exponent);
+}
+
+std::vector<double> scaled(Curve x, double factor) {
+  std::vector<double> out(x.begin(), x.end());
+  for (double& v : out) v *= factor;
+  return out;
+}
+
+void require_finite(Curve x, const char* which) {
+  for (size_t k = 0; k < x.size(); ++k)
+    if (!std::isfinite(x[k]))
+      throw std::invalid_argument(std::string("iso18571: ") + which + " value " + std::to_string(k + 1) + " is not finite");
+}
+
 }  // namespace
 
 std::string iso18571_grade(double overall) {
@@ -149,16 +199,22 @@ CorrelationRating iso18571_rating_uniform(std::span<const double> reference, std
                                           double dt, const Iso18571Options& o) {
   if (reference.size() != comparison.size())
     throw std::invalid_argument("iso18571: curves differ in length on the common grid");
-  if (reference.size() < 10) throw std::invalid_argument("iso18571: fewer than 10 common samples");
+  if (reference.size() < 10) throw Iso18571NotRated("fewer than 10 common samples");
   if (!(dt > 0.0)) throw std::invalid_argument("iso18571: sample interval must be positive");
   if (std::abs(o.w_corridor + o.w_phase + o.w_magnitude + o.w_slope - 1.0) > 1e-12)
     throw std::invalid_argument("iso18571: weights must sum to 1");
+  require_finite(reference, "reference");
+  require_finite(comparison, "comparison");
   if (std::all_of(reference.begin(), reference.end(), [](double v) { return v == 0.0; }))
-    throw std::invalid_argument("iso18571: the reference curve is zero everywhere");
+    throw Iso18571NotRated("the reference curve is zero everywhere");
+  // Exact rescaling (power_of_two_scale): the same rating, no overflow, no underflow of a0·max|T|.
+  const double scale = power_of_two_scale(reference, comparison);
+  const std::vector<double> t_scaled = scaled(reference, scale), c_scaled = scaled(comparison, scale);
+  const Curve t = t_scaled, c = c_scaled;
   CorrelationRating r;
-  r.corridor = corridor_score(reference, comparison, o);
-  const Shift s = best_shift(reference, comparison, o);
-  const double threshold = static_cast<double>(reference.size()) * o.max_shift;
+  r.corridor = corridor_score(t, c, o);
+  const Shift s = best_shift(t, c, o);
+  const double threshold = static_cast<double>(t.size()) * o.max_shift;
   r.phase = s.samples == 0 ? 1.0 : score(static_cast<double>(std::labs(s.samples)), threshold, o.k_phase);
   r.magnitude = score(warped_magnitude_error(s.c, s.t, o.dtw_band), o.max_magnitude_error, o.k_magnitude);
   const std::vector<double> dc = smoothed_slope(s.c, dt), dt_ref = smoothed_slope(s.t, dt);
@@ -170,6 +226,11 @@ CorrelationRating iso18571_rating_uniform(std::span<const double> reference, std
   const double slope_error = den > 0.0 ? num / den : (num > 0.0 ? std::numeric_limits<double>::infinity() : 0.0);
   r.slope = score(slope_error, o.max_slope_error, o.k_slope);
   r.overall = o.w_corridor * r.corridor + o.w_phase * r.phase + o.w_magnitude * r.magnitude + o.w_slope * r.slope;
+  // Last line of defence: a sub-score that is not a number is a rating that cannot be formed.
+  const std::pair<const char*, double> parts[] = {
+      {"Z", r.corridor}, {"E_P", r.phase}, {"E_M", r.magnitude}, {"E_S", r.slope}, {"R", r.overall}};
+  for (const auto& [name, value] : parts)
+    if (!std::isfinite(value)) throw Iso18571NotRated(std::string(name) + " is not a finite number");
   r.grade = iso18571_grade(r.overall);
   return r;
 }
@@ -179,17 +240,29 @@ CorrelationRating iso18571_rating(std::span<const double> reference_time, std::s
                                   const Iso18571Options& o) {
   if (reference_time.size() != reference.size() || comparison_time.size() != comparison.size())
     throw std::invalid_argument("iso18571: time and values differ in length");
-  if (reference.size() < 2 || comparison.size() < 2) throw std::invalid_argument("iso18571: curve too short");
+  if (reference.size() < 2 || comparison.size() < 2) throw Iso18571NotRated("curve too short");
+  require_finite(reference_time, "reference time");
+  require_finite(comparison_time, "comparison time");
+  require_finite(reference, "reference");
+  require_finite(comparison, "comparison");
   double t0 = std::max(reference_time.front(), comparison_time.front());
   double t1 = std::min(reference_time.back(), comparison_time.back());
   if (o.t_start) t0 = std::max(t0, *o.t_start);
   if (o.t_end) t1 = std::min(t1, *o.t_end);
-  const double dt = o.sample_interval.value_or((reference_time.back() - reference_time.front()) /
-                                               static_cast<double>(reference_time.size() - 1));
+  double dt = o.sample_interval.value_or((reference_time.back() - reference_time.front()) /
+                                         static_cast<double>(reference_time.size() - 1));
+  if (!(dt > 0.0)) throw std::invalid_argument("iso18571: sample interval must be positive");
+  // At most kIso18571MaxPoints over [t0, t1]: a longer record is rated on the coarser step.
+  const double span = t1 - t0;
+  if (span > 0.0 && span / dt + 1.0 > static_cast<double>(kIso18571MaxPoints))
+    dt = span / static_cast<double>(kIso18571MaxPoints - 1);
   const std::vector<double> grid = uniform_grid(t0, t1, dt);
-  if (grid.size() < 10) throw std::invalid_argument("iso18571: the curves share fewer than 10 samples");
-  const std::vector<double> t = resample_linear(reference_time, reference, grid);
-  const std::vector<double> c = resample_linear(comparison_time, comparison, grid);
+  if (grid.size() < 10) throw Iso18571NotRated("the curves share fewer than 10 samples");
+  // Scaled before resampling so the interpolation cannot overflow either (exact, see above);
+  // iso18571_rating_uniform's own scaling is then by 1.
+  const double scale = power_of_two_scale(reference, comparison);
+  const std::vector<double> t = resample_linear(reference_time, scaled(reference, scale), grid);
+  const std::vector<double> c = resample_linear(comparison_time, scaled(comparison, scale), grid);
   return iso18571_rating_uniform(t, c, dt, o);
 }
 

@@ -16,13 +16,42 @@
 //   R = w_Z Z + w_P E_P + w_M E_M + w_S E_S; grade excellent R > 0.94, good > 0.8, fair > 0.58, poor.
 //
 // Both curves are first resampled (linearly) onto one uniform grid over the interval they share.
+// The grid has at most kIso18571MaxPoints points (a longer record is rated on a coarser grid, so
+// time and memory stay bounded; docs/test-data.md). Before anything is summed, both curves are
+// multiplied by one power of two that brings the larger peak into [0.5, 1): every operation of
+// the rating is then exact to the last bit as on the unscaled curves, and no magnitude up to
+// DBL_MAX can overflow a sum of squares.
+//
+// A rating that cannot be formed throws Iso18571NotRated naming why; the result, when returned,
+// is always finite.
+#include <cstddef>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 
 #include "sim/core/correlation.h"
 
 namespace sim {
+
+// Most grid points over the evaluation interval; beyond it the grid step grows to
+// interval / (kIso18571MaxPoints − 1). Banded DTW keeps one direction byte per band cell,
+// 0.2·n² bytes: 80 MB at this size.
+inline constexpr std::size_t kIso18571MaxPoints = 20000;
+
+// The curves give no rating: they share fewer than 10 grid points, the reference is zero
+// everywhere, or a sub-score is not a finite number. what() gives the reason. A std::invalid_argument,
+// so callers that treat any argument error alike still do.
+class Iso18571NotRated : public std::invalid_argument {
+ public:
+  // what() is "iso18571: <reason>".
+  explicit Iso18571NotRated(const std::string& reason)
+      : std::invalid_argument("iso18571: " + reason), reason_(reason) {}
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string reason_;
+};
 
 struct Iso18571Options {
   double a0 = 0.05;            // inner corridor half-width / max|T|
@@ -37,16 +66,18 @@ struct Iso18571Options {
   double dtw_band = 0.1;       // Sakoe-Chiba band, fraction of the length
   double w_corridor = 0.4, w_phase = 0.2, w_magnitude = 0.2, w_slope = 0.2;
   std::optional<double> t_start, t_end;   // evaluation interval, s; default: the shared range
-  std::optional<double> sample_interval;  // grid step, s; default: the reference's mean step
+  std::optional<double> sample_interval;  // grid step, s; default: the reference's mean step;
+                                          // either way no finer than the interval / (kIso18571MaxPoints − 1)
 };
 
-// (reference T, comparison C) -> rating. Throws std::invalid_argument when the curves share
-// fewer than 10 grid points, weights do not sum to 1, or the reference is identically zero.
+// (reference T, comparison C) -> rating. Throws Iso18571NotRated when the curves share fewer than
+// 10 grid points, the reference is identically zero or a sub-score is not finite;
+// std::invalid_argument when weights do not sum to 1 or a value is not finite.
 CorrelationRating iso18571_rating(std::span<const double> reference_time, std::span<const double> reference,
                                   std::span<const double> comparison_time, std::span<const double> comparison,
                                   const Iso18571Options& options = {});
 
-// The same on two curves already on one uniform grid of step dt.
+// The same on two curves already on one uniform grid of step dt (no limit on their length).
 CorrelationRating iso18571_rating_uniform(std::span<const double> reference, std::span<const double> comparison,
                                           double dt, const Iso18571Options& options = {});
 

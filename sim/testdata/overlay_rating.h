@@ -6,7 +6,9 @@
 
 namespace sim {
 
-// Throws std::invalid_argument naming an overlay whose sim_channel is not recorded.
+// An overlay that gives no rating (Iso18571NotRated) keeps rating empty and says why in
+// TestOverlay::not_rated. Throws std::invalid_argument naming an overlay whose sim_channel is not
+// recorded.
 void rate_overlays(Recording& recording, const Iso18571Options& options = {});
 
 }  // namespace sim

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
 #include <vector>
 
 #include "sim/core/units.h"
@@ -103,6 +107,103 @@ TEST(Iso18571, DemoPairOfPeerScorer) {
   EXPECT_NEAR(r.overall, 0.4 * r.corridor + 0.2 * (r.phase + r.magnitude + r.slope), 1e-15);
 }
 
+// The same pair as it stands in ../shared/reference-data: R 0.831 as recorded in docs/test-data.md.
+TEST(Iso18571, SharedReferencePairKeepsItsRating) {
+  const std::string dir = std::string(SEATSIM_SHARED_DIR) + "/reference-data/yeonsoo-p-ISO18571/";
+  if (!std::filesystem::exists(dir + "reference.csv")) GTEST_SKIP() << "no " << dir;
+  const TestSignal t = read_csv(dir + "reference.csv").signals[0];
+  const TestSignal c = read_csv(dir + "comparison.csv").signals[0];
+  const CorrelationRating r = iso18571_rating(t.time, t.values, c.time, c.values);
+  EXPECT_NEAR(r.corridor, 0.653, 5e-4);
+  EXPECT_NEAR(r.phase, 0.942, 5e-4);
+  EXPECT_NEAR(r.magnitude, 0.951, 5e-4);
+  EXPECT_NEAR(r.slope, 0.957, 5e-4);
+  EXPECT_NEAR(r.overall, 0.831, 5e-4);
+  EXPECT_EQ(r.grade, "good");
+}
+
+std::vector<double> times_two_to_the(std::vector<double> v, int e) {
+  for (double& x : v) x = std::ldexp(x, e);
+  return v;
+}
+
+// Values near DBL_MAX used to overflow the sums of squares to inf; the warping path's backtrack
+// then stepped out of the band (SIGSEGV in seatsim correlate). Scaled by a power of two the
+// rating must be the same to the last bit, and any finite magnitude must give a finite rating.
+TEST(Iso18571, HugeAndTinyMagnitudesRateAsUnscaled) {
+  const Curves ref = pulse(), cmp = pulse(0.002, 1.2, 0.05);
+  const CorrelationRating r = iso18571_rating(ref.t, ref.a, cmp.t, cmp.a);
+  for (int e : {1000, 1020, -1000}) {  // 1.25·2^1020 ≈ 1.4e307
+    const CorrelationRating s =
+        iso18571_rating(ref.t, times_two_to_the(ref.a, e), cmp.t, times_two_to_the(cmp.a, e));
+    EXPECT_EQ(s.corridor, r.corridor) << e;
+    EXPECT_EQ(s.phase, r.phase) << e;
+    EXPECT_EQ(s.magnitude, r.magnitude) << e;
+    EXPECT_EQ(s.slope, r.slope) << e;
+    EXPECT_EQ(s.overall, r.overall) << e;
+  }
+  std::vector<double> huge_t = ref.a, huge_c = cmp.a;
+  for (double& v : huge_t) v *= 1e308;
+  for (double& v : huge_c) v *= 1e308 / 1.3;
+  EXPECT_TRUE(std::isfinite(iso18571_rating(ref.t, huge_t, cmp.t, huge_c).overall));
+  // The comparison 1e300 times the reference: nothing overflows, the rating is just poor.
+  std::vector<double> far(cmp.a);
+  for (double& v : far) v *= 1e300;
+  const CorrelationRating p = iso18571_rating(ref.t, ref.a, cmp.t, far);
+  EXPECT_TRUE(std::isfinite(p.overall));
+  EXPECT_EQ(p.grade, "poor");
+}
+
+// A constant pair (here also at the edge of the double range, where a0·max|T| rounds to zero and
+// the corridor was 0/0) must give a finite rating or say why it cannot: never NaN.
+TEST(Iso18571, ConstantPairsNeverRateNaN) {
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const std::pair<double, double> pairs[] = {{3.0, 3.0}, {3.0, 5.0}, {0.1, 0.1}, {tiny, tiny}, {-tiny, -tiny},
+                                             {1e308, 1e308}, {1e308, -1e308}, {9.81, 0.0}};
+  for (const auto& [a, b] : pairs) {
+    std::vector<double> t, x, y;
+    for (int k = 0; k < 600; ++k) t.push_back(k * 1e-4), x.push_back(a), y.push_back(b);
+    try {
+      const CorrelationRating r = iso18571_rating(t, x, t, y);
+      for (double s : {r.corridor, r.phase, r.magnitude, r.slope, r.overall}) {
+        EXPECT_TRUE(std::isfinite(s)) << a << " vs " << b;
+        EXPECT_GE(s, 0.0);
+        EXPECT_LE(s, 1.0);
+      }
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("iso18571"), std::string::npos) << e.what();
+    }
+  }
+}
+
+long peak_rss_kb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  long value = -1;
+  while (status >> key)
+    if (key == "VmHWM:") return status >> value ? value : -1;
+  return -1;
+}
+
+// 1.5 million reference samples (3 s at 500 kHz) against 600 comparison samples: the common grid
+// used to take the reference's step, 1.5 million points, and banded DTW a matrix of 0.2·n²
+// doubles. Bounded now (kIso18571MaxPoints): loose limits, the real figures are in
+// bench/criteria_bench.cpp and docs/performance.md.
+TEST(Iso18571, LongReferenceIsRatedInBoundedTimeAndMemory) {
+  std::vector<double> rt(1500000), rv(1500000), ct(600), cv(600);
+  auto f = [](double t) { return std::exp(-std::pow((t - 1.5) / 0.3, 2)); };
+  for (size_t k = 0; k < rt.size(); ++k) rt[k] = static_cast<double>(k) * 2e-6, rv[k] = f(rt[k]);
+  for (size_t k = 0; k < ct.size(); ++k) ct[k] = static_cast<double>(k) * 3.0 / 599.0, cv[k] = 1.1 * f(ct[k]);
+  const long rss_before = peak_rss_kb();
+  const auto start = std::chrono::steady_clock::now();
+  const CorrelationRating r = iso18571_rating(rt, rv, ct, cv);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 30.0);  // ≈ 0.5 s here; 30 s only catches a return to n² doubles
+  if (rss_before > 0) EXPECT_LT(peak_rss_kb() - rss_before, 500L * 1024) << "peak RSS grew too much";
+  EXPECT_TRUE(std::isfinite(r.overall));
+  EXPECT_GT(r.overall, 0.8);  // a 10 % scaling of a smooth pulse
+}
+
 TEST(Iso18571, RejectsTooShortOrZeroReference) {
   const std::vector<double> t = {0.0, 1e-4, 2e-4}, v = {1.0, 2.0, 3.0};
   EXPECT_THROW(iso18571_rating(t, v, t, v), std::invalid_argument);
@@ -133,6 +234,25 @@ TEST(RateOverlays, RatesEachOverlayAgainstItsChannel) {
   EXPECT_DOUBLE_EQ(rec.test_data[0].rating->overall, 1.0);
   rec.test_data[0].sim_channel = "missing";
   EXPECT_THROW(rate_overlays(rec), std::invalid_argument);
+}
+
+// A test curve that gives no rating (zero everywhere) used to throw out of rate_overlays and end
+// the run; it is "not rated" with the reason, and the other overlays are still rated.
+TEST(RateOverlays, AnUnratableOverlayIsNotRatedWithItsReason) {
+  Recording rec;
+  const Curves c = pulse();
+  rec.time = c.t;
+  rec.add_channel("sim.a", "1", "g", "x");
+  rec.channels[0].values = c.a;
+  const TestSignal zero{"test.zero", "", "1", "mem", c.t, std::vector<double>(c.t.size(), 0.0), std::nullopt};
+  const TestSignal same{"test.a", "", "1", "mem", c.t, c.a, std::nullopt};
+  rec.test_data.push_back(make_overlay(zero, "sim.a", rec.time, std::nullopt));
+  rec.test_data.push_back(make_overlay(same, "sim.a", rec.time, std::nullopt));
+  ASSERT_NO_THROW(rate_overlays(rec));
+  EXPECT_FALSE(rec.test_data[0].rating.has_value());
+  EXPECT_EQ(rec.test_data[0].not_rated, "the reference curve is zero everywhere");
+  ASSERT_TRUE(rec.test_data[1].rating.has_value());
+  EXPECT_TRUE(rec.test_data[1].not_rated.empty());
 }
 
 }  // namespace
