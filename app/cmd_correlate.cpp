@@ -1,13 +1,16 @@
 // seatsim correlate REFERENCE COMPARISON [--channel NAME|REF=CMP ...] [--cfc CLASS] [--t-start S]
 //                   [--t-end S] [--json]
 // ISO/TS 18571 rating of comparison curves against reference curves (CSV or ISO-MME files).
+// Exit 0 when every pair was rated or reported "not rated" with its reason; 2 for bad input.
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 
 #include "app/command.h"
+#include "app/command_guard.h"
 #include "sim/core/error.h"
 #include "sim/testdata/curve_pairs.h"
 #include "sim/testdata/iso18571.h"
@@ -29,6 +32,9 @@ std::vector<double> values_for(const sim::TestSignal& s, const std::optional<int
   return cfc ? sim::filtered_values(s, sim::cfc_from_class(*cfc)) : s.values;
 }
 
+// Every pair is rated, or "not rated" with the reason (null sub-scores and a "not_rated" reason
+// in --json): a pair that gives no rating does not stop the others, and exits 0. The whole output
+// is formed before any of it is printed, so an error never leaves half a table or half a JSON.
 int run_correlate(const CorrelateOptions& o) {
   const sim::TestData ref = sim::read_test_data(o.reference);
   const sim::TestData cmp = sim::read_test_data(o.comparison);
@@ -36,28 +42,47 @@ int run_correlate(const CorrelateOptions& o) {
   iso.t_start = o.t_start;
   iso.t_end = o.t_end;
   nlohmann::json out = nlohmann::json::array();
+  std::ostringstream text;
   for (const sim::CurvePair& p : sim::pair_signals(ref, cmp, o.channels)) {
     const sim::TestSignal& t = *ref.find(p.reference);
     const sim::TestSignal& c = *cmp.find(p.comparison);
     if (t.unit != c.unit)
       throw std::invalid_argument("'" + p.reference + "' is in " + t.unit + " but '" + p.comparison + "' in " + c.unit);
-    const sim::CorrelationRating r =
-        sim::iso18571_rating(t.time, values_for(t, o.cfc), c.time, values_for(c, o.cfc), iso);
+    std::optional<sim::CorrelationRating> r;
+    std::string not_rated;
+    try {
+      r = sim::iso18571_rating(t.time, values_for(t, o.cfc), c.time, values_for(c, o.cfc), iso);
+    } catch (const sim::Iso18571NotRated& e) {
+      not_rated = e.reason();
+    }
     if (o.json) {
-      out.push_back({{"reference", p.reference}, {"comparison", p.comparison}, {"corridor", r.corridor},
-                     {"phase", r.phase}, {"magnitude", r.magnitude}, {"slope", r.slope}, {"overall", r.overall},
-                     {"grade", r.grade}});
+      nlohmann::json j = {{"reference", p.reference}, {"comparison", p.comparison}};
+      if (r) {
+        j.update({{"corridor", r->corridor}, {"phase", r->phase}, {"magnitude", r->magnitude}, {"slope", r->slope},
+                  {"overall", r->overall}, {"grade", r->grade}});
+      } else {
+        for (const char* key : {"corridor", "phase", "magnitude", "slope", "overall", "grade"}) j[key] = nullptr;
+        j["not_rated"] = not_rated;
+      }
+      out.push_back(std::move(j));
     } else {
-      std::cout << p.reference << (p.reference == p.comparison ? "" : " vs " + p.comparison) << "\n"
-                << std::fixed << std::setprecision(3)
-                << "  Z    corridor   " << r.corridor << "\n"
-                << "  E_P  phase      " << r.phase << "\n"
-                << "  E_M  magnitude  " << r.magnitude << "\n"
-                << "  E_S  slope      " << r.slope << "\n"
-                << "  R    overall    " << r.overall << "  (" << r.grade << ")\n";
+      text << p.reference << (p.reference == p.comparison ? "" : " vs " + p.comparison) << "\n";
+      if (!r) {
+        text << "  not rated: " << not_rated << "\n";
+        continue;
+      }
+      text << std::fixed << std::setprecision(3)
+           << "  Z    corridor   " << r->corridor << "\n"
+           << "  E_P  phase      " << r->phase << "\n"
+           << "  E_M  magnitude  " << r->magnitude << "\n"
+           << "  E_S  slope      " << r->slope << "\n"
+           << "  R    overall    " << r->overall << "  (" << r->grade << ")\n";
     }
   }
-  if (o.json) std::cout << out.dump(2) << "\n";
+  // Names come from UTF-8-checked files, but a path on the command line may be any bytes:
+  // replace what is not UTF-8 rather than throw (json type_error 316).
+  if (o.json) text << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  std::cout << text.str();
   return kExitOk;
 }
 
@@ -74,15 +99,7 @@ void add_correlate_command(CLI::App& root, const GlobalOptions& /*global*/, int&
   cmd->add_option("--t-end", options->t_end, "end of the evaluation interval, s");
   cmd->add_flag("--json", options->json, "print JSON instead of text");
   cmd->callback([options, &exit_code] {
-    try {
-      exit_code = run_correlate(*options);
-    } catch (const sim::InputError& e) {
-      std::cerr << "seatsim correlate: " << e.what() << "\n";
-      exit_code = kExitBadInput;
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "seatsim correlate: " << e.what() << "\n";
-      exit_code = kExitBadInput;
-    }
+    exit_code = run_command_guarded("seatsim correlate", [&] { return run_correlate(*options); });
   });
 }
 

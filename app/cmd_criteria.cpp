@@ -4,8 +4,10 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "app/command.h"
+#include "app/command_guard.h"
 #include "sim/core/error.h"
 #include "sim/criteria/criteria_table.h"
 #include "sim/criteria/regulation.h"
@@ -45,16 +47,20 @@ int run_criteria(const CriteriaOptions& o) {
   const sim::Regulation& regulation = sim::find_regulation(o.regulation);
   const sim::TestData data = sim::read_test_data(o.file);
   const std::vector<sim::CriterionResult> results = sim::criteria_from_test_data(data, regulation);
+  // The whole output is formed before any of it is printed. Names come from UTF-8-checked files,
+  // but the path (and so the notes) may be any bytes: replace what is not UTF-8 rather than throw.
+  std::ostringstream text;
   if (o.json) {
-    std::cout << to_json(results, data, regulation).dump(2) << "\n";
+    text << to_json(results, data, regulation).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
-    std::cout << data.source << " — " << regulation.title << "\n";
-    for (const std::string& note : data.notes) std::cout << "note: " << note << "\n";
+    text << data.source << " — " << regulation.title << "\n";
+    for (const std::string& note : data.notes) text << "note: " << note << "\n";
     if (results.empty())
-      std::cout << "no criterion can be computed from the recognised channels\n";
+      text << "no criterion can be computed from the recognised channels\n";
     else
-      std::cout << sim::format_criteria_table(results);
+      text << sim::format_criteria_table(results);
   }
+  std::cout << text.str();
   const bool failed = std::any_of(results.begin(), results.end(), [](const auto& r) { return !r.pass(); });
   return o.fail_on_criteria && failed ? kExitCriterionFailed : kExitOk;
 }
@@ -73,15 +79,7 @@ void add_criteria_command(CLI::App& root, const GlobalOptions& /*global*/, int& 
   cmd->add_flag("--json", options->json, "print JSON instead of a table");
   cmd->add_flag("--fail-on-criteria", options->fail_on_criteria, "exit 1 when a criterion exceeds its limit");
   cmd->callback([options, &exit_code] {
-    try {
-      exit_code = run_criteria(*options);
-    } catch (const sim::InputError& e) {
-      std::cerr << "seatsim criteria: " << e.what() << "\n";
-      exit_code = kExitBadInput;
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "seatsim criteria: " << e.what() << "\n";
-      exit_code = kExitBadInput;
-    }
+    exit_code = run_command_guarded("seatsim criteria", [&] { return run_criteria(*options); });
   });
 }
 

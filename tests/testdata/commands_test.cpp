@@ -2,7 +2,10 @@
 // them: the two command files are compiled into this test (a local stand-in for main).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "app/cmd_correlate.cpp"  // NOLINT: compiled here on purpose
 #include "app/cmd_criteria.cpp"   // NOLINT
@@ -38,6 +41,130 @@ CommandRun run(std::vector<std::string> args) {
   r.out = out.str();
   r.err = err.str();
   return r;
+}
+
+// A folder of scratch files, removed at the end of the test.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name)
+      : dir_(std::filesystem::temp_directory_path() / ("seatsim_cmd_" + std::to_string(::getpid()) + "_" + name)) {
+    std::filesystem::create_directories(dir_);
+  }
+  ~ScratchDir() { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::filesystem::path p = dir_ / name;
+    std::filesystem::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+std::string channel_file(const std::string& code, const std::string& count, int samples) {
+  std::string text = "Channel code :" + code + "\nUnit :g\nSampling interval :0.0001\nTime of first sample :0\n"
+                     "Number of samples :" + count + "\n";
+  for (int k = 0; k < samples; ++k) text += std::to_string(k % 7) + "\n";
+  return text;
+}
+
+// A test container sled.mme + Channel/sled.chn + Channel/sled.001 with the given channel file.
+std::string container(const ScratchDir& d, const std::string& chn, const std::string& channel) {
+  d.write("Channel/sled.chn", chn);
+  d.write("Channel/sled.001", channel);
+  return d.write("sled.mme", "Data format edition number :1.6\nTest number :T1\n");
+}
+
+// What every failing run must look like: exit 2, a message naming the file, nothing half-printed
+// on stdout that claims to be JSON.
+void expect_bad_input(const CommandRun& r, const std::string& file, const std::string& what) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find('{'), std::string::npos) << r.out;
+}
+
+// Regression: "Number of samples :1000000000" (or 999999999), or a channel list declaring 1e9
+// channels, let std::bad_alloc escape and abort; text and --json, criteria and correlate.
+TEST(Commands, HugeDeclaredCountsExitTwoNamingFileLineAndKey) {
+  const ScratchDir d("counts");
+  for (const std::string count : {"1000000000", "999999999"}) {
+    const std::string chan = d.write("huge.001", channel_file("11HEAD0000H3ACXA", count, 3));
+    for (const bool json : {false, true}) {
+      std::vector<std::string> criteria = {"criteria", chan}, correlate = {"correlate", chan, chan};
+      if (json) criteria.push_back("--json"), correlate.push_back("--json");
+      expect_bad_input(run(criteria), chan + ":5: Number of samples", "declares " + count + " samples");
+      expect_bad_input(run(correlate), chan + ":5: Number of samples", "declares " + count + " samples");
+    }
+  }
+  const std::string mme = container(d, "Number of channels :1000000000\nName of channel 001 :11HEAD0000H3ACXA\n",
+                                    channel_file("11HEAD0000H3ACXA", "20", 20));
+  for (const bool json : {false, true}) {
+    std::vector<std::string> args = {"criteria", mme};
+    if (json) args.push_back("--json");
+    expect_bad_input(run(args), "sled.chn:1: Number of channels", "from 0 to 999");
+  }
+}
+
+// Regression: invalid UTF-8 in a channel code with --json threw nlohmann type_error 316 (abort).
+TEST(Commands, InvalidUtf8InATestFileExitsTwoWithByteOffset) {
+  const ScratchDir d("utf8");
+  const std::string chan = d.write("bad.001", channel_file("11HEAD\xFF\xFE\xFD", "20", 20));
+  for (const bool json : {false, true}) {
+    std::vector<std::string> criteria = {"criteria", chan}, correlate = {"correlate", chan, chan};
+    if (json) criteria.push_back("--json"), correlate.push_back("--json");
+    expect_bad_input(run(criteria), chan + ":1:21", "invalid UTF-8: byte 0xFF at byte offset 20");
+    expect_bad_input(run(correlate), chan + ":1:21", "invalid UTF-8: byte 0xFF at byte offset 20");
+  }
+  const std::string csv = d.write("bad.csv", std::string("time [s], a [g]\n0, 1\n0.1, 2\0\n", 29));
+  expect_bad_input(run({"correlate", csv, csv, "--json"}), csv + ":3:7", "NUL byte at byte offset 27");
+}
+
+// Regression: a reference around 1e308 crashed seatsim correlate (SIGSEGV).
+TEST(Commands, HugeValuesExitTwoNamingFileLineAndColumn) {
+  const ScratchDir d("huge");
+  std::string ref = "time [s], a [g]\n", cmp = ref;
+  for (int k = 0; k < 100; ++k) {
+    const std::string t = std::to_string(k * 1e-3);
+    ref += t + ", " + (k == 40 ? "1.7e308" : std::to_string(k % 9)) + "\n";
+    cmp += t + ", " + std::to_string(k % 8) + "\n";
+  }
+  const std::string r = d.write("ref.csv", ref), c = d.write("cmp.csv", cmp);
+  expect_bad_input(run({"correlate", r, c}), r + ":42:2: a", "beyond the magnitude limit");
+  expect_bad_input(run({"correlate", c, r, "--json"}), r + ":42:2: a", "beyond the magnitude limit");
+  expect_bad_input(run({"criteria", r, "--json"}), r + ":42:2: a", "beyond the magnitude limit");
+}
+
+// A pair that cannot be rated (the reference is zero everywhere; the curves share no time) is
+// "not rated" with the reason, and null with the reason in --json: never NaN. Exit 0.
+TEST(Commands, UnratablePairsSayNotRatedNeverNaN) {
+  const ScratchDir d("unrated");
+  std::string zero = "time [s], a [g]\n", flat = zero, late = zero, pulse = zero;
+  for (int k = 0; k < 100; ++k) {
+    const std::string t = std::to_string(k * 1e-3);
+    zero += t + ", 0\n";
+    flat += t + ", 3\n";
+    pulse += t + ", " + std::to_string(k < 50 ? k : 100 - k) + "\n";
+    late += std::to_string(1.0 + k * 1e-3) + ", 3\n";
+  }
+  const std::string z = d.write("zero.csv", zero), f = d.write("flat.csv", flat), l = d.write("late.csv", late),
+                    p = d.write("pulse.csv", pulse);
+  const CommandRun text = run({"correlate", z, p});
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("not rated: the reference curve is zero everywhere"), std::string::npos) << text.out;
+  const CommandRun apart = run({"correlate", f, l, "--json"});
+  ASSERT_EQ(apart.exit_code, 0) << apart.err;
+  const nlohmann::json j = nlohmann::json::parse(apart.out);
+  EXPECT_TRUE(j[0]["overall"].is_null()) << apart.out;
+  EXPECT_TRUE(j[0]["grade"].is_null()) << apart.out;
+  EXPECT_NE(j[0]["not_rated"].get<std::string>().find("fewer than 10"), std::string::npos) << apart.out;
+  for (const auto& args : std::vector<std::vector<std::string>>{{"correlate", f, f}, {"correlate", f, p},
+                                                                {"correlate", f, f, "--json"}, {"correlate", z, p, "--json"}}) {
+    const CommandRun r = run(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  }
 }
 
 TEST(CriteriaCommand, PrintsTableWithVerdicts) {
