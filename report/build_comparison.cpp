@@ -5,6 +5,7 @@
 
 #include "report/build_common.h"
 #include "report/build_report.h"
+#include "sim/core/display_text.h"
 
 namespace report {
 namespace {
@@ -27,8 +28,8 @@ Section facts_section(const sim::Recording& a, const sim::Recording& b, const st
     t.rows.push_back({{std::move(k), Style::Strong}, {std::move(va), differ ? Style::Strong : Style::Normal}, {std::move(vb), differ ? Style::Strong : Style::Normal}});
     t.row_fail.push_back(false);
   };
-  row("Title", a.scene.title, b.scene.title);
-  row("Seat", seat_description(a), seat_description(b));
+  row("Title", sim::shorten_for_display(a.scene.title), sim::shorten_for_display(b.scene.title));
+  row("Seat", sim::shorten_for_display(seat_description(a)), sim::shorten_for_display(seat_description(b)));
   row("Deck", a.facts.deck_path, b.facts.deck_path);
   row("Deck hash", a.facts.deck_hash, b.facts.deck_hash);
   row("Program version", a.facts.program_version, b.facts.program_version);
@@ -105,8 +106,11 @@ Document build_comparison_document(const sim::Recording& a, const sim::Recording
                                    const ReportOptions& opt) {
   const sim::UnitSystem units = opt.display_units.value_or(a.scene.deck_units);
   Document d;
-  d.title = opt.title.empty() ? "Comparison: " + labels[0] + " against " + labels[1] : opt.title;
-  d.subtitle = a.scene.title == b.scene.title ? a.scene.title : a.scene.title + " / " + b.scene.title;
+  // Shown on every page: cut to kMaxShownTitleChars (each run's summary.json keeps the whole text).
+  d.title = sim::shorten_for_display(opt.title.empty() ? "Comparison: " + labels[0] + " against " + labels[1] : opt.title);
+  d.subtitle = sim::shorten_for_display(a.scene.title == b.scene.title ? a.scene.title
+                                                                       : sim::shorten_for_display(a.scene.title, 100) + " / " +
+                                                                             sim::shorten_for_display(b.scene.title, 100));
   d.program = "seatsim " + a.facts.program_version;
   d.deck_hash = a.facts.deck_hash.substr(0, 12) + " / " + b.facts.deck_hash.substr(0, 12);
   const CriteriaCounts na = count_criteria(a), nb = count_criteria(b);

@@ -12,6 +12,7 @@
 
 #include "report/build_common.h"
 #include "report/channel_names.h"
+#include "sim/core/display_text.h"
 
 namespace report {
 namespace {
@@ -179,12 +180,12 @@ Section manifest_section(const sim::Recording& rec, const ReportOptions& opt) {
   const sim::RunFacts& f = rec.facts;
   Section s{"manifest", "Run manifest", {}, false};
   s.blocks.push_back(key_value_table("What ran", {
-      {"Title", rec.scene.title},
+      {"Title", sim::shorten_for_display(rec.scene.title)},
       {"Deck", f.deck_path},
       {"Deck hash (SHA-256)", f.deck_hash},
       {"Program version", f.program_version},
       {"Deck units", sim::unit_system_name(rec.scene.deck_units)},
-      {"Seat", seat_description(rec)},
+      {"Seat", sim::shorten_for_display(seat_description(rec))},
       {"Restraint", restraint_description(rec)},
   }));
   Table occ;
@@ -518,6 +519,13 @@ Section correlation_section(const sim::Recording& rec) {
     t.row_fail.push_back(false);
   }
   s.blocks.push_back(t);
+  // Why a rating could not be formed (ISO/TS 18571 gives none, e.g. for a test curve that is
+  // zero everywhere): said once below the table, not as a number.
+  std::string reasons;
+  for (const sim::TestOverlay& o : rec.test_data)
+    if (!o.rating && !o.not_rated.empty())
+      reasons += (reasons.empty() ? "" : "; ") + o.sim_channel + " against " + o.test_channel + ": " + o.not_rated;
+  if (!reasons.empty()) s.blocks.push_back(Paragraph{"Not rated: " + reasons + ".", Style::Note});
   s.blocks.push_back(Paragraph{"Grades: excellent R > 0.94, good R > 0.80, fair R > 0.58, poor otherwise (ISO/TS 18571:2014).",
                                Style::Note});
   return s;
@@ -538,8 +546,10 @@ CriteriaCounts count_criteria(const sim::Recording& rec) {
 
 Document build_document(const sim::Recording& rec, const ReportOptions& opt) {
   Document d;
-  d.title = opt.title.empty() ? (rec.scene.title.empty() ? "seatsim run" : rec.scene.title) : opt.title;
-  d.subtitle = rec.scene.subtitle;
+  // Shown on every page: cut to kMaxShownTitleChars (summary.json keeps the whole text).
+  d.title = sim::shorten_for_display(opt.title.empty() ? (rec.scene.title.empty() ? "seatsim run" : rec.scene.title)
+                                                       : opt.title);
+  d.subtitle = sim::shorten_for_display(rec.scene.subtitle);
   d.program = "seatsim " + rec.facts.program_version;
   d.deck_hash = rec.facts.deck_hash;
   const CriteriaCounts n = count_criteria(rec);

@@ -371,10 +371,10 @@ void lay_frames(Layout& L, const FrameSheet& sheet) {
   lay_paragraph(L, {sheet.caption, Style::Note});
 }
 
-void draw_page_frame(Canvas& c, const Document& doc, int page, int pages) {
+void draw_page_frame(Canvas& c, const Document& doc, const std::string& running_title, int page, int pages) {
   cairo_t* cr = c.cr();
   c.set_color(kMuted);
-  c.text(kMarginX, 36.0, doc.title, 7.8, Align::Left, true);
+  c.text(kMarginX, 36.0, running_title, 7.8, Align::Left, true);
   const Rgb vc = doc.verdict == "COMPARISON" ? kAccent : doc.pass ? kPass : kFail;
   c.set_color(vc);
   c.text(kPageWidth - kMarginX, 36.0, doc.verdict, 7.8, Align::Right, true);
@@ -392,14 +392,8 @@ void draw_page_frame(Canvas& c, const Document& doc, int page, int pages) {
   c.text(kPageWidth - kMarginX, 817.0, "Page " + std::to_string(page) + " of " + std::to_string(pages), 7.2, Align::Right);
 }
 
-}  // namespace
-
-void write_pdf(const Document& doc, const std::filesystem::path& path) {
-  // Measuring context: text extents do not depend on the target surface.
-  cairo_surface_t* scratch = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 4, 4);
-  cairo_t* mcr = cairo_create(scratch);
-  Canvas measure(mcr);
-  Layout L(measure);
+// The whole layout (no drawing yet) with `measure` for text extents.
+void lay_out(Layout& L, const Document& doc) {
   lay_title(L, doc);
   int number = 0;
   for (const Section& s : doc.sections) {
@@ -414,6 +408,39 @@ void write_pdf(const Document& doc, const std::filesystem::path& path) {
     }
     L.skip(8.0);
   }
+}
+
+// A context for measuring text: extents do not depend on the target surface.
+struct MeasureContext {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 4, 4);
+  cairo_t* cr = cairo_create(surface);
+  MeasureContext() = default;
+  MeasureContext(const MeasureContext&) = delete;
+  MeasureContext& operator=(const MeasureContext&) = delete;
+  ~MeasureContext() {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+  }
+};
+
+}  // namespace
+
+int pdf_page_count(const Document& doc) {
+  MeasureContext m;
+  Canvas measure(m.cr);
+  Layout L(measure);
+  lay_out(L, doc);
+  return static_cast<int>(L.pages().size());
+}
+
+void write_pdf(const Document& doc, const std::filesystem::path& path) {
+  MeasureContext m;
+  Canvas measure(m.cr);
+  Layout L(measure);
+  lay_out(L, doc);
+  // The running head: the title as far as it fits beside the verdict.
+  const std::string running_title =
+      measure.fit(doc.title, kTextWidth - measure.text_width(doc.verdict, 7.8, true) - 16.0, 7.8, true);
 
   cairo_surface_t* pdf = cairo_pdf_surface_create(path.c_str(), kPageWidth, kPageHeight);
   // Cairo 1.16 writes /CreationDate (the current time) unless it is set; "" writes none, so the
@@ -425,7 +452,7 @@ void write_pdf(const Document& doc, const std::filesystem::path& path) {
   Canvas canvas(cr);
   const int pages = static_cast<int>(L.pages().size());
   for (int p = 0; p < pages; ++p) {
-    draw_page_frame(canvas, doc, p + 1, pages);
+    draw_page_frame(canvas, doc, running_title, p + 1, pages);
     for (const Draw& d : L.pages()[p]) {
       cairo_save(cr);
       d(canvas);
@@ -444,8 +471,6 @@ void write_pdf(const Document& doc, const std::filesystem::path& path) {
   cairo_surface_finish(pdf);
   const cairo_status_t surface_status = cairo_surface_status(pdf);
   cairo_surface_destroy(pdf);
-  cairo_destroy(mcr);
-  cairo_surface_destroy(scratch);
   if (status != CAIRO_STATUS_SUCCESS || surface_status != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error("cannot write " + path.string() + ": " +
                              cairo_status_to_string(status != CAIRO_STATUS_SUCCESS ? status : surface_status));

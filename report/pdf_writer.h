@@ -16,6 +16,10 @@ inline constexpr double kMarginX = 50.0;       // left and right, pt (17.6 mm)
 inline constexpr double kContentTop = 64.0;    // below the header, pt
 inline constexpr double kContentBottom = 790.0;  // above the footer, pt
 
+// The number of pages write_pdf would write: its whole layout, without drawing (for tests and
+// for timing the layout).
+int pdf_page_count(const Document& doc);
+
 // Writes the PDF to `path` (the caller renames it into place). Throws std::runtime_error.
 void write_pdf(const Document& doc, const std::filesystem::path& path);
 

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <regex>
+
+#include "report/summary_json.h"
+#include "sim/core/display_text.h"
 
 #include "report/build_report.h"
 #include "report/pdf_writer.h"
@@ -183,6 +187,93 @@ TEST(PdfTables, LongTableSplitsWithRepeatedHeader) {
     const double y = std::stod((*it)[1]);
     if (y > 800.0) continue;  // the footer line sits below the content on purpose
     EXPECT_LE(y, kContentBottom + 1.0) << word;
+  }
+}
+
+// An overlay that could not be rated shows "not rated" and the reason, never a number.
+TEST(BuildDocument, UnratedOverlaySaysWhy) {
+  sim::Recording rec = report_test::make_recording();
+  ASSERT_FALSE(rec.test_data.empty());
+  rec.test_data[0].rating.reset();
+  rec.test_data[0].not_rated = "the reference curve is zero everywhere";
+  const std::string text = all_text(build_document(rec, ReportOptions{}));
+  EXPECT_NE(text.find("Not rated: " + rec.test_data[0].sim_channel + " against " + rec.test_data[0].test_channel +
+                      ": the reference curve is zero everywhere."),
+            std::string::npos);
+  EXPECT_EQ(text.find("nan"), std::string::npos);
+}
+
+// A deck title or description of any length: the pages show at most kMaxShownTitleChars
+// characters of it (cut with "…"); summary.json keeps it whole.
+TEST(BuildDocument, LongTitleIsCutOnThePagesAndKeptInTheSummary) {
+  sim::Recording rec = report_test::make_recording();
+  rec.scene.title = std::string(10000, 'T');
+  rec.scene.subtitle = std::string(10000, 'S');
+  rec.scene.seat.clear();  // the manifest's Seat row then shows the subtitle
+  const Document d = build_document(rec, ReportOptions{});
+  const std::string cut_t = std::string(sim::kMaxShownTitleChars - 1, 'T') + "\u2026";
+  EXPECT_EQ(d.title, cut_t);
+  EXPECT_EQ(d.subtitle, std::string(sim::kMaxShownTitleChars - 1, 'S') + "\u2026");
+  const std::string text = all_text(d);
+  EXPECT_NE(text.find(cut_t + "\n"), std::string::npos);  // the manifest's Title row
+  EXPECT_EQ(text.find(std::string(sim::kMaxShownTitleChars, 'T')), std::string::npos);
+  EXPECT_EQ(text.find(std::string(sim::kMaxShownTitleChars, 'S')), std::string::npos);
+  EXPECT_NE(summary_json(rec).find(rec.scene.title), std::string::npos);
+}
+
+double seconds_to_lay_out(const Document& d, int repeats) {
+  double best = 1e300;
+  for (int trial = 0; trial < 3; ++trial) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < repeats; ++k) EXPECT_GT(pdf_page_count(d), 0);
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return best;
+}
+
+// The PDF layout of a 10,000-character unbroken title costs about what a 100-character one does
+// (it was 1.7 s for 1,000 characters, over 120 s for 10,000). Best of three trials each.
+TEST(PdfLayout, TenThousandCharacterTitleCostsLikeAHundred) {
+  sim::Recording rec = report_test::make_recording();
+  rec.scene.title = std::string(100, 'X');
+  const Document short_title = build_document(rec, ReportOptions{});
+  rec.scene.title = std::string(10000, 'X');
+  const Document long_title = build_document(rec, ReportOptions{});
+  seconds_to_lay_out(short_title, 2);  // fonts loaded
+  const double ratio = seconds_to_lay_out(long_title, 40) / seconds_to_lay_out(short_title, 40);
+  EXPECT_LT(ratio, 1.5);
+  // A title given on the command line (--title) is cut the same way.
+  ReportOptions opt;
+  opt.title = std::string(10000, 'Y');
+  EXPECT_EQ(sim::shorten_for_display(build_document(rec, opt).title), build_document(rec, opt).title);
+}
+
+// Nothing runs off the page: every word pdftotext finds lies within the margins, for unbroken
+// and spaced titles and a 10-million-character description (which must not hang either).
+TEST(PdfLayout, LongTitlesAndDescriptionsStayWithinTheTextWidth) {
+  sim::Recording rec = report_test::make_recording({.test_data = false, .snapshots = 3});
+  const auto dir = report_test::fresh_dir("long_title");
+  std::string spaced;
+  while (spaced.size() < 4000) spaced += "Seat row 3 ";
+  const std::pair<std::string, std::string> cases[] = {
+      {std::string(10000, 'W'), std::string(10'000'000, 'd')}, {spaced, spaced}};
+  int n = 0;
+  for (const auto& [title, description] : cases) {
+    rec.scene.title = title;
+    rec.scene.subtitle = description;
+    const auto start = std::chrono::steady_clock::now();
+    const std::filesystem::path pdf = dir / ("title" + std::to_string(++n) + ".pdf");
+    write_pdf(build_document(rec, ReportOptions{}), pdf);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
+    const std::string boxes = report_test::run("pdftotext -bbox " + pdf.string() + " - 2>/dev/null");
+    const std::regex word_re(R"re(xMin="([\d.]+)" yMin="[\d.]+" xMax="([\d.]+)" yMax="[\d.]+">([^<]*)</word>)re");
+    size_t words = 0;
+    for (auto it = std::sregex_iterator(boxes.begin(), boxes.end(), word_re); it != std::sregex_iterator(); ++it) {
+      ++words;
+      EXPECT_GE(std::stod((*it)[1]), kMarginX - 1.0) << (*it)[3];
+      EXPECT_LE(std::stod((*it)[2]), kPageWidth - kMarginX + 1.0) << (*it)[3];
+    }
+    EXPECT_GT(words, 100u);
   }
 }
 

@@ -185,7 +185,7 @@ inline sim::Recording make_recording(const SyntheticOptions& opt = {}) {
     auto overlay = [&](const std::string& sim_channel, const std::string& code, double scale, double shift,
                        std::optional<sim::CorrelationRating> rating) {
       const sim::Channel* ch = rec.find(sim_channel);
-      sim::TestOverlay o{sim_channel, code, "tests/ts3_run4.mme", ch->unit, {}, {}, rating};
+      sim::TestOverlay o{sim_channel, code, "tests/ts3_run4.mme", ch->unit, {}, {}, rating, {}};
       for (size_t i = 0; i < rec.time.size(); i += 2) {
         const double t = rec.time[i];
         const size_t j = std::min(rec.time.size() - 1, static_cast<size_t>(std::max(0.0, (t - shift) * opt.rate_hz)));
