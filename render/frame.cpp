@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "render/palette.h"
+#include "sim/core/display_text.h"
 
 namespace render {
 
@@ -70,18 +71,31 @@ void add_traces(Overlay& o, const ViewPlan& plan, const sim::Recording& rec, siz
   }
 }
 
-// Fits `text` into `width` px, cutting it with "..." when it is longer.
+// Fits `text` into `width` px, cutting it with "..." when it is longer, and to at most
+// sim::kMaxShownTitleChars characters in any case (the last three then "..."). Cuts whole UTF-8
+// characters (a continuation byte 10xxxxxx stays with the byte that leads it), so Cairo never
+// sees a broken sequence ("§", "°", "≤" in titles). The longest prefix that fits is found by
+// bisection on the number of characters: O(log n) measurements of at most the limit's length,
+// where shortening a character at a time measured the whole text for each (quadratic).
 std::string fit_text(const std::string& text, double width, double size_px, bool bold) {
-  if (text_width(text, size_px, bold, true) <= width) return text;
-  std::string cut = text;
-  // Cut whole UTF-8 characters: drop continuation bytes (10xxxxxx) with the byte that leads them,
-  // so Cairo never sees a broken sequence ("§", "°", "≤" in titles).
-  auto pop_character = [](std::string& t) {
-    while (!t.empty() && (static_cast<unsigned char>(t.back()) & 0xC0) == 0x80) t.pop_back();
-    if (!t.empty()) t.pop_back();
-  };
-  while (!cut.empty() && text_width(cut + "...", size_px, bold, true) > width) pop_character(cut);
-  return cut + "...";
+  constexpr size_t kMax = sim::kMaxShownTitleChars;
+  std::vector<size_t> starts;  // byte offset of each character, the first kMax + 1 of them
+  for (size_t i = 0; i < text.size() && starts.size() <= kMax;) {
+    starts.push_back(i);
+    ++i;
+    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;
+  }
+  const bool over_limit = starts.size() > kMax;
+  if (!over_limit && text_width(text, size_px, bold, true) <= width) return text;
+  auto prefix = [&](size_t chars) { return text.substr(0, chars < starts.size() ? starts[chars] : text.size()) + "..."; };
+  // Largest k with prefix(k) fitting; k = 0 ("...") is taken when nothing else fits.
+  size_t lo = 0, hi = over_limit ? kMax - 3 : starts.size() - 1;
+  while (lo < hi) {
+    const size_t mid = lo + (hi - lo + 1) / 2;
+    if (text_width(prefix(mid), size_px, bold, true) <= width) lo = mid;
+    else hi = mid - 1;
+  }
+  return prefix(lo);
 }
 
 // Top-left: program, title, subtitle. Top-right: view, time, and the path legend.

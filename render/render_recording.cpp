@@ -14,6 +14,7 @@
 #include "render/palette.h"
 #include "render/video.h"
 #include "seatsim/version.h"
+#include "sim/core/display_text.h"
 
 namespace render {
 
@@ -245,7 +246,7 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
       std::string view_name = plans[v].spec.name;
       for (char& ch : view_name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
       std::string heading = "SEATSIM  VIEW: " + view_name;
-      if (!rec.scene.title.empty()) heading += "  /  " + rec.scene.title;
+      if (!rec.scene.title.empty()) heading += "  /  " + sim::shorten_for_display(rec.scene.title);
       vr.strip = vr.folder / "strip.png";
       write_png(contact_sheet(cells, times, heading), vr.strip, options.png_compression);
     }

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
 
 #include "render/frame.h"
+#include "render/overlay.h"
+#include "sim/core/display_text.h"
 #include "synthetic_scene.h"
 
 namespace {
@@ -60,6 +64,45 @@ TEST(FrameOverlay, LongTitlesAreCutAtCharacterBoundaries) {
       }
     }
   }
+}
+
+double seconds_for_overlay(const sim::Recording& rec, int repeats) {
+  const render::ViewPlan plan = render::plan_view(left_view(), rec);
+  const render::Camera cam = render::frame_camera(plan, rec.snapshots[1]);
+  const render::EventScales scales = render::event_scales(rec, render::BeamColouring::Stress);
+  double best = 1e300;
+  for (int trial = 0; trial < 3; ++trial) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < repeats; ++k) EXPECT_FALSE(render::frame_overlay(plan, rec, 1, cam, scales, "1.2.3").texts.empty());
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return best;
+}
+
+// A 10,000-character title used to be shortened a character at a time, each step measuring the
+// whole rest (quadratic, per frame). The title shown is at most kMaxShownTitleChars characters,
+// fits its room, and costs about what a 100-character one does.
+TEST(FrameOverlay, TenThousandCharacterTitleIsCutAndCostsLikeAHundred) {
+  sim::Recording rec = render_test::seated_recording(5);
+  rec.scene.title = std::string(100, 'T');
+  seconds_for_overlay(rec, 2);  // fonts loaded
+  const double short_title = seconds_for_overlay(rec, 200);
+  rec.scene.title = std::string(10000, 'T');
+  rec.scene.subtitle = std::string(10000, 'S');
+  const double long_title = seconds_for_overlay(rec, 200);
+  EXPECT_LT(long_title / short_title, 1.5);
+  const render::ViewPlan plan = render::plan_view(left_view(), rec);
+  const render::Camera cam = render::frame_camera(plan, rec.snapshots[1]);
+  const auto o = render::frame_overlay(plan, rec, 1, cam, render::event_scales(rec, render::BeamColouring::Stress), "1.2.3");
+  bool title = false;
+  for (const auto& t : o.texts) {
+    if (t.text.find("TTT") == std::string::npos && t.text.find("SSS") == std::string::npos) continue;
+    title = true;
+    EXPECT_LE(t.text.size(), sim::kMaxShownTitleChars);
+    EXPECT_EQ(t.text.substr(t.text.size() - 3), "...");
+    EXPECT_LE(t.x + render::text_width(t.text, t.size_px, t.bold, t.monospace), cam.width);
+  }
+  EXPECT_TRUE(title);
 }
 
 TEST(FrameOverlay, TracesFollowHeadChestAndPelvisUpToNow) {
