@@ -1,6 +1,6 @@
 // Benchmarks of sim/criteria and sim/testdata: CFC filtering and every criterion for 50 channels
 // of 10 kHz data over 0.3 s (a full seat test's channel count), and ISO/TS 18571 for 2,048-sample
-// curve pairs.
+// curve pairs and for a 1.5-million-sample reference against 600 samples.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -87,6 +87,18 @@ void BM_Iso18571_2048(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sim::iso18571_rating_uniform(ref, cmp, kDt));
 }
 BENCHMARK(BM_Iso18571_2048)->Unit(benchmark::kMillisecond);
+
+// A 1.5-million-sample reference (3 s at 500 kHz) against a 600-sample comparison over the same
+// 3 s: rated on the capped grid of kIso18571MaxPoints points (docs/test-data.md). Before the cap
+// the grid took the reference's step (1.5 million points) and DTW a band matrix of doubles.
+void BM_Iso18571_LongReference(benchmark::State& state) {
+  std::vector<double> rt(1500000), rv(1500000), ct(600), cv(600);
+  auto f = [](double t) { return std::exp(-std::pow((t - 1.5) / 0.3, 2)) + 0.05 * std::sin(40.0 * t); };
+  for (size_t k = 0; k < rt.size(); ++k) rt[k] = static_cast<double>(k) * 2e-6, rv[k] = f(rt[k]);
+  for (size_t k = 0; k < ct.size(); ++k) ct[k] = static_cast<double>(k) * 3.0 / 599.0, cv[k] = 1.1 * f(ct[k] - 0.01);
+  for (auto _ : state) benchmark::DoNotOptimize(sim::iso18571_rating(rt, rv, ct, cv));
+}
+BENCHMARK(BM_Iso18571_LongReference)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
