@@ -66,16 +66,10 @@ LegendLayout layout_legend(const Canvas& canvas, const PlotSpec& plot, double wi
   return l;
 }
 
-// Labels that do not fit their column are shortened with an ellipsis.
+// Labels that do not fit their column are shortened with an ellipsis (Canvas::fit: linear in
+// the label, where dropping a character at a time and measuring the rest was quadratic).
 std::string fit_label(const Canvas& canvas, const std::string& label, double width) {
-  if (canvas.text_width(label, kLegendSize) <= width) return label;
-  std::string s = label;
-  while (!s.empty() && canvas.text_width(s + "…", kLegendSize) > width) {
-    s.pop_back();
-    while (!s.empty() && (static_cast<unsigned char>(s.back()) & 0xC0) == 0x80) s.pop_back();
-    if (!s.empty() && (static_cast<unsigned char>(s.back()) & 0xC0) == 0xC0) s.pop_back();
-  }
-  return s + "…";
+  return canvas.fit(label, width, kLegendSize);
 }
 
 void draw_legend(Canvas& canvas, const PlotSpec& plot, const LegendLayout& l, double x, double y) {

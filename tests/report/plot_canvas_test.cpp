@@ -105,6 +105,22 @@ TEST_F(MeasureCanvas, CostIsLinearInTheTextLength) {
   EXPECT_LT(spaced, 10.0);
 }
 
+// Canvas::fit (legend labels, the PDF running head): the longest prefix of whole characters that
+// fits with "…", the text itself when it fits; linear, so a 1-million-character label is quick.
+TEST_F(MeasureCanvas, FitCutsWholeCharactersWithAnEllipsis) {
+  EXPECT_EQ(canvas_.fit("short", 200.0, 8.0), "short");
+  const std::string label = std::string(1'000'000, 'L') + "\u2264";
+  const auto start = std::chrono::steady_clock::now();
+  const std::string fitted = canvas_.fit(label, 150.0, 8.0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_LE(canvas_.text_width(fitted, 8.0), 150.0);
+  EXPECT_EQ(fitted.substr(fitted.size() - 3), "\u2026");
+  EXPECT_GT(canvas_.text_width(fitted.substr(0, fitted.size() - 3) + "L\u2026", 8.0), 150.0);  // the longest
+  const std::string accents = "\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9";
+  const std::string cut = canvas_.fit(accents, canvas_.text_width("\u00e9\u00e9\u00e9\u2026", 8.0) + 0.01, 8.0);
+  EXPECT_EQ(cut, "\u00e9\u00e9\u00e9\u2026");
+}
+
 TEST_F(MeasureCanvas, TenMillionCharactersDoNotHang) {
   const std::string huge(10'000'000, 'n');
   const auto start = std::chrono::steady_clock::now();
