@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include "app/command.h"
-#include "app/command_guard.h"
 #include "sim/core/error.h"
 #include "sim/testdata/curve_pairs.h"
 #include "sim/testdata/iso18571.h"
@@ -99,7 +98,7 @@ void add_correlate_command(CLI::App& root, const GlobalOptions& /*global*/, int&
   cmd->add_option("--t-end", options->t_end, "end of the evaluation interval, s");
   cmd->add_flag("--json", options->json, "print JSON instead of text");
   cmd->callback([options, &exit_code] {
-    exit_code = run_command_guarded("seatsim correlate", [&] { return run_correlate(*options); });
+    exit_code = guarded([&] { return run_correlate(*options); });
   });
 }
 

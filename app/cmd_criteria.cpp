@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "app/command.h"
-#include "app/command_guard.h"
 #include "sim/core/error.h"
 #include "sim/criteria/criteria_table.h"
 #include "sim/criteria/regulation.h"
@@ -79,7 +78,7 @@ void add_criteria_command(CLI::App& root, const GlobalOptions& /*global*/, int& 
   cmd->add_flag("--json", options->json, "print JSON instead of a table");
   cmd->add_flag("--fail-on-criteria", options->fail_on_criteria, "exit 1 when a criterion exceeds its limit");
   cmd->callback([options, &exit_code] {
-    exit_code = run_command_guarded("seatsim criteria", [&] { return run_criteria(*options); });
+    exit_code = guarded([&] { return run_criteria(*options); });
   });
 }
 

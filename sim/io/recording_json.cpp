@@ -247,6 +247,7 @@ json to_json(const TestOverlay& t) {
   if (t.rating)
     j["rating"] = {{"corridor", t.rating->corridor}, {"phase", t.rating->phase}, {"magnitude", t.rating->magnitude},
                    {"slope", t.rating->slope}, {"overall", t.rating->overall}, {"grade", t.rating->grade}};
+  if (!t.not_rated.empty()) j["not_rated"] = t.not_rated;
   return j;
 }
 
@@ -262,6 +263,7 @@ TestOverlay overlay_from_json(const json& j) {
     const json& r = j.at("rating");
     t.rating = CorrelationRating{r.at("corridor"), r.at("phase"), r.at("magnitude"), r.at("slope"), r.at("overall"), r.at("grade")};
   }
+  t.not_rated = j.value("not_rated", std::string());
   return t;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/core/error.h"
+#include "sim/core/input_file.h"
 #include "sim/testdata/data_unit.h"
 
 namespace sim {
@@ -74,6 +75,7 @@ Column parse_header_cell(const std::string& cell, bool is_time, const SourceLoca
 }  // namespace
 
 TestData read_csv(const std::string& path) {
+  check_input_file({path, path, kMaxTestDataBytes, nullptr, {path, 0, 0}, ""});  // no FIFO, no device
   std::ifstream in(path);
   if (!in) throw InputError({path, 0, 0}, "", "cannot open file");
   TestData data;

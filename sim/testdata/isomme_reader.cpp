@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "sim/core/error.h"
+#include "sim/core/input_file.h"
 #include "sim/testdata/data_unit.h"
 
 namespace sim {
@@ -34,11 +35,18 @@ bool parse_number(const std::string& text, double& out) {
   return ec == std::errc() && ptr == t.data() + t.size() && std::isfinite(out);
 }
 
+// `path`, once sim/core/input_file.h allows it: a regular file (a FIFO would block the read
+// forever, /dev/zero would never end it) of at most kMaxTestDataBytes.
+const std::string& checked(const std::string& path) {
+  check_input_file({path, path, kMaxTestDataBytes, nullptr, {path, 0, 0}, ""});
+  return path;
+}
+
 // One ISO-MME file read line by line: knows the line number and the byte offset, and refuses a
 // line that is not UTF-8 (or holds a NUL) before anything else looks at it.
 class LineReader {
  public:
-  explicit LineReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+  explicit LineReader(const std::string& path) : path_(path), in_(checked(path), std::ios::binary) {
     if (!in_) throw InputError({path, 0, 0}, "", "cannot open file");
   }
 

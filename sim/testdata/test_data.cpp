@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "sim/core/error.h"
+#include "sim/core/input_file.h"
 #include "sim/core/utf8.h"
 #include "sim/testdata/csv_reader.h"
 #include "sim/testdata/isomme_reader.h"
@@ -40,6 +41,7 @@ void require_in_magnitude_limit(double value, const std::string& si_unit, const 
 }
 
 TestData read_test_data(const std::string& path) {
+  check_input_file({path, path, kMaxTestDataBytes, nullptr, {path, 0, 0}, ""});  // no FIFO, no device, no folder
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext == ".csv" || ext == ".txt") return read_csv(path);

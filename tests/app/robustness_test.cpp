@@ -128,6 +128,21 @@ TEST(BadDecks, OccupantFileThatIsADevice) {
                  R"(it is a character device)");
 }
 
+TEST(BadTestFiles, AFifoOrADeviceIsRefusedWithoutBlocking) {
+  const fs::path dir = fresh_dir("testfifo");
+  ASSERT_EQ(::mkfifo((dir / "test.csv").c_str(), 0600), 0);
+  for (const std::string& file : {(dir / "test.csv").string(), std::string("/dev/zero")}) {
+    for (const char* command : {"criteria", "correlate"}) {
+      std::vector<std::string> args = {command, file};
+      if (std::string(command) == "correlate") args.push_back(file);
+      const cli_test::Result r = cli_test::run(args, 20.0);
+      EXPECT_FALSE(r.timed_out) << command << " " << file << " hung";
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_NE(r.err.find("expected a regular file"), std::string::npos) << r.err;
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Limits checked before any work
 

@@ -9,6 +9,7 @@
 
 #include "app/cmd_correlate.cpp"  // NOLINT: compiled here on purpose
 #include "app/cmd_criteria.cpp"   // NOLINT
+#include "app/guarded.cpp"        // NOLINT
 
 namespace {
 
