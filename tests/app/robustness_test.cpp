@@ -194,6 +194,7 @@ TEST(BadDecks, NamesThatWouldLeaveTheOutputFolder) {
       {"- name: center", "- name: \"two\\nlines\""},
       {"- name: center", "- name: " + std::string(4096, 'o')},
       {"- name: lap", "- name: \"../lap\""},
+      {"- bodies: [center.pelvis]", "- name: \"x/../../y\"\n    bodies: [center.pelvis]"},
       {"{name: side, preset: left}", "{name: \"../side\", preset: left}"},
       {"{name: side, preset: left}", "{name: " + std::string(256, 'v') + ", preset: left}"},
   };
