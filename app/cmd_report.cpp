@@ -3,6 +3,7 @@
 
 #include "app/command.h"
 #include "app/output_folder.h"
+#include "sim/core/error.h"
 #include "app/minimum_pulse.h"
 #include "report/report.h"
 #include "sim/io/recording_io.h"
@@ -28,6 +29,18 @@ void add_report_command(CLI::App& root, const GlobalOptions& global, int& exit_c
   });
 }
 
+namespace {
+
+// Whether two folder names lead to the same folder (either may not exist yet).
+bool same_folder(const std::string& a, const std::string& b) {
+  std::error_code ec_a, ec_b;
+  const std::filesystem::path pa = std::filesystem::weakly_canonical(std::filesystem::absolute(a), ec_a);
+  const std::filesystem::path pb = std::filesystem::weakly_canonical(std::filesystem::absolute(b), ec_b);
+  return !ec_a && !ec_b && pa == pb;
+}
+
+}  // namespace
+
 void add_compare_command(CLI::App& root, const GlobalOptions& global, int& exit_code) {
   struct Args {
     std::string a, b, out, label_a = "A", label_b = "B";
@@ -43,6 +56,10 @@ void add_compare_command(CLI::App& root, const GlobalOptions& global, int& exit_
   cmd->add_flag("--force", args->force, "Write into a folder that holds files seatsim did not write (they are kept)");
   cmd->callback([args, &global, &exit_code] {
     exit_code = guarded([&] {
+      for (const std::string& run : {args->a, args->b})
+        if (same_folder(run, args->out))
+          throw sim::InputError({args->out}, "-o", "is the folder of a compared run (" + run +
+                                                       "); the comparison goes into a folder of its own");
       const sim::Recording a = sim::read_recording(args->a), b = sim::read_recording(args->b);
       report::ReportOptions o;
       o.minimum_pulse = minimum_pulse(a);  // run A's standard (the comparison plots along its direction)

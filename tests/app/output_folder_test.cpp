@@ -91,6 +91,20 @@ TEST(OutputFolder, FilesOfOthersAreRefusedOrKeptWithForce) {
   EXPECT_EQ(read_text(out / "notes.txt"), "mine");
 }
 
+TEST(OutputFolder, ACompareNeverWritesIntoARunItCompares) {
+  const fs::path dir = fresh_dir("compare");
+  const fs::path out = dir / "out";
+  const std::string deck = small_deck(dir, "side").string();
+  ASSERT_EQ(cli_test::run({"run", deck, "-o", out.string(), "-q", "--no-frames"}).exit_code, 0);
+  const std::vector<std::string> before = files_below(out);
+  const cli_test::Result r = cli_test::run({"compare", out.string(), out.string(), "-o", (dir / "." / "out").string(), "-q"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is the folder of a compared run"), std::string::npos) << r.err;
+  EXPECT_EQ(files_below(out), before);
+  EXPECT_EQ(cli_test::run({"compare", out.string(), out.string(), "-o", (dir / "cmp").string(), "-q"}).exit_code, 0);
+  EXPECT_TRUE(fs::exists(dir / "cmp" / "manifest.json"));
+}
+
 TEST(OutputFolder, TemporariesOfAKilledRunAreSwept) {
   const fs::path dir = fresh_dir("sweep");
   const fs::path out = dir / "out";
