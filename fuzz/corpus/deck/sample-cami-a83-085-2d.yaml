@@ -1,0 +1,463 @@
+# SOM-TA validation case CAMI sled test A83-085 run AS SOM-TA RAN IT: three SOM-TA 2-D standard
+# occupants (SOM-TA 2.2: 11 segments in the x-z plane, deformable lumbar spine and neck arc beams;
+# data/occupants/somta-part572-50th-2d.yaml) on the 3-D FE triple seat. Everything else (seat, floor
+# warp, EAs, cushions, belts, pulse, solver, outputs) is deck.yaml's, value for value; the
+# differences are the occupant model, its initial posture (SOM-TA figure 43, below) and the
+# footrest, which moves with the heels. docs/validation-cami-2d.md compares the two decks with
+# SOM-TA 5.3.
+#
+# The planar constraint (docs/solver.md): each occupant moves in the sled's x-z plane through its
+# seat-place centre line. The pulse is pure x (no yaw or roll: the build refuses those for a planar
+# occupant). The floor warp is not of the sled: it is a prescribed displacement of seat node 9
+# (aisle rail pitched 10 deg) and a released roll at the fittings, so it warps the seat (cushion
+# planes and belt anchors tilt and twist) while the occupants stay planar; the out-of-plane parts
+# of the cushion, belt and contact forces are carried by the planar joint as constraint forces
+# and do not reach the occupant's motion.
+title: CAMI A83-085 - SOM-TA validation with SOM-TA's 2-D occupants
+description: >
+  SOM-TA (DOT/FAA/CT-86/25) section 5 validation case as SOM-TA ran it: CAMI sled test A83-085
+  with three SOM-TA 2-D standard occupants (11 segments, arc-beam lumbar spine and neck) with lap
+  belts on the Simula-modified triple transport seat (26-node, 33-element FE model of SOM-TA
+  Figure 43, inversion-tube EAs at 1,400 and 2,800 lb), 16-point 9 g / 49 ft/s pulse, aisle-side
+  floor pitched down 10 deg before the test. Variant of deck.yaml (3-D occupants).
+units: english
+
+occupants:
+  # Initial position, SOM-TA figure 43 card "-16 -16 7 -16 60 32 Y" (gamma1 gamma2 gamma3 gamma4
+  # gamma5 X_H), read with SOM-TA 4.2 (digest §6.3): the 2-D angles are absolute pitches about +Y,
+  # 0 in the figure-2 reference posture, negative reclined.
+  # * gamma1 = gamma2 = -16: lower and upper torso reclined 16 deg, parallel to the 16.0 deg seat
+  #   back (nodes 3 -> 4): root pitch -16, lumbar spine straight (no bending).
+  # * gamma3 = +7: head forward 7 deg, i.e. the neck arc bent 7 - (-16) = 23 deg (neck: 23).
+  # * gamma4 = -16: upper arms parallel to the torso (shoulders 0).
+  # * gamma5 = 60: elbow included angle 60 deg (90 in the reference posture): elbows -30, as deck.yaml.
+  # * X_H = 32 in: SOM-TA 4.2 step 3 solves the hip-knee-heel triangle with the heel (foot) sphere
+  #   on the floor at X = X_H. From the hip joint (8.517, 18.103) in, L8 = 16.5 in, L9 = 18.0 in and
+  #   the foot centre at (32.0, 1.65) (radius 1.6 in, 0.05 in clear of the floor): thigh pitch
+  #   -0.48 deg (hips +15.52 from the pelvis), lower legs -22.83 deg (knees -22.35), knee joint at
+  #   (25.02, 18.24) in. The thighs then slope 4.9 deg below the 5.3 deg pan and press their
+  #   cylinder up to 0.37 in into the pan cushion's front overhang; settling relieves it.
+  #   (deck.yaml instead keeps the thighs on the pan and puts the heels at 27.5 in.)
+  # Placement (computed, as deck.yaml's): the lower-torso ellipsoid (a = 4.5 in along the body x,
+  # which at -16 deg is the back cushion's normal) touches the back-cushion face (4.496 in from the
+  # centre), the hip spheres (3.56 in, at 5.534 in below the pelvis centre along the body z in
+  # the 2-D file, 5.25 in the 3-D file) touch the unloaded pan-cushion face (3.55 in). The hip
+  # joint is where deck.yaml's is; the pelvis centre is 0.284 in higher up the back line:
+  # (6.99, y, 23.42) in. The upper torso, whose centre lies e2 - e1 = 0.5 in forward of the lower
+  # torso's along the spine (SOM-TA 2.2), starts 0.5 in off the back cushion and settles onto it.
+  # Settling under 1 g for 0.5 s then finds equilibrium, as deck.yaml's.
+  # Mid-planes: the seat-place centres y = -19.3, 0, 19.3 in (SOM-TA "-20?", 0, "20").
+  - name: aisle
+    model: somta-part572-50th-2d
+    place: 1
+    position:
+      pelvis: [6.99, -19.3, 23.42]
+      orientation: [0, -16, 0]
+      joints:
+        hip_left: 15.52
+        hip_right: 15.52
+        knee_left: -22.35
+        knee_right: -22.35
+        elbow_left: -30
+        elbow_right: -30
+        neck: 23
+    seating: {method: settle, duration: 0.5}
+  - name: center
+    model: somta-part572-50th-2d
+    place: 2
+    position:
+      pelvis: [6.99, 0.0, 23.42]
+      orientation: [0, -16, 0]
+      joints:
+        hip_left: 15.52
+        hip_right: 15.52
+        knee_left: -22.35
+        knee_right: -22.35
+        elbow_left: -30
+        elbow_right: -30
+        neck: 23
+    seating: {method: settle, duration: 0.5}
+  - name: window
+    model: somta-part572-50th-2d
+    place: 3
+    position:
+      pelvis: [6.99, 19.3, 23.42]
+      orientation: [0, -16, 0]
+      joints:
+        hip_left: 15.52
+        hip_right: 15.52
+        knee_left: -22.35
+        knee_right: -22.35
+        elbow_left: -30
+        elbow_right: -30
+        neck: 23
+    seating: {method: settle, duration: 0.5}
+
+seat: !include ../seats/cami-a83-085-seat.yaml
+
+surfaces:
+  # Seat pan and back of each place, carried by the FE seat nodes (SOM-TA per-occupant node sets,
+  # ordered P1..P4 so that (P2 - P1) x (P3 - P2) points toward the occupant). The surfaces are the
+  # rigid bases; the cushions are their zero-load thickness t0 = 2.40 in (both Figure 43 cushion
+  # cards read 2.40).
+  - {name: pan_aisle, kind: cushion, overhang: 3.0, seat_nodes: [7, 3, 1, 5], thickness: 2.40}
+  - {name: pan_center, kind: cushion, overhang: 3.0, seat_nodes: [16, 7, 5, 14], thickness: 2.40}
+  - {name: pan_window, kind: cushion, overhang: 3.0, seat_nodes: [25, 16, 14, 23], thickness: 2.40}
+  - {name: back_aisle, kind: cushion, seat_nodes: [3, 7, 8, 4], thickness: 2.40}
+  - {name: back_center, kind: cushion, seat_nodes: [7, 16, 17, 8], thickness: 2.40}
+  - {name: back_window, kind: cushion, seat_nodes: [16, 25, 26, 17], thickness: 2.40}
+  # Sled floor at the track plane z = 0, moving with the sled.
+  - name: floor
+    kind: floor
+    corners: [[-10, -40, 0], [60, -40, 0], [60, 40, 0]]
+  # ASSUMED: deck.yaml's footrest (SOM-TA's optional footrest surface, FF of figure 11, standing
+  # for the row-ahead's baggage bar: a 45 deg plate rising aft from the floor, 4 in high, facing
+  # aft; not described for A83-085), moved forward with the heels so the feet start as far from it
+  # as deck.yaml's do (1.07 in): deck.yaml's plate meets the floor at x = 33 in with the feet at
+  # 27.43 in; here the feet are at 32.0 in, so the plate meets the floor at 37.4 in. (Left at
+  # 33 in it would hold the feet 0.6 in inside it.)
+  - name: footrest
+    kind: footrest
+    corners: [[37.4, -40, 0], [37.4, 40, 0], [33.4, 40, 4]]
+
+contacts:
+  # Seat pan cushion: SOM-TA eq. 40 F = A(e^(b d) - 1) with damping C = (C0/(A b)) A b e^(b d)
+  # (eqs. 41-44), on the pelvis (hip spheres) and both thighs (SOM-TA FS1-FS3).
+  # Figure 43 cushion cards "?70. 0.50 2.40 1.5" and "760. .0150 2.40 3.10", read one cushion a
+  # card as (A lbf, b 1/in, t0 in, C0 lbf*s/in). ASSUMED: seat A = 170 lbf (the leading digit of
+  # "?70" is illegible; 170 lets the cushion carry the occupant's 0.85 W with about 1.3 in of its
+  # 2.4 in); back A = 760 lbf, b = 0.015 /in as printed (a soft, nearly linear back, 11.4 lbf/in).
+  # Friction on the pan and floor only (SOM-TA 2.4.1), slip speed 12 in/s (SOM-TA's 1 ft/s);
+  # ASSUMED coefficients 0.3 (cushion) and 0.5 (floor): not in the OCR.
+  - name: pan_aisle
+    bodies: [aisle.hip_left, aisle.hip_right, aisle.thigh_left, aisle.thigh_right]
+    surface: pan_aisle
+    law: &seat_cushion {type: exponential, A: 170, b: 0.50, C0: 1.5}
+    friction: &cushion_friction {coefficient: 0.3, slip_speed: 12}
+  - name: pan_center
+    bodies: [center.hip_left, center.hip_right, center.thigh_left, center.thigh_right]
+    surface: pan_center
+    law: *seat_cushion
+    friction: *cushion_friction
+  - name: pan_window
+    bodies: [window.hip_left, window.hip_right, window.thigh_left, window.thigh_right]
+    surface: pan_window
+    law: *seat_cushion
+    friction: *cushion_friction
+  # Back cushion (SOM-TA FB1, FB2): on the lower and upper torso.
+  - name: back_aisle
+    bodies: [aisle.lower_torso, aisle.upper_torso]
+    surface: back_aisle
+    law: &back_cushion {type: exponential, A: 760, b: 0.0150, C0: 3.10}
+  - name: back_center
+    bodies: [center.lower_torso, center.upper_torso]
+    surface: back_center
+    law: *back_cushion
+  - name: back_window
+    bodies: [window.lower_torso, window.upper_torso]
+    surface: back_window
+    law: *back_cushion
+  # Floor and footrest at the foot spheres (SOM-TA FF1, FF2). ASSUMED law: a stiff linear spring
+  # (2,000 lbf/in, damping 4 lbf*s/in, about 30 % of critical on a lower leg); SOM-TA's floor
+  # coefficients are not in the OCR.
+  - name: floor
+    bodies: [aisle.foot_left, aisle.foot_right, center.foot_left, center.foot_right, window.foot_left, window.foot_right]
+    surface: floor
+    law: &floor_law {type: linear, stiffness: 2000, damping: 4}
+    friction: {coefficient: 0.5, slip_speed: 12}
+  - name: footrest
+    bodies: [aisle.foot_left, aisle.foot_right, center.foot_left, center.foot_right, window.foot_left, window.foot_right]
+    surface: footrest
+    law: *floor_law
+  # Chest-knee contact (SOM-TA 5.3: exponential law with a viscous damper; its coefficients are
+  # not in the OCR). ASSUMED: A = 20 lbf, b = 1.5 /in (300 lbf at 1.7 in, 1,800 lbf at 3 in),
+  # C0 = 2 lbf*s/in. The thighs are included so the chest cannot pass through them above the
+  # knees. predict_impact records the time of first contact (SOM-TA: about 0.20 s).
+  - name: chest_knee_aisle
+    bodies: [aisle.upper_torso]
+    other: [aisle.knee_left, aisle.knee_right, aisle.thigh_left, aisle.thigh_right]
+    law: &chest_knee {type: exponential, A: 20, b: 1.5, C0: 2}
+    predict_impact: true
+  - name: chest_knee_center
+    bodies: [center.upper_torso]
+    other: [center.knee_left, center.knee_right, center.thigh_left, center.thigh_right]
+    law: *chest_knee
+    predict_impact: true
+  - name: chest_knee_window
+    bodies: [window.upper_torso]
+    other: [window.knee_left, window.knee_right, window.thigh_left, window.thigh_right]
+    law: *chest_knee
+    predict_impact: true
+
+belts:
+  # Lap belts anchored to the seat: Figure 43 anchor cards at X = 5.5, Z = 13.75 in. Y: aisle
+  # "-1?.0" and -11.4, centre "-F'" and 6.7, window 11.4 ("11.q") and 29. ASSUMED by symmetry:
+  # aisle -29.0 (mirror of the window's 29). ASSUMED centre +-7.9 instead of the listing's 6.7:
+  # the 3-D pelvis ellipsoid is 6.71 in wide each side, and an anchor laterally inside it gives
+  # the lap belt no wrap (zero load, seen in the first coupled run); 7.9 in is the inboard anchors'
+  # offset of the outer places (-11.4 + 19.3, 19.3 - 11.4). SOM-TA's 2-D occupant has no width.
+  # The 2-D file has the 3-D file's pelvis ellipsoid (6.71 in half-width), so the same centre anchors
+  # serve here; the belt's two halves act on the planar occupant through its plane.
+  # Each anchor rides
+  # the rear-tube node of the listing's lap-belt node pair (3, 7 / 7, 16 / 16, 25), so its load
+  # goes to the seat. Webbing (high confidence): 550, 1300, 2250 lb at 0.0403, 0.1048, 0.1613
+  # strain; slack 0 and 0.
+  - name: lap_aisle
+    occupant: aisle
+    type: lap
+    anchors:
+      lap_right: {position: [5.5, -29.0, 13.75], attached_to: "node:3"}
+      lap_left: {position: [5.5, -11.4, 13.75], attached_to: "node:7"}
+    webbing: &cami_webbing
+      loading: [[0, 0], [0.0403, 550], [0.1048, 1300], [0.1613, 2250]]
+      slack: 0
+  - name: lap_center
+    occupant: center
+    type: lap
+    anchors:
+      lap_right: {position: [5.5, -7.9, 13.75], attached_to: "node:7"}
+      lap_left: {position: [5.5, 7.9, 13.75], attached_to: "node:16"}
+    webbing: *cami_webbing
+  - name: lap_window
+    occupant: window
+    type: lap
+    anchors:
+      lap_right: {position: [5.5, 11.4, 13.75], attached_to: "node:16"}
+      lap_left: {position: [5.5, 29.0, 13.75], attached_to: "node:25"}
+    webbing: *cami_webbing
+
+pulse:
+  # Figure 43: initial velocity V_XA = 49 ft/s (the test: 9 g, 50 ft/s); the 16-point sled
+  # deceleration table (digest §7.4.1, medium confidence). Illegible entries read as the digest
+  # does: 0.00625 s "-3", 0.10833 s "-7.5", 0.1413 s "-7.2", "?17" = 0.197 s, 0.2208 s "-1.8",
+  # 0.264 s "0"; the 16th point is illegible and left out (the table holds zero after 0.264 s).
+  # The table's delta-v is 49.09 ft/s, so the sled stops.
+  initial_velocity: ["49 ft/s", 0, 0]
+  acceleration:
+    x:
+      x: [0, 0.00625, 0.0335, 0.0583, 0.0667, 0.092, 0.10833, 0.1333, 0.1413, 0.153, 0.178, 0.197, 0.201, 0.2208, 0.264]
+      y: [0, -3, -9.3, -8.6, -9.9, -6.5, -7.5, -6, -7.2, -7.8, -5.5, -5.3, -6.9, -1.8, 0]
+      y_unit: g
+
+solver:
+  # SOM-TA's card "-0.3 .001 .0001 ...": final time 0.3 s, steps between 0.1 and 1 ms.
+  t_end: 0.3
+  # Bogacki-Shampine 3(2): the seat caps the step at dt_max anyway, where a third-order pair with
+  # looser tolerances takes half of dopri5's evaluations; against dopri5 at half the step its peaks
+  # are as close as dopri5's at this one (docs/solver.md, "Integrators").
+  integrator: bs3
+  rtol: 1.0e-4
+  atol: 1.0e-6
+  dt: 1.0e-4
+  # The FE seat is solved at the accepted steps and stands still in between: a lag of one step
+  # that the error estimate does not see. 0.1 ms (SOM-TA's smallest step) converges it
+  # (docs/solver.md, "Seat coupling and the step"); 0.5 ms moves the strokes by 9 %.
+  dt_max: 1.0e-4
+
+output:
+  # Figure 43 asks for 8 frames at 0, 0.04, ..., 0.24, 0.30 s (40 ms apart, not 10 ms; the
+  # ".0005 .005" on the control card are step or print intervals). Snapshots here every 10 ms;
+  # the contact sheet uses SOM-TA's frame times (figure 45).
+  print_interval: 0.01
+  strip_times: [0, 0.04, 0.08, 0.12, 0.16, 0.20, 0.24, 0.30]
+  views:
+    - {name: left, preset: left}
+    - {name: right, preset: right}
+    - {name: front, preset: front}
+    - {name: oblique, preset: oblique, projection: perspective}
+
+criteria:
+  regulation: far25.562
+#=== file: ../seats/cami-a83-085-seat.yaml
+# The CAMI A83-085 triple-place transport seat, modified by Simula with inversion-tube energy
+# absorbers: the SOM-TA validation seat of Figures 42 and 43 (26 nodes, 33 beam elements,
+# 8 cross-sections). Decoded listing: /work/shared/digest/somta.md §7.4.1; this file transcribes
+# tests/fe/cami_a83_085_seat.h (the FE module's builder of the same seat) value for value.
+#
+# UNITS: english (in, lbf, psi, lbf*s^2/in^4). Include this file only from a deck with
+# `units: english`: its plain numbers take the including deck's default units.
+#
+# Axes: the sled frame S (x forward, y to the occupant's left, z up), origin on the floor at the
+# aft rear-leg fitting line (nodes 13 and 22 at x = 0). The aisle side is -y, the window side +y.
+# Occupant places (digest §7.4.1, medium confidence):
+#   place 1 (aisle):  pan nodes 3, 7 (rear) / 1, 5 (front);   back 3, 7 / 4, 8;   belt 3, 7
+#   place 2 (centre): pan nodes 7, 16 / 5, 14;                 back 7, 16 / 8, 17; belt 7, 16
+#   place 3 (window): pan nodes 16, 25 / 14, 23;               back 16, 25 / 17, 26; belt 16, 25
+# Floor fittings: 9 (front aisle), 13 (rear aisle), 18 (front window), 22 (rear window).
+#
+# Every value marked ASSUMED is illegible in the OCR or absent from the listing; docs/seat-fe.md
+# and docs/validation.md give the reasoning.
+type: fe
+name: CAMI A83-085 triple transport seat with inversion-tube EAs (SOM-TA Figure 43)
+coupling: quasi_static        # SOM-TA 3.1: massless seat in quasi-static equilibrium each step
+
+materials: !include cami-a83-085/materials.yaml
+sections: !include cami-a83-085/sections.yaml
+nodes: !include cami-a83-085/nodes.yaml
+elements: !include cami-a83-085/elements.yaml
+absorbers: !include cami-a83-085/absorbers.yaml
+
+supports:
+  # Listing codes X Y Z thX thY thZ with 1 = fixed, 0 = free, 2 = prescribed:
+  #   9: 1 1 2 0 1 0, Z prescribed -2.68 in;   13, 18, 22: 1 1 1 0 1 0.
+  # Roll (thX) and yaw (thZ) are free at the modified track fittings; pitch is released by the
+  # leg end releases. Floor warping (CAMI: aisle side pitched down 10 deg) = node 9 moved down
+  # 2.68 in = 15.21 tan 10 deg; the window-side 10 deg roll needs no displacement because the
+  # fittings release roll (SOM-TA 5.3).
+  # ASSUMED: the warp is applied over 0.1 s before t = 0 (the report says only "before the test";
+  # the builder ramps it over the first 1 ms instead).
+  - {node: 9, fixed: "111010", displacement: [0, 0, -2.68], warp_duration: 0.1}
+  - {node: 13, fixed: "111010"}
+  - {node: 18, fixed: "111010"}
+  - {node: 22, fixed: "111010"}
+#=== file: ../seats/cami-a83-085/materials.yaml
+# CAMI A83-085 seat (SOM-TA Figure 43): materials. Part of ../cami-a83-085-seat.yaml; english units
+# (in, lbf, psi, lbf*s^2/in^4) - include only from a deck with `units: english`.
+# Field order of the listing ASSUMED (density, E, sigma_y1, E*1, ?, sigma_y2, nu, ?, E*2),
+# digest §7.4.1. Densities check: 0.283/386 = 7.33e-4 and 0.1/386 = 2.59e-4 lbf*s^2/in^4.
+# G = E/(2(1 + nu)) with nu = 0.3 (steel) and 0.33 (aluminium), as the builder.
+# The yield data are kept as listed; the elements (elements.yaml) carry SOM-TA's flag 1, elastic,
+# so they use only E, G and the density.
+- name: 4130 steel
+  E: 30.0e6
+  G: 11.538e6
+  yield1: 70000
+  tangent1: 10.0e6
+  yield2: 90000
+  tangent2: 1.25e6
+  density: 7.324e-4
+- name: 2024-T3 Al
+  E: 10.0e6
+  G: 3.7594e6
+  yield1: 44600
+  tangent1: 4.9e5
+  yield2: 62000
+  tangent2: 0.41e6
+  density: 2.588e-4
+# Material 3 of the listing, the "fictitious" E/A material of beams 21 and 24. Their axial
+# behaviour is replaced by the absorbers below; with both ends' moments and end i's torque
+# released these beams carry nothing else, so this material only completes the element cards.
+# ASSUMED: density "?.25E-4" read 2.5e-4 (illegible leading digit); nu missing, 0.3 taken.
+- name: EA data (fictitious)
+  E: 10.0e6
+  G: 3.846e6
+  yield1: 41600
+  tangent1: 1.0e6
+  yield2: 90000
+  tangent2: 0.1e6
+  density: 2.5e-4
+#=== file: ../seats/cami-a83-085/sections.yaml
+# CAMI A83-085 seat (SOM-TA Figure 43): sections. Part of ../cami-a83-085-seat.yaml; english units
+# (in, lbf, psi, lbf*s^2/in^4) - include only from a deck with `units: english`.
+# 1, 2: forged seat-pan supports, general sections from the listed A, J, Iy, Iz; extreme fibres
+# from their plate points. ASSUMED: section 1 J = 0.0144 (OCR ".01?4"), Iz = Iy (Iz illegible).
+- {name: pan support front, shape: general, area: 0.490, Iy: 0.0265, Iz: 0.0265, J: 0.0144, cy: 0.513, cz: 0.455}
+- {name: pan support rear, shape: general, area: 0.6085, Iy: 0.0873, Iz: 0.0366, J: 0.0676, cy: 0.445, cz: 0.455}
+# 3: 1.75 in OD x 0.065 tube (front and rear tubes, back posts and top tube). Check: A = 2 pi r t
+# = 0.344, I = pi r^3 t = 0.122 (listing .3314, .122). Local buckling with K = 0.5 (FE header).
+- {name: 1.75 x 0.065 tube, shape: tube, diameter: 1.75, thickness: 0.065, local_buckling: true}
+# 4, 5, 8: square tubes from the listed plate points (mid-lines 0.75, 1.49, 1.49 in); their
+# areas match the listing (0.105, 0.054, 0.0268). 5 and 8 are the EA tubes (ASSUMED square).
+# The builder also applies local buckling to rectangular tubes (circumscribing diameter); the
+# deck offers it for round tubes only, so these sections do not buckle here.
+- {name: 0.75 sq x 0.035 rear leg, shape: rect_tube, width: 0.785, depth: 0.785, thickness: 0.035}
+- {name: window EA tube, shape: rect_tube, width: 1.499, depth: 1.499, thickness: 0.009}
+# 6, 7: formed-sheet front legs as closed rectangles of the listed points (mid-lines
+# 1.82 x 1.57 and 2.616 x 1.57 in; A matches .1695, .2093). ASSUMED: section 6 y half-width 0.91.
+- {name: front leg lower, shape: rect_tube, width: 1.845, depth: 1.595, thickness: 0.025}
+- {name: front leg upper, shape: rect_tube, width: 2.641, depth: 1.595, thickness: 0.025}
+- {name: aisle EA tube, shape: rect_tube, width: 1.4945, depth: 1.4945, thickness: 0.0045}
+#=== file: ../seats/cami-a83-085/nodes.yaml
+# CAMI A83-085 seat (SOM-TA Figure 43): nodes. Part of ../cami-a83-085-seat.yaml; english units
+# (in, lbf, psi, lbf*s^2/in^4) - include only from a deck with `units: english`.
+- {id: 1, position: [15.21, -29.0, 12.75]}
+- {id: 2, position: [8.71, -29.0, 12.00]}
+- {id: 3, position: [3.2, -29.0, 11.63]}
+- {id: 4, position: [-4.65, -29.0, 39.0]}
+- {id: 5, position: [15.21, -9.6, 12.75]}
+- {id: 6, position: [8.71, -9.6, 12.00]}
+- {id: 7, position: [3.2, -9.6, 11.63]}
+- {id: 8, position: [-4.65, -9.6, 39.0]}
+# ASSUMED: node 9 X = 15.21 (OCR "11,21"), fixed by the warp check 15.21 tan 10 deg = 2.68 in.
+- {id: 9, position: [15.21, -14.06, 0.0]}
+- {id: 10, position: [15.21, -14.06, 6.63]}
+- {id: 11, position: [15.21, -14.06, 12.75]}
+- {id: 12, position: [3.2, -14.06, 11.63]}
+- {id: 13, position: [0.0, -14.06, 0.0]}
+- {id: 14, position: [15.21, 9.6, 12.75]}
+- {id: 15, position: [8.71, 9.6, 12.00]}
+- {id: 16, position: [3.2, 9.6, 11.63]}
+- {id: 17, position: [-4.65, 9.6, 39.0]}
+- {id: 18, position: [15.21, 6.72, 0.0]}
+- {id: 19, position: [15.21, 6.72, 6.63]}
+- {id: 20, position: [15.21, 6.72, 12.75]}
+- {id: 21, position: [3.2, 6.72, 11.63]}
+- {id: 22, position: [0.0, 6.72, 0.0]}
+- {id: 23, position: [15.21, 29.0, 12.75]}
+- {id: 24, position: [8.71, 29.0, 12.0]}
+- {id: 25, position: [3.2, 29.0, 11.63]}
+- {id: 26, position: [-4.65, 29.0, 39.0]}
+#=== file: ../seats/cami-a83-085/elements.yaml
+# CAMI A83-085 seat (SOM-TA Figure 43): elements. Part of ../cami-a83-085-seat.yaml; english units
+# (in, lbf, psi, lbf*s^2/in^4) - include only from a deck with `units: english`.
+# Release codes: six per end, 1 = released (Fx Fy Fz Mx My Mz). Elements not listed with
+# releases are rigidly connected.
+# `elastic: true` is the listing's element flag 1: SOM-TA 5.3 ran every element but the two EAs
+# (flag 0) elastic, whatever the material cards say. With the trilinear data active instead, the
+# warp alone yields the rear legs and the front tube and the seat collapses at t = 0.28 s
+# (docs/validation.md, "Plastic seat").
+# Forged pan supports (front half section 1, rear half section 2), aluminium.
+- {id: 1, nodes: [1, 2], section: pan support front, material: 2024-T3 Al, elastic: true, reference_node: 5}
+- {id: 2, nodes: [2, 3], section: pan support rear, material: 2024-T3 Al, elastic: true, reference_node: 6}   # ASSUMED ref 6 (OCR "6?")
+- {id: 3, nodes: [5, 6], section: pan support front, material: 2024-T3 Al, elastic: true, reference_node: 11}
+- {id: 4, nodes: [6, 7], section: pan support rear, material: 2024-T3 Al, elastic: true, reference_node: 15}
+- {id: 5, nodes: [14, 15], section: pan support front, material: 2024-T3 Al, elastic: true, reference_node: 20}
+- {id: 6, nodes: [15, 16], section: pan support rear, material: 2024-T3 Al, elastic: true, reference_node: 24}
+- {id: 7, nodes: [23, 24], section: pan support front, material: 2024-T3 Al, elastic: true, reference_node: 20}
+- {id: 8, nodes: [24, 25], section: pan support rear, material: 2024-T3 Al, elastic: true, reference_node: 15}
+# Rear tube (9-13) and front tube (14-18).
+- {id: 9, nodes: [3, 12], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 1}
+- {id: 10, nodes: [12, 7], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 5}
+- {id: 11, nodes: [7, 21], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 11}
+- {id: 12, nodes: [21, 16], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 14}
+- {id: 13, nodes: [16, 25], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 20}
+- {id: 14, nodes: [1, 11], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 3}
+- {id: 15, nodes: [11, 5], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 7}
+- {id: 16, nodes: [5, 20], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 12}
+- {id: 17, nodes: [20, 14], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 16}
+- {id: 18, nodes: [14, 23], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 21}
+# Rear legs, pinned (My released) at both ends.
+- {id: 19, nodes: [12, 13], section: 0.75 sq x 0.035 rear leg, material: 2024-T3 Al, elastic: true, reference_node: 16, release_i: "000010", release_j: "000010"}
+- {id: 20, nodes: [21, 22], section: 0.75 sq x 0.035 rear leg, material: 2024-T3 Al, elastic: true, reference_node: 25, release_i: "000010", release_j: "000010"}
+# 21: aisle EA (diagonal, front floor fitting 9 to rear tube 12): ball at the floor, My and Mz
+# released at the rear tube. Its axial law is absorber 21 below.
+- {id: 21, nodes: [9, 12], section: aisle EA tube, material: EA data (fictitious), reference_node: 18, release_i: "000111", release_j: "000011"}
+# Aisle front leg, steel: pinned at the floor (22) and at the front tube (23).
+- {id: 22, nodes: [9, 10], section: front leg lower, material: 4130 steel, elastic: true, reference_node: 18, release_i: "000010"}
+- {id: 23, nodes: [10, 11], section: front leg upper, material: 4130 steel, elastic: true, reference_node: 19, release_j: "000010"}   # ASSUMED ref 19 (OCR "?")
+# 24: window EA (18 to 21), same releases as 21. Its axial law is absorber 24 below.
+- {id: 24, nodes: [18, 21], section: window EA tube, material: EA data (fictitious), reference_node: 9, release_i: "000111", release_j: "000011"}
+# Window front leg.
+- {id: 25, nodes: [18, 19], section: front leg lower, material: 4130 steel, elastic: true, reference_node: 9, release_i: "000010"}
+- {id: 26, nodes: [19, 20], section: front leg upper, material: 4130 steel, elastic: true, reference_node: 10, release_j: "000010"}
+# Seat-back posts (27-30) and top tube (31-33).
+- {id: 27, nodes: [3, 4], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 7}
+- {id: 28, nodes: [7, 8], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 12}
+- {id: 29, nodes: [16, 17], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 21}
+- {id: 30, nodes: [25, 26], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 21}
+- {id: 31, nodes: [4, 8], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 3}
+- {id: 32, nodes: [8, 17], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 7}
+- {id: 33, nodes: [17, 26], section: 1.75 x 0.065 tube, material: 2024-T3 Al, elastic: true, reference_node: 16}
+#=== file: ../seats/cami-a83-085/absorbers.yaml
+# CAMI A83-085 seat (SOM-TA Figure 43): absorbers. Part of ../cami-a83-085-seat.yaml; english units
+# (in, lbf, psi, lbf*s^2/in^4) - include only from a deck with `units: english`.
+# The compressive inversion-tube EAs replacing the diagonal braces (SOM-TA 5.1): window side
+# strokes at 2,800 lb (two tubes), aisle side at 1,400 lb; both sections then carry
+# 1400/0.02682 = 2800/0.05364 = 52.2 ksi. Elastic slope E*A/L of the fictitious material:
+# E = 10e6 psi, L = |node 9 - node 12| = 16.72 in; A = 0.02682 in^2 -> 16,041 lb/in,
+# A = 0.05364 in^2 -> 32,083 lb/in.
+# ASSUMED: while stroking the load rises with 1 % of the elastic slope (the fictitious
+# material's E*2/E = 0.1e6/10e6); a flat plateau would make the massless seat a mechanism once
+# both EAs stroke. No bottoming stroke is given by the source (none set).
+- {element: 21, type: constant, load: 1400, stiffness: 16041, stroke_hardening: 0.01}
+- {element: 24, type: constant, load: 2800, stiffness: 32083, stroke_hardening: 0.01}
