@@ -22,6 +22,9 @@ packages=(
   libxml2-utils             # xmllint: report tests check the HTML is well formed
   calculix-ccx              # an independent FE code the beam tests compare with
   chromium                  # headless browser: the report test screenshots report.html
+  clang                     # scripts/fuzz.sh: libFuzzer needs clang (clang 14 on Debian 12)
+  libclang-rt-14-dev        # libFuzzer and clang's ASan/UBSan runtimes (libclang_rt.fuzzer-x86_64.a);
+                            # clang only recommends it, and --no-install-recommends skips it
 )
 
 missing=()
