@@ -29,8 +29,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           std::abort();
         }
     }
-  } catch (const sim::InputError&) {
-    // the documented answer to a bad file
+  } catch (const sim::InputError& e) {
+    // the documented answer to a bad file; SEATSIM_FUZZ_VERBOSE=1 shows it
+    if (std::getenv("SEATSIM_FUZZ_VERBOSE")) std::fprintf(stderr, "csv_fuzz: %s\n", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "csv_fuzz: exception other than sim::InputError escaped: %s\n", e.what());
     std::abort();

@@ -24,8 +24,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const sim::DeckSpec spec = sim::load_deck(scratch / "deck" / "deck.yaml");
     const sim::solver::Model model = sim::solver::build_model(spec);
     (void)model;
-  } catch (const sim::InputError&) {
-    // the documented answer to a bad deck
+  } catch (const sim::InputError& e) {
+    // the documented answer to a bad deck; SEATSIM_FUZZ_VERBOSE=1 shows it
+    if (std::getenv("SEATSIM_FUZZ_VERBOSE")) std::fprintf(stderr, "deck_fuzz: %s\n", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "deck_fuzz: exception other than sim::InputError escaped: %s\n", e.what());
     std::abort();

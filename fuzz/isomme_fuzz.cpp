@@ -40,8 +40,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           std::abort();
         }
     }
-  } catch (const sim::InputError&) {
-    // the documented answer to a bad data set
+  } catch (const sim::InputError& e) {
+    // the documented answer to a bad data set; SEATSIM_FUZZ_VERBOSE=1 shows it
+    if (std::getenv("SEATSIM_FUZZ_VERBOSE")) std::fprintf(stderr, "isomme_fuzz: %s\n", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isomme_fuzz: exception other than sim::InputError escaped: %s\n", e.what());
     std::abort();
