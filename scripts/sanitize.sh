@@ -24,7 +24,8 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
   -DSEATSIM_BUILD_BENCH=OFF > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
 nice -n 10 cmake --build build-asan -j"$jobs" >> build-asan.log 2>&1 || { tail -50 build-asan.log; exit 1; }
-echo "seatsim: sanitized build took $((SECONDS - start)) s"
+echo "seatsim: sanitized build took $((SECONDS - start)) s (CPU time of this script and its children so far:)"
+times
 
 # Every report is fatal (halt_on_error, abort_on_error turn it into a failing exit status).
 # detect_leaks stays on; the few leaks that are not ours are listed, with the reason, in
@@ -36,5 +37,6 @@ export LSAN_OPTIONS="suppressions=$root/scripts/lsan-suppressions.txt:print_supp
 start=$SECONDS
 status=0
 (cd build-asan && ctest --output-on-failure -j"$jobs" --timeout 1800 "$@") || status=$?
-echo "seatsim: sanitized suite took $((SECONDS - start)) s"
+echo "seatsim: sanitized suite took $((SECONDS - start)) s (CPU time, build and suite:)"
+times
 exit $status
