@@ -316,7 +316,9 @@ struct GlRenderer::Impl {
 
   bool layer_holds(const StaticLayer& layer, const Eigen::Matrix4f& vp, Rgba background) const {
     return layer_valid && layer_lines.size() == layer.lines.size() &&
-           std::memcmp(layer_lines.data(), layer.lines.data(), layer.lines.size() * sizeof(Vertex)) == 0 &&
+           // An empty vector's data() may be null, which memcmp must not get even for 0 bytes.
+           (layer.lines.empty() ||
+            std::memcmp(layer_lines.data(), layer.lines.data(), layer.lines.size() * sizeof(Vertex)) == 0) &&
            layer_view_projection == vp && std::memcmp(&layer_background, &background, sizeof background) == 0;
   }
 
