@@ -60,8 +60,9 @@ TEST(OutputFolder, ASecondRunReplacesTheFirstOnesFiles) {
   ASSERT_TRUE(fs::exists(out / "manifest.json"));
   ASSERT_EQ(cli_test::run({"run", small_deck(dir, "second").string(), "-o", out.string(), "-q"}).exit_code, 0);
   for (const std::string& f : files_below(out)) EXPECT_EQ(f.find("first"), std::string::npos) << f << " is the first run's";
-  for (const auto& f : manifest(out)["files"]) EXPECT_EQ(f.get<std::string>().find("first"), std::string::npos);
-  EXPECT_TRUE(manifest(out)["kept"].empty());
+  const nlohmann::json m = manifest(out);  // kept: a range-for over a temporary's member would dangle
+  for (const auto& f : m["files"]) EXPECT_EQ(f.get<std::string>().find("first"), std::string::npos);
+  EXPECT_TRUE(m["kept"].empty());
   if (fs::exists(out / "frames" / "second")) {  // built with OSMesa
     const std::string html = read_text(out / "report.html");
     EXPECT_EQ(html.find("frame_first_"), std::string::npos);
