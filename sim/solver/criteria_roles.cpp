@@ -90,6 +90,7 @@ void for_each_mapping(const std::vector<TestDataSpec>& specs, const std::string&
 }  // namespace
 
 void check_test_data(const std::vector<TestDataSpec>& specs, const std::string& deck_file, const Model& m) {
+  if (specs.empty()) return;  // every build_model comes here: declare the channels only when needed
   Recording declared;
   const Recorder recorder(m, declared);  // declares every channel the run will have
   for_each_mapping(specs, deck_file, declared, [](const TestSignal&, const std::string&, const TestDataSpec&) {});
