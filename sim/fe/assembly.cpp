@@ -100,10 +100,21 @@ Eigen::Vector3d beam_end_position(const SeatModel& m, const SeatState& s, int e,
 
 namespace {
 
+// A ruptured beam carries nothing; its trial stresses are cleared so that what reads the trial
+// (the structure envelope, the snapshot) sees an unloaded element, not the state it broke in.
+void clear_open_beam(SeatState& s, int e) {
+  BeamTrial& trial = s.ws.beam_trial[e];
+  for (std::vector<double>& stress : trial.stress) std::fill(stress.begin(), stress.end(), 0.0);
+  trial.end_force_W.setZero();
+}
+
 void assemble_all(const SeatModel& m, SeatState& s, bool want_tangent, bool elastic_tangent) {
   s.ws.f_int.setZero(m.ndof());
   if (want_tangent) s.ws.K.setZero(m.ndof(), m.ndof());
-  for (int e = 0; e < m.nbeam; ++e) assemble_beam(m, s, e, want_tangent, elastic_tangent);
+  for (int e = 0; e < m.nbeam; ++e) {
+    if (s.beam_open[e]) clear_open_beam(s, e);
+    else assemble_beam(m, s, e, want_tangent, elastic_tangent);
+  }
   for (int a = 0; a < m.nabsorber; ++a) assemble_absorber(m, s, a, want_tangent, elastic_tangent);
 }
 
@@ -113,8 +124,52 @@ void assemble(const SeatModel& m, SeatState& s, bool want_tangent) { assemble_al
 
 void assemble_elastic_tangent(const SeatModel& m, SeatState& s) { assemble_all(m, s, true, true); }
 
-void commit(const SeatModel& m, SeatState& s) {
+namespace {
+
+// Marks the free DoFs that no intact element stiffens any more (rupture.h): rotations of a node
+// without an intact beam, translations of a node without an intact beam or absorber.
+void update_held_dofs(const SeatModel& m, SeatState& s) {
+  std::vector<char> has_beam(m.nnode, 0), has_element(m.nnode, 0);
+  for (int e = 0; e < m.nbeam; ++e)
+    if (!s.beam_open[e])
+      for (int n : m.beam_node[e]) has_beam[n] = has_element[n] = 1;
+  for (const auto& nodes : m.absorber_node)
+    for (int n : nodes) has_element[n] = 1;
+  for (int d : m.free_dof) s.dof_held[d] = !(d % 6 < 3 ? has_element[d / 6] : has_beam[d / 6]);
+}
+
+// The committed state against the rupture laws: opens the one beam furthest past its law (the
+// first in element order on a tie). One a commit: the load it carried redistributes before the
+// next is judged (the quasi-static solvers re-solve the same load; rupture.h).
+void open_worst_rupture(const SeatModel& m, SeatState& s, double time) {
+  if (m.beam_rupture.empty()) return;
+  std::optional<Rupture> worst;
   for (int e = 0; e < m.nbeam; ++e) {
+    if (s.beam_open[e] || !m.beam_rupture[e].any()) continue;
+    const BeamResult& r = s.beam_result[e];
+    std::optional<Rupture> rupture =
+        check_rupture(m.beam_rupture[e], m.section[m.beam_section[e]], m.material[m.beam_material[e]],
+                      s.ws.beam_trial[e], {r.end_i_E.head<3>(), r.end_j_E.head<3>()});
+    if (!rupture || (worst && rupture->value / rupture->limit <= worst->value / worst->limit)) continue;
+    worst = rupture;
+    worst->beam = e;
+  }
+  if (!worst) return;
+  worst->time = time;
+  s.beam_open[worst->beam] = 1;
+  s.ruptures.push_back(*worst);
+  s.ws.factor.valid = false;  // the tangent had the element in it
+  update_held_dofs(m, s);
+}
+
+}  // namespace
+
+void commit(const SeatModel& m, SeatState& s, double time) {
+  for (int e = 0; e < m.nbeam; ++e) {
+    if (s.beam_open[e]) {
+      s.beam_result[e] = BeamResult{};
+      continue;
+    }
     BeamTrial& t = s.ws.beam_trial[e];
     BeamHistory& h = s.beam_history[e];
     BeamResult& r = s.beam_result[e];
@@ -142,6 +197,7 @@ void commit(const SeatModel& m, SeatState& s) {
     s.absorber_stroke[a] = s.ws.absorber_trial[a];
     s.absorber_force[a] = s.ws.absorber_trial_force[a];
   }
+  open_worst_rupture(m, s, time);
 }
 
 void apply_increment(const SeatModel& m, SeatState& s, const Eigen::VectorXd& delta) {

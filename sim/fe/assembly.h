@@ -15,8 +15,9 @@ void assemble(const SeatModel& model, SeatState& state, bool want_tangent);
 void assemble_elastic_tangent(const SeatModel& model, SeatState& state);
 
 // Trial element states of the last assemble() -> committed history; fills beam_result and
-// absorber_force, then applies local buckling (eq. 77) to the committed radial scales.
-void commit(const SeatModel& model, SeatState& state);
+// absorber_force, then applies local buckling (eq. 77) to the committed radial scales and the
+// rupture laws (rupture.h): a beam reaching its law opens, recorded in state.ruptures at `time`.
+void commit(const SeatModel& model, SeatState& state, double time);
 
 // Current position of the end of beam e at its node `end` (0: i, 1: j), offsets included.
 Eigen::Vector3d beam_end_position(const SeatModel& model, const SeatState& state, int e, int end);

@@ -98,7 +98,7 @@ void step_explicit_coupled(const SeatModel& m, SeatState& s, double dt,
     if (k < 3) s.node_v_W[node](k) += 0.5 * dt * s.node_a_W[node](k);
     else s.node_w_W[node](k - 3) += 0.5 * dt * s.node_alpha_W[node](k - 3);
   }
-  commit(m, s);
+  commit(m, s, t1);
   s.reaction = s.ws.f_int - f_ext;
   for (int d : m.free_dof) s.reaction(d) = 0.0;
   s.external_load = f_ext;

@@ -47,6 +47,16 @@ Eigen::Matrix3d element_frame(const Eigen::Vector3d& x_axis, const Eigen::Vector
   return R;
 }
 
+void validate_rupture(const RuptureLaw& law, const std::string& owner) {
+  if (law.strain && !(*law.strain > 0.0)) fail(owner + ": the rupture strain must be positive");
+  if (law.stress && !(*law.stress > 0.0)) fail(owner + ": the rupture stress must be positive");
+  for (int end = 0; end < 2; ++end) {
+    const std::optional<FittingLaw>& f = law.fitting[end];
+    if (f && !(f->allowable_load > 0.0)) fail(owner + ": the fitting's allowable load must be positive");
+    if (f && !(f->fitting_factor >= 1.0)) fail(owner + ": the fitting factor must be at least 1");
+  }
+}
+
 void add_beams(const SeatSpec& spec, const IdMap& nodes, const IdMap& sections, const IdMap& materials, SeatModel& m) {
   IdMap ids("element");
   for (const BeamSpec& b : spec.beams) {
@@ -81,8 +91,12 @@ void add_beams(const SeatSpec& spec, const IdMap& nodes, const IdMap& sections, 
       m.beam_elastic.push_back(elastic_basic(m.section[sec], m.material[mat], length, m.beam_release.back()));
     else
       m.beam_elastic.push_back(std::nullopt);
+    validate_rupture(b.rupture, owner);
+    m.beam_rupture.push_back(b.rupture);
     ++m.nbeam;
   }
+  const auto breaks = [](const RuptureLaw& law) { return law.any(); };
+  if (std::none_of(m.beam_rupture.begin(), m.beam_rupture.end(), breaks)) m.beam_rupture.clear();
 }
 
 void add_absorbers(const SeatSpec& spec, const IdMap& nodes, SeatModel& m) {

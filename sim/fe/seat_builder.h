@@ -41,6 +41,7 @@ struct BeamSpec {
   EndReleases release_i{}, release_j{};  // (Fx Fy Fz Mx My Mz), true = released
   Eigen::Vector3d offset_i_W = Eigen::Vector3d::Zero();  // node → element end, m (rigid arm, eq. 66)
   Eigen::Vector3d offset_j_W = Eigen::Vector3d::Zero();
+  RuptureLaw rupture;  // none by default: the element never breaks (rupture.h)
 };
 
 struct AbsorberSpec {

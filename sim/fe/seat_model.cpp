@@ -28,6 +28,8 @@ SeatState initial_state(const SeatModel& m) {
   for (int e = 0; e < m.nbeam; ++e)
     s.beam_history.push_back(initial_beam_history(m.section[m.beam_section[e]], static_cast<int>(m.beam_release[e].cols())));
   s.absorber_stroke.assign(m.nabsorber, 0.0);
+  s.beam_open.assign(m.nbeam, 0);
+  s.dof_held.assign(m.ndof(), 0);
   s.beam_result.assign(m.nbeam, BeamResult{});
   s.absorber_force.assign(m.nabsorber, 0.0);
   s.reaction = Eigen::VectorXd::Zero(m.ndof());
@@ -42,8 +44,9 @@ SeatState initial_state(const SeatModel& m) {
 }
 
 SeatCheckpoint checkpoint(const SeatState& s) {
-  return {s.time,           s.node_u_W,       s.node_R_W,      s.prescribed_rotation, s.beam_history, s.absorber_stroke,
-          s.beam_result,    s.absorber_force, s.reaction,      s.external_load,       s.user_load};
+  return {s.time,          s.node_u_W,      s.node_R_W,      s.prescribed_rotation, s.beam_history,
+          s.absorber_stroke, s.beam_open,    s.ruptures,      s.dof_held,            s.beam_result,
+          s.absorber_force, s.reaction,      s.external_load, s.user_load};
 }
 
 void restore(const SeatCheckpoint& c, SeatState& s) {
@@ -53,6 +56,9 @@ void restore(const SeatCheckpoint& c, SeatState& s) {
   s.prescribed_rotation = c.prescribed_rotation;
   s.beam_history = c.beam_history;
   s.absorber_stroke = c.absorber_stroke;
+  s.beam_open = c.beam_open;
+  s.ruptures = c.ruptures;
+  s.dof_held = c.dof_held;
   s.beam_result = c.beam_result;
   s.absorber_force = c.absorber_force;
   s.reaction = c.reaction;

@@ -17,6 +17,7 @@
 #include "sim/fe/absorber.h"
 #include "sim/fe/beam_element.h"
 #include "sim/fe/material.h"
+#include "sim/fe/rupture.h"
 #include "sim/fe/section.h"
 
 namespace sim::fe {
@@ -50,6 +51,7 @@ struct SeatModel {
   // (nbeam, or empty) precomputed linear basic response of the elements it applies to
   // (basic_response_is_linear); the others integrate their sections at every evaluation.
   std::vector<std::optional<ElasticBasic>> beam_elastic;
+  std::vector<RuptureLaw> beam_rupture;         // (nbeam, or empty: no element can break) rupture.h
   bool local_buckling = true;                    // eq. 77 on thin tubes
   double buckling_exponent = 0.5;                // K of eq. 77
 
@@ -132,6 +134,11 @@ struct SeatState {
   // History (committed).
   std::vector<BeamHistory> beam_history;  // (nbeam)
   std::vector<double> absorber_stroke;    // (nabsorber) m
+  // Ruptures (rupture.h): the beams opened so far, in the order they broke, and the DoFs a
+  // quasi-static solve holds because they lost every element that stiffened them.
+  std::vector<char> beam_open;            // (nbeam) 1: ruptured, carries nothing
+  std::vector<Rupture> ruptures;
+  std::vector<char> dof_held;             // (6·nnode) 1: held by the quasi-static solvers
   // Results (filled by commit).
   std::vector<BeamResult> beam_result;    // (nbeam)
   std::vector<double> absorber_force;     // (nabsorber) N, tension positive
@@ -154,6 +161,9 @@ struct SeatCheckpoint {
   std::vector<double> prescribed_rotation;
   std::vector<BeamHistory> beam_history;
   std::vector<double> absorber_stroke;
+  std::vector<char> beam_open;
+  std::vector<Rupture> ruptures;
+  std::vector<char> dof_held;
   std::vector<BeamResult> beam_result;
   std::vector<double> absorber_force;
   Eigen::VectorXd reaction, external_load, user_load;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/core/error.h"
+#include "sim/core/number_text.h"
 #include "sim/fe/assembly.h"
 #include "sim/fe/rotation.h"
 
@@ -49,9 +50,11 @@ void impose_supports(const SeatModel& m, SeatState& s, double time) {
   }
 }
 
-Eigen::VectorXd gather_free(const SeatModel& m, const Eigen::VectorXd& full) {
+// The free DoFs of a full vector (a residual or a load: the right-hand side of a solve). A held
+// DoF (rupture.h) gets 0, so that with its identity row in K_T it does not move.
+Eigen::VectorXd gather_free(const SeatModel& m, const SeatState& s, const Eigen::VectorXd& full) {
   Eigen::VectorXd v(m.free_dof.size());
-  for (size_t i = 0; i < m.free_dof.size(); ++i) v(i) = full(m.free_dof[i]);
+  for (size_t i = 0; i < m.free_dof.size(); ++i) v(i) = s.dof_held[m.free_dof[i]] ? 0.0 : full(m.free_dof[i]);
   return v;
 }
 
@@ -91,8 +94,12 @@ void factorise(const SeatModel& m, SeatState& s) {
   if (!s.ws.factor.analysed) build_pattern(m, s);
   Eigen::SparseMatrix<double>& K = s.ws.K_free;
   for (int col = 0; col < K.outerSize(); ++col)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it)
-      it.valueRef() = s.ws.K(m.free_dof[it.row()], m.free_dof[col]);
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it) {
+      const int row_dof = m.free_dof[it.row()], col_dof = m.free_dof[col];
+      // A held DoF's row and column are the identity's: nothing stiffens it after a rupture.
+      if (s.dof_held[row_dof] || s.dof_held[col_dof]) it.valueRef() = it.row() == col ? 1.0 : 0.0;
+      else it.valueRef() = s.ws.K(row_dof, col_dof);
+    }
   s.ws.factor.lu.factorize(K);
   s.ws.factor.valid = s.ws.factor.lu.info() == Eigen::Success;
   ++s.tangent_factorisations;
@@ -123,6 +130,7 @@ double residual_floor(const SeatModel& m, const SeatState& s) {
     }
   };
   for (int e = 0; e < m.nbeam; ++e) {
+    if (s.beam_open[e]) continue;  // a ruptured beam carries nothing
     const Section& section = m.section[m.beam_section[e]];
     const Material& material = m.material[m.beam_material[e]];
     const double l = m.beam_length0[e], EI = material.E * std::max(section.Iy, section.Iz);
@@ -160,11 +168,16 @@ struct StepLoad {
   const ConfigurationLoad* load = nullptr;
   Eigen::MatrixXd* stiffness = nullptr;  // −∂L/∂u (ndof × ndof), empty for a constant load
   double floor = 0.0;                     // residual_floor at the step's start
+  // Predict with the elastic tangent: the step releases a ruptured element's load, so the
+  // structure unloads, and points sitting on their yield surface would give the plastic slope.
+  bool elastic_predictor = false;
 };
 
 // Internal force into state.ws (and the tangent K_T − factor·∂L/∂u when want_tangent); returns F^E.
-Eigen::VectorXd assemble_step(const SeatModel& m, SeatState& s, const StepLoad& load, bool want_tangent) {
-  assemble(m, s, want_tangent);
+Eigen::VectorXd assemble_step(const SeatModel& m, SeatState& s, const StepLoad& load, bool want_tangent,
+                              bool elastic_tangent = false) {
+  if (want_tangent && elastic_tangent) assemble_elastic_tangent(m, s);
+  else assemble(m, s, want_tangent);
   if (want_tangent && load.stiffness->size() > 0) s.ws.K += load.factor * *load.stiffness;
   return load.fixed + load.factor * load.load->evaluate(s);
 }
@@ -212,7 +225,7 @@ bool newton_load(const SeatModel& m, SeatState& s, const StepLoad& load, const S
   auto wants_tangent = [&](int iter) { return !o.reuse_tangent || !s.ws.factor.valid || iter >= 4; };
   bool have_tangent = wants_tangent(0);
   *f_ext = assemble_step(m, s, load, have_tangent);
-  Eigen::VectorXd residual = gather_free(m, *f_ext - s.ws.f_int);
+  Eigen::VectorXd residual = gather_free(m, s, *f_ext - s.ws.f_int);
   for (int iter = 0; iter < o.max_iterations; ++iter) {
     if (converged(residual, *f_ext, s.ws.f_int, o, load.floor, load.load->tolerance)) return true;
     if (wants_tangent(iter)) {
@@ -234,7 +247,7 @@ bool newton_load(const SeatModel& m, SeatState& s, const StepLoad& load, const S
       apply_increment(m, s, scatter_free(m, step * delta));
       have_tangent = wants_tangent(iter + 1);
       *f_ext = assemble_step(m, s, load, have_tangent);
-      residual = gather_free(m, *f_ext - s.ws.f_int);
+      residual = gather_free(m, s, *f_ext - s.ws.f_int);
       // Accept when |r| fell by step/2 (sufficient decrease; a zig-zag across plastic kinks fails it).
       if (residual.norm() <= (1.0 - 0.5 * step) * r0 || cut == 4 || !residual.allFinite()) break;
       restore(before, s);
@@ -245,11 +258,19 @@ bool newton_load(const SeatModel& m, SeatState& s, const StepLoad& load, const S
   return false;
 }
 
-void finish(const SeatModel& m, SeatState& s, const Eigen::VectorXd& f_ext) {
-  commit(m, s);
+void finish(const SeatModel& m, SeatState& s, const Eigen::VectorXd& f_ext, double time) {
+  commit(m, s, time);
   s.reaction = s.ws.f_int - f_ext;
   for (int d : m.free_dof) s.reaction(d) = 0.0;
   s.external_load = f_ext;
+}
+
+// The body a divergence names: the seat, and the rupture that may have left it a mechanism.
+std::string seat_failing(const SeatModel& m, const SeatState& s) {
+  if (s.ruptures.empty()) return "seat FE";
+  const Rupture& last = s.ruptures.back();
+  return "seat FE after the rupture of element " + std::to_string(m.beam_id[last.beam]) + " at t = " +
+         number_text(last.time) + " s (a structure that broke loose has no quasi-static equilibrium)";
 }
 
 int free_position(const SeatModel& m, int dof) {
@@ -292,7 +313,7 @@ void predict(const SeatModel& m, SeatState& s, const StepLoad& load, double time
     impose_supports(m, s, time);
     return;
   }
-  const Eigen::VectorXd f_ext = assemble_step(m, s, load, true);
+  const Eigen::VectorXd f_ext = assemble_step(m, s, load, true, load.elastic_predictor);
   Eigen::VectorXd du_p = Eigen::VectorXd::Zero(m.ndof());
   for (int d = 0; d < m.ndof(); ++d) {
     if (m.dof_code[d] != DofCode::Prescribed) continue;
@@ -301,7 +322,7 @@ void predict(const SeatModel& m, SeatState& s, const StepLoad& load, double time
   }
   factorise(m, s);
   if (!s.ws.factor.valid) return;  // Newton will report the singular tangent
-  const Eigen::VectorXd rhs = gather_free(m, f_ext - s.ws.f_int - s.ws.K * du_p);
+  const Eigen::VectorXd rhs = gather_free(m, s, f_ext - s.ws.f_int - s.ws.K * du_p);
   const Eigen::VectorXd du_f = s.ws.factor.lu.solve(rhs);
   if (du_f.allFinite()) apply_increment(m, s, scatter_free(m, du_f));
   impose_supports(m, s, time);
@@ -331,8 +352,10 @@ SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, con
 SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, const ConfigurationLoad& load,
                               const SolveOptions& o) {
   SolveReport report;
-  const double t0 = s.time;
-  const Eigen::VectorXd load0 = s.user_load;
+  // The substeps run from (t0, load0): the last converged state, or the last rupture's.
+  double t0 = s.time;
+  Eigen::VectorXd load0 = s.user_load;
+  const double t_begin = t0;
   // The load's stiffness: none for a constant load; else differentiated now, or, with
   // reuse_tangent, the last solve's estimate (Newton re-differentiates when convergence is slow).
   Eigen::MatrixXd constant_load;
@@ -346,19 +369,22 @@ SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, con
     }
   }
   const Snapshot start = save(s);
+  const size_t ruptures_at_start = s.ruptures.size();  // a rate across a rupture would not extrapolate
   double done = 0.0, step = 1.0;
   int bisections = 0;
+  bool released = false;  // the last substep opened an element
   while (done < 1.0) {
-    const double target = std::min(1.0, done + step);
+    // After a rupture, first a substep of zero length: the load of the rupture's state, held.
+    const double target = released ? 0.0 : std::min(1.0, done + step);
     const double t = t0 + target * (time - t0);
     const Eigen::VectorXd f_model = model_loads(m, t);
-    StepLoad step_load{f_model + (1.0 - target) * load0, target, &load, &stiffness, residual_floor(m, s)};
+    StepLoad step_load{f_model + (1.0 - target) * load0, target, &load, &stiffness, residual_floor(m, s), released};
     const Snapshot snap = save(s);
     int iterations = 0;
     bool ok = false;
     Eigen::VectorXd f_ext;
     try {
-      if (!o.reuse_tangent || !s.ws.factor.valid) predict(m, s, step_load, t);
+      if (!o.reuse_tangent || !s.ws.factor.valid || released) predict(m, s, step_load, t);
       else impose_supports(m, s, t);
       if (o.extrapolate && s.ws.rate.size() == m.ndof()) apply_increment(m, s, (t - s.time) * s.ws.rate);
       ok = newton_load(m, s, step_load, o, &iterations, &f_ext);
@@ -367,9 +393,19 @@ SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, con
     }
     report.iterations += iterations;
     if (ok) {
-      finish(m, s, f_ext);
+      const size_t ruptures = s.ruptures.size();
+      finish(m, s, f_ext, t);
       s.time = t;
       s.user_load = f_ext - f_model;
+      released = s.ruptures.size() > ruptures;
+      if (released) {  // an element broke: the same load again without it, then on from there
+        t0 = t;
+        load0 = s.user_load;
+        done = 0.0;
+        step = 1.0;
+        bisections = 0;
+        continue;
+      }
       done = target;
       ++report.substeps;
       if (iterations <= 6) step *= 2.0;  // an easy step: try a longer one
@@ -379,12 +415,12 @@ SolveReport solve_equilibrium(const SeatModel& m, SeatState& s, double time, con
     s.ws.factor.valid = false;
     s.ws.rate.resize(0);  // retry from the converged configuration: an extrapolated start may be the trouble
     if (++bisections > o.max_bisections)
-      throw DivergenceError(t, "seat FE", "equilibrium residual after bisections", static_cast<double>(bisections));
+      throw DivergenceError(t, seat_failing(m, s), "equilibrium residual after bisections", static_cast<double>(bisections));
     step *= 0.5;
   }
   s.newton_iterations = report.iterations;
   if (o.extrapolate) {
-    if (time > t0) s.ws.rate = free_increment(m, start, s) / (time - t0);
+    if (time > t_begin && s.ruptures.size() == ruptures_at_start) s.ws.rate = free_increment(m, start, s) / (time - t_begin);
     else s.ws.rate.resize(0);
   }
   return report;
@@ -406,17 +442,20 @@ namespace {
 
 // One displacement-controlled step to `target` (Batoz–Dhatt): K·δu_r = r, K·δu_F = F_ref,
 // δλ = (Δc − δu_r,c)/δu_F,c, δu = δu_r + δλ·δu_F. False if not converged (state undefined).
+// `released`: the step follows a rupture, so its first iteration takes the elastic tangent (the
+// structure unloads; StepLoad::elastic_predictor).
 bool displacement_step(const SeatModel& m, SeatState& s, const Eigen::VectorXd& reference_load, int control_dof,
-                       int c, double target, const SolveOptions& o, double& lambda) {
-  const Eigen::VectorXd f_ref_free = gather_free(m, reference_load);
+                       int c, double target, const SolveOptions& o, double& lambda, bool released) {
+  const Eigen::VectorXd f_ref_free = gather_free(m, s, reference_load);
   const double floor = residual_floor(m, s);
   for (int iter = 0; iter < o.max_iterations; ++iter) {
-    assemble(m, s, true);
+    if (iter == 0 && released) assemble_elastic_tangent(m, s);
+    else assemble(m, s, true);
     const Eigen::VectorXd f_ext = lambda * reference_load + model_loads(m, s.time);
-    const Eigen::VectorXd residual = gather_free(m, f_ext - s.ws.f_int);
+    const Eigen::VectorXd residual = gather_free(m, s, f_ext - s.ws.f_int);
     const double control_error = target - dof_value(m, s, control_dof);
     if (iter > 0 && converged(residual, f_ext, s.ws.f_int, o, floor) && std::abs(control_error) < 1e-12) {
-      finish(m, s, f_ext);
+      finish(m, s, f_ext, s.time);
       return true;
     }
     factorise(m, s);
@@ -446,25 +485,30 @@ LoadPath solve_displacement_control(const SeatModel& m, SeatState& s, const Eige
     const double start = dof_value(m, s, control_dof);
     double done = 0.0, step = 1.0;
     int bisections = 0;
-    while (done < 1.0) {
-      const double next = std::min(1.0, done + step);
+    bool released = false;  // the last step opened an element: the same target again
+    while (done < 1.0 || released) {
+      const double next = released ? done : std::min(1.0, done + step);
       const Snapshot snap = save(s);
       const double lambda0 = lambda;
       bool ok = false;
+      const size_t ruptures = s.ruptures.size();
       try {
-        ok = displacement_step(m, s, reference_load, control_dof, c, start + next * (target - start), o, lambda);
+        ok = displacement_step(m, s, reference_load, control_dof, c, start + next * (target - start), o, lambda,
+                               released);
       } catch (const std::domain_error&) {
         ok = false;
       }
       if (ok) {
-        done = next;
         s.user_load = lambda * reference_load;
+        released = s.ruptures.size() > ruptures;
+        if (released) max_lambda = std::max(max_lambda, lambda);  // the load it broke at, before it redistributes
+        done = next;
         continue;
       }
       restore(snap, s);
       lambda = lambda0;
       if (++bisections > o.max_bisections)
-        throw DivergenceError(s.time, "seat FE", "displacement control did not converge at target", target);
+        throw DivergenceError(s.time, seat_failing(m, s), "displacement control did not converge at target", target);
       step *= 0.5;
     }
     path.points.push_back({lambda, target});
@@ -484,7 +528,7 @@ namespace {
 // ΔU (empty on the first step) and receives this step's. False if not converged.
 bool arc_length_step(const SeatModel& m, SeatState& s, const Eigen::VectorXd& reference_load, double dl,
                      const SolveOptions& o, double& lambda, Eigen::VectorXd& direction) {
-  const Eigen::VectorXd f_ref = gather_free(m, reference_load);
+  const Eigen::VectorXd f_ref = gather_free(m, s, reference_load);
   const double floor = residual_floor(m, s);
   assemble(m, s, true);
   factorise(m, s);
@@ -499,9 +543,9 @@ bool arc_length_step(const SeatModel& m, SeatState& s, const Eigen::VectorXd& re
   for (int iter = 0; iter < o.max_iterations; ++iter) {
     assemble(m, s, true);
     const Eigen::VectorXd f_ext = lambda * reference_load + model_loads(m, s.time);
-    const Eigen::VectorXd residual = gather_free(m, f_ext - s.ws.f_int);
+    const Eigen::VectorXd residual = gather_free(m, s, f_ext - s.ws.f_int);
     if (converged(residual, f_ext, s.ws.f_int, o, floor)) {
-      finish(m, s, f_ext);
+      finish(m, s, f_ext, s.time);
       direction = du;
       return true;
     }
@@ -552,7 +596,7 @@ LoadPath solve_arc_length(const SeatModel& m, SeatState& s, const Eigen::VectorX
       lambda = lambda0;
       direction = direction0;
       if (bisections >= o.max_bisections)
-        throw DivergenceError(s.time, "seat FE", "arc-length step did not converge, arc length", dl);
+        throw DivergenceError(s.time, seat_failing(m, s), "arc-length step did not converge, arc length", dl);
       dl *= 0.5;
     }
     s.user_load = lambda * reference_load;

@@ -76,7 +76,7 @@ TEST(Dynamics, StableStepOfAStrokingFlatAbsorberIsItsElasticOne) {
   crush(6 + 2) = -0.01;  // 10 mm: 1,100× the elastic range F/k
   apply_increment(m, s, crush);
   assemble(m, s, true);
-  commit(m, s);
+  commit(m, s, s.time);
   ASSERT_GT(absorber_stroke(s, 0), 0.0099);
   // Compressed a little further than the committed stroke, as within an explicit step: stroking,
   // tangent 0 (exactly at the committed configuration round-off decides between k and 0).
