@@ -54,6 +54,7 @@ int run(const RunArgs& a, const GlobalOptions& global) {
     sim::evaluate_criteria(rec, sim::solver::criteria_mapping(model), sim::find_regulation(model.regulation));
   progress.done(!rec.facts.completed() ? "" : "simulated " + std::to_string(rec.facts.steps) + " steps to t = " +
                                                std::to_string(rec.facts.t_end) + " s");
+  print_ruptures(rec.structure);
   print_warnings(rec.warnings);
   sim::write_recording(rec, out.path());
   if (rec.facts.interrupted) {

@@ -8,6 +8,7 @@
 #include "app/minimum_pulse.h"
 #include "report/report.h"
 #include "seatsim/version.h"
+#include "sim/core/number_text.h"
 
 namespace app {
 
@@ -74,6 +75,13 @@ void print_warnings(const std::vector<sim::ModelWarning>& warnings) {
   for (size_t i = 0; i < warnings.size() && i < kShown; ++i) std::cerr << "seatsim: warning: " << warnings[i].message << "\n";
   if (warnings.size() > kShown)
     std::cerr << "seatsim: warning: ... and " << warnings.size() - kShown << " more warnings (summary.json \"warnings\")\n";
+}
+
+void print_ruptures(const sim::StructureResult& structure) {
+  for (const sim::RuptureEvent& e : structure.ruptures)
+    std::cerr << "seatsim: rupture: element " << e.element << " broke at end " << e.end << " at t = "
+              << sim::number_text(e.time, 5) << " s (" << e.cause << " " << sim::number_text(e.value, 4) << " " << e.unit
+              << " reached " << sim::number_text(e.limit, 4) << " " << e.unit << ")\n";
 }
 
 int failed_criteria(const sim::Recording& rec) { return sim::count_verdicts(sim::all_verdicts(rec)).failed; }

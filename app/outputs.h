@@ -39,6 +39,8 @@ void write_interrupted(const sim::Recording& rec, const OutputFolder& out);
 
 // The model's warnings on stderr, the first five in full and then how many more summary.json lists.
 void print_warnings(const std::vector<sim::ModelWarning>& warnings);
+// Every rupture of the seat, one line each (they are few, and each changes the run).
+void print_ruptures(const sim::StructureResult& structure);
 
 // Number of failed verdicts of a Recording: criteria with a limit and requirements (sim/core/verdict.h).
 int failed_criteria(const sim::Recording& rec);

@@ -127,6 +127,26 @@ void add_title_block(Overlay& o, const sim::Recording& rec, size_t frame, const 
                        Align::Left, kInk});
 }
 
+// Below the title block, in red: the elements broken by this frame's time, with when they broke.
+void add_rupture_notice(Overlay& o, const sim::Recording& rec, size_t frame, const Camera& camera) {
+  std::string text;
+  int shown = 0, broken = 0;
+  for (const sim::RuptureEvent& e : rec.structure.ruptures) {
+    if (e.time > rec.snapshots[frame].time + 1e-12) continue;
+    ++broken;
+    if (shown++ < 3) {
+      char at[32];
+      std::snprintf(at, sizeof at, "%.1f MS", e.time * 1e3);
+      text += std::string(text.empty() ? "" : ", ") + "EL " + std::to_string(e.element) + " AT " + at;
+    }
+  }
+  if (broken == 0) return;
+  if (broken > shown) text += ", +" + std::to_string(broken - shown) + " MORE";
+  const double f = text_scale(camera.width, camera.height);
+  o.texts.push_back({fit_text("BROKEN: " + text, camera.width - 28 * f, 12 * f, true), 14 * f, 80 * f, 12 * f, true, true,
+                     Align::Left, kRuptureInk});
+}
+
 // Bottom-right: colour bars. Bottom-left: the grid's scale bar and label.
 void add_legends(Overlay& o, const ViewPlan& plan, const Camera& camera, const EventScales& scales) {
   const double f = text_scale(camera.width, camera.height);
@@ -208,6 +228,7 @@ Overlay frame_overlay(const ViewPlan& plan, const sim::Recording& rec, size_t fr
   const bool traces = plan.spec.traces && !rec.scene.occupants.empty();
   if (traces) add_traces(o, plan, rec, frame, camera);
   add_title_block(o, rec, frame, camera, program_version, traces);
+  add_rupture_notice(o, rec, frame, camera);
   add_legends(o, plan, camera, scales);
   return o;
 }

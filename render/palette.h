@@ -11,6 +11,9 @@ inline constexpr Rgba kGridColour{206, 212, 222, 255};
 inline constexpr Rgba kInk{20, 20, 28, 255};           // text
 inline constexpr Rgba kJointColour{40, 40, 48, 255};
 inline constexpr Rgba kArrowColour{200, 30, 160, 255};
+inline constexpr Rgba kRuptureColour{60, 20, 20, 255};       // a ruptured beam: near black, off the colour map
+inline constexpr Rgba kUnratedBeamColour{160, 160, 160, 255};  // stress / Fty without an Fty: grey
+inline constexpr Rgba kRuptureInk{190, 20, 20, 255};           // the frames' notice of a rupture
 
 Rgba region_colour(sim::BodyRegion region);
 const char* region_name(sim::BodyRegion region);

@@ -30,7 +30,7 @@ struct RenderOptions {
   bool video = true;                 // an MP4 per view when ffmpeg is on PATH
   double video_fps = 25.0;
   bool use_gl = true;                // false: skip frames as a build without OSMesa would
-  BeamColouring beam_colouring = BeamColouring::Stress;
+  BeamColouring beam_colouring = BeamColouring::Auto;
   SceneStyle style;
   std::string program_version;       // empty: this build's seatsim::kVersion
   std::function<bool()> stop_requested;  // polled before each frame: true stops the rendering there

@@ -2,6 +2,8 @@
 
 #include "render/palette.h"
 
+#include <algorithm>
+
 namespace render {
 
 namespace {
@@ -51,16 +53,44 @@ void add_belts(DrawList& list, const sim::Snapshot& snap, const EventScales& sca
                snap.R_WS.col(2));  // a straight belt lies with its width along the sled's z
 }
 
+// The part of a polyline between fractions f0 < f1 of its vertex parameter (0: first, 1: last).
+std::vector<Eigen::Vector3d> sub_polyline(const std::vector<Eigen::Vector3d>& line, double f0, double f1) {
+  const double last = static_cast<double>(line.size() - 1);
+  auto at = [&](double f) {
+    const double u = f * last;
+    const size_t k = std::min(static_cast<size_t>(u), line.size() - 2);
+    return Eigen::Vector3d(line[k] + (u - static_cast<double>(k)) * (line[k + 1] - line[k]));
+  };
+  std::vector<Eigen::Vector3d> out{at(f0)};
+  for (size_t k = 1; k + 1 < line.size(); ++k)
+    if (static_cast<double>(k) > f0 * last && static_cast<double>(k) < f1 * last) out.push_back(line[k]);
+  out.push_back(at(f1));
+  return out;
+}
+
+// A ruptured beam: its length from the intact end and a stub at the broken end, a gap between,
+// in the rupture colour (it carries nothing, so no stress colour applies).
+void add_broken_beam(DrawList& list, const sim::SnapBeam& beam, int sides) {
+  const bool at_j = beam.broken_end == 1;
+  add_tube(list.solid, sub_polyline(beam.centerline_W, at_j ? 0.0 : 0.3, at_j ? 0.7 : 1.0), beam.radius, kRuptureColour, sides);
+  add_tube(list.solid, sub_polyline(beam.centerline_W, at_j ? 0.88 : 0.0, at_j ? 1.0 : 0.12), beam.radius, kRuptureColour,
+           sides);
+}
+
 void add_beams(DrawList& list, const sim::Snapshot& snap, const EventScales& scales, const Camera* camera) {
   for (const auto& beam : snap.beams) {
-    if (beam.centerline_W.empty()) continue;
-    const double v = scales.beam_colouring == BeamColouring::Stress ? std::abs(beam.stress) : beam.plastic_strain;
+    if (beam.centerline_W.size() < 2) continue;
     // The end nearer the eye sets the sides (a beam is short beside its distance from the eye).
     const Eigen::Vector3d& a = beam.centerline_W.front();
     const Eigen::Vector3d& b = beam.centerline_W.back();
     const bool a_nearer = !camera || (a - camera->eye).dot(camera->forward()) <= (b - camera->eye).dot(camera->forward());
     const int sides = slices_for(camera, a_nearer ? a : b, beam.radius, 8, 12, 12);
-    add_tube(list.solid, beam.centerline_W, beam.radius, colour_map(v / scales.beam.max_si), sides);
+    if (beam.broken_end >= 0) {
+      add_broken_beam(list, beam, sides);
+      continue;
+    }
+    const std::optional<double> v = beam_colour_value(beam, scales.beam_colouring);
+    add_tube(list.solid, beam.centerline_W, beam.radius, v ? colour_map(*v / scales.beam.max_si) : kUnratedBeamColour, sides);
   }
 }
 

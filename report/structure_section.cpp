@@ -83,6 +83,26 @@ Table attachment_table(const sim::StructureResult& r, sim::UnitSystem units) {
   return t;
 }
 
+Table rupture_table(const sim::StructureResult& r, sim::UnitSystem units) {
+  Table t;
+  t.caption = "Ruptures (in the order the elements broke; each carries nothing from then on)";
+  t.header = {"Element", "End", "Cause", "At", "Value", "Limit", "Load on the end", "Where"};
+  t.widths = {0.6, 0.4, 0.6, 0.7, 0.85, 0.85, 0.9, 2.2};
+  t.numeric = {true, false, false, true, true, true, true, false};
+  for (const sim::RuptureEvent& e : r.ruptures) {
+    t.rows.push_back({{std::to_string(e.element)},
+                      {e.end},
+                      {e.cause},
+                      {ms(e.time)},
+                      {display_value(e.value, e.unit, units), Style::Fail},
+                      {display_value(e.limit, e.unit, units)},
+                      {display_value(e.force_S.norm(), "N", units)},
+                      {e.where}});
+    t.row_fail.push_back(true);
+  }
+  return t;
+}
+
 Table permanent_set_table(const sim::StructureResult& r, sim::UnitSystem units) {
   Table t;
   t.caption = "Permanent set after springback (from t = 0, seat axes)";
@@ -176,6 +196,14 @@ Section structure_section(const sim::Recording& rec, sim::UnitSystem units) {
   Section s{"structure", "Structure", {}, true};
   if (!rec.verdicts.empty()) s.blocks.push_back(requirements_table(rec, units));
   for (const std::string& w : grouped_warnings(rec.warnings)) s.blocks.push_back(Paragraph{w, Style::Fail});
+  if (!r.ruptures.empty()) {
+    s.blocks.push_back(Paragraph{"The seat broke: " + std::to_string(r.ruptures.size()) +
+                                     (r.ruptures.size() == 1 ? " element reached its rupture law" : " elements reached their rupture laws") +
+                                     " (strain at the elongation, stress at the ultimate, or a fitting's allowable load) and "
+                                     "opened; the frames draw it dark with a gap at the broken end.",
+                                 Style::Fail});
+    s.blocks.push_back(rupture_table(r, units));
+  }
   if (!r.elements.empty()) {
     s.blocks.push_back(Paragraph{"MS = allowable / |actual| − 1 at the worst section point over the run; ultimate "
                                  "strength and elongation at break decide failure, yield whether the member deforms "

@@ -71,8 +71,14 @@ ordered_json structure_json(const sim::StructureResult& r) {
     permanent.push_back({{"name", p.name}, {"node", p.node}, {"direction", p.direction},
                          {"displacement_S_m", {p.displacement_S.x(), p.displacement_S.y(), p.displacement_S.z()}},
                          {"value_m", p.value}, {"limit_m", optional_number(p.limit)}});
+  ordered_json ruptures = ordered_json::array();
+  for (const sim::RuptureEvent& e : r.ruptures)
+    ruptures.push_back({{"element", e.element}, {"end", e.end}, {"cause", e.cause}, {"value", e.value},
+                        {"limit", e.limit}, {"unit", e.unit}, {"time_s", e.time},
+                        {"force_S_N", {e.force_S.x(), e.force_S.y(), e.force_S.z()}}, {"where", e.where}});
   return {{"assessed_until_s", r.assessed_until}, {"elements", elements}, {"attachments", attachments},
-          {"permanent_set", permanent}, {"springback_failure", r.springback_failure}};
+          {"permanent_set", permanent}, {"springback_failure", r.springback_failure},
+          {"breakable_elements", r.breakable_elements}, {"ruptures", ruptures}};
 }
 
 std::string failure_message(const sim::CriterionResult& c) {

@@ -50,6 +50,8 @@ struct SnapBeam {
   double stress = 0.0;                      // peak |axial fibre stress| in the element, Pa
   double plastic_strain = 0.0;              // peak equivalent plastic strain, 1
   bool is_absorber = false;
+  double yield_allowable = 0.0;             // Fty of its material, Pa (0: not given), for stress / allowable
+  int broken_end = -1;                      // -1: intact; 0, 1: ruptured at end i, j (carries nothing)
 };
 
 enum class SurfaceKind { Cushion, Floor, SeatInFront, Headrest, Plane, Footrest };

@@ -50,8 +50,8 @@ struct ElementMargin {
 };
 
 struct AttachmentLoad {
-  std::string kind;   // "support" or "anchor"
-  std::string name;   // "node 3", "lap.lap_left"
+  std::string kind;   // "support", "fitting" or "anchor"
+  std::string name;   // "node 3", "element 12 end j", "lap.lap_left"
   Eigen::Vector3d force_S = Eigen::Vector3d::Zero();  // N, the load on the attachment at the peak, seat axes S
   double peak = 0.0;  // N, |force_S| at its largest over the run
   double time = 0.0;  // s
@@ -71,12 +71,27 @@ struct PermanentSet {
   std::optional<double> limit;  // m
 };
 
+// An element that broke (its rupture law, sim/fe/rupture.h): from `time` on it carries nothing.
+struct RuptureEvent {
+  int element = 0;       // element id as numbered in the deck
+  std::string end;       // "i" or "j"
+  std::string cause;     // "strain", "stress" or "fitting"
+  double value = 0.0;    // what reached the limit: strain 1, stress Pa, factored fitting load N
+  double limit = 0.0;    // the same unit
+  std::string unit;      // "1", "Pa" or "N"
+  double time = 0.0;     // s
+  Eigen::Vector3d force_S = Eigen::Vector3d::Zero();  // the end's force when it broke, seat axes, N
+  std::string where;     // "element 12, end j, fibre (y, z) = (...) mm"
+};
+
 enum class SeatStructure { None, Rigid, FiniteElement };
 
 struct StructureResult {
   SeatStructure seat = SeatStructure::None;  // what the deck's seat is
   std::vector<ElementMargin> elements;       // in element order
-  std::vector<AttachmentLoad> attachments;   // supports first, then anchors
+  std::vector<AttachmentLoad> attachments;   // supports, then element-end fittings, then anchors
+  std::vector<RuptureEvent> ruptures;        // in the order the elements broke
+  int breakable_elements = 0;                // beams with a rupture law (material or fitting)
   double assessed_until = 0.0;               // s, the last accepted time the envelope saw
   // Springback: whether it was run (a seat.permanent_set was given), its result, and why not
   // when it could not be formed (a run that diverged, an unloading that did not converge).

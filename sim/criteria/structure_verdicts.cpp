@@ -110,7 +110,12 @@ Verdict attachments(const StructureResult& r, const std::string& kind, Verdict v
     if (a.kind == kind)
       items.push_back({a.name, a.margin(), a.fitting_factor * a.peak, a.allowable.value_or(0.0), a.time,
                        a.kind + " " + a.name + (a.fitting_factor != 1.0 ? ", fitting factor " + number_text(a.fitting_factor, 3) : "")});
-  return over_items(v, items, kind == "support" ? "supports at" : "anchors", "allowable load");
+  return over_items(v, items, kind == "support" ? "supports at" : kind == "fitting" ? "fittings at" : "anchors",
+                    "allowable load");
+}
+
+bool any_of_kind(const StructureResult& r, const std::string& kind) {
+  return std::any_of(r.attachments.begin(), r.attachments.end(), [&kind](const AttachmentLoad& a) { return a.kind == kind; });
 }
 
 // 25.562(c)(8): the points with a limit; points without one are reported, not judged.
@@ -136,6 +141,28 @@ Verdict permanent_set(const StructureResult& r) {
   }
   v = over_items(v, items, "points", "limit");
   v.time = r.assessed_until;  // after the event
+  return v;
+}
+
+// Any rupture fails the seat, whatever the margins say (a member declared elastic that broke is
+// not credible as a stress, but the model did break it). Listed only where an element can break.
+Verdict no_rupture(const StructureResult& r) {
+  Verdict v = make_verdict("seat.rupture", "no failure under ultimate load (14 CFR 25.305(b), 25.561(b))",
+                           "No seat element or fitting breaks (rupture laws)", "1");
+  if (r.ruptures.empty()) {
+    v.pass = true;
+    v.note = "none of the " + std::to_string(r.breakable_elements) + " elements with a rupture law reached it";
+    return v;
+  }
+  const RuptureEvent& first = r.ruptures.front();
+  v.pass = false;
+  v.unit = first.unit;
+  v.value = first.value;
+  v.limit = first.limit;
+  v.time = first.time;
+  v.where = first.where;
+  v.note = std::to_string(r.ruptures.size()) + (r.ruptures.size() == 1 ? " element broke" : " elements broke") +
+           ", the first by its " + first.cause;
   return v;
 }
 
@@ -167,14 +194,17 @@ void judge_structure(const StructureResult& r, std::vector<Verdict>& verdicts, s
     verdicts.push_back(attachments(r, "support", make_verdict("25.562(c)(7)", "14 CFR 25.562(c)(7)",
                                                               "Every seat attachment holds (fitting factor × peak load ≤ allowable)",
                                                               "N")));
+    if (r.breakable_elements > 0) verdicts.push_back(no_rupture(r));
+    if (any_of_kind(r, "fitting"))
+      verdicts.push_back(attachments(r, "fitting", make_verdict("seat.fittings", "fitting strength (fitting factor, 14 CFR 25.625)",
+                                                                "Every fitting holds (fitting factor × peak load ≤ allowable)", "N")));
     warn_elastic_past_yield(r, warnings);
   } else if (r.seat == SeatStructure::Rigid) {
     Verdict v = make_verdict("25.562(c)(7)", "14 CFR 25.562(c)(7)", "Every seat attachment holds", "N");
     v.note = "not assessed: the seat is rigid, its attachments are not modelled";
     verdicts.push_back(v);
   }
-  const bool any_anchor = std::any_of(r.attachments.begin(), r.attachments.end(), [](const AttachmentLoad& a) { return a.kind == "anchor"; });
-  if (any_anchor)
+  if (any_of_kind(r, "anchor"))
     verdicts.push_back(attachments(r, "anchor", make_verdict("seat.belt_anchors", "belt anchorage strength (fitting factor, 14 CFR 25.625)",
                                                              "Every belt anchor holds (fitting factor × peak load ≤ allowable)", "N")));
 }

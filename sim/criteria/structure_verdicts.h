@@ -5,7 +5,10 @@
 //   seat.members.elongation  no beam element reaches its elongation at break (|ε| ≤ e)
 //   25.562(c)(8)             the permanent set after springback within the deck's limits
 //   25.562(c)(7)             every seat support holds: fitting factor × peak load ≤ allowable
+//   seat.fittings            every element-end fitting holds, the same way (where the deck has one)
 //   seat.belt_anchors        every belt anchor holds, the same way
+//   seat.rupture             no element or fitting broke (where a rupture law is declared): any
+//                            rupture fails it, with the first one's value, limit, time and place
 //
 // Each is pass only when every member (attachment) it covers was checked: one that fails makes it
 // fail, one without its allowable (and none failing) makes it "not assessed", naming them; so

@@ -411,6 +411,9 @@ const Schema& material_schema() {
           qty("density", Q::Density, "Density (for a dynamic seat).").def("2700 kg/m^3").gt0(),
           map("allowables", allowables_schema(), "Design allowables for the margins of safety (absent: the "
               "strength checks of this material's elements are not assessed)."),
+          enm("rupture", {"none", "elongation", "ultimate"}, "Rupture law of its beams: an element opens (carries "
+              "nothing from then on) when a section point reaches the allowable elongation (strain) or ultimate "
+              "strength (stress). none: the elements never break, whatever they carry.").def("none"),
       }};
   return s;
 }
@@ -447,6 +450,18 @@ const Schema& node_schema() {
   return s;
 }
 
+const Schema& fitting_schema() {
+  static const Schema s{"fitting", "A fitting at an element end (a joint, pin or bolted lug): its margin is checked "
+                        "against the end force, and it may break.",
+      {
+          qty("allowable_load", Q::Force, "Allowable load (magnitude of the element's end force).").req().gt0(),
+          number("fitting_factor", "Factor on the load before it is compared with allowable_load (1.15, "
+                 "14 CFR 25.625).").def("1").range(1.0, 10.0),
+          boolean("breaks", "Reaching the allowable opens the element at this end (rupture).").def("false"),
+      }};
+  return s;
+}
+
 const Schema& element_schema() {
   static const Schema s{"element", "Two-node 3-D beam element (SOM-TA 3.2).",
       {
@@ -459,6 +474,8 @@ const Schema& element_schema() {
           str("release_j", "Six release codes at end j.").def("000000"),
           boolean("elastic", "The element stays elastic, without yield or local buckling, whatever its "
                   "material and section say (SOM-TA's element flag 1).").def("false"),
+          map("fitting_i", fitting_schema(), "Fitting at end i."),
+          map("fitting_j", fitting_schema(), "Fitting at end j."),
       }};
   return s;
 }

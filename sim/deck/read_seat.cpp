@@ -31,6 +31,11 @@ MaterialSpec read_material(const Value& v) {
       a["ultimate"].fail("the ultimate strength must not be below the yield strength (" +
                          sim::number_text(*m.allowables.yield / 1e6) + " MPa)");
   }
+  m.rupture = v["rupture"].choice();
+  if (m.rupture == "elongation" && !m.allowables.elongation)
+    v["rupture"].fail("rupture at the elongation needs allowables.elongation");
+  if (m.rupture == "ultimate" && !m.allowables.ultimate)
+    v["rupture"].fail("rupture at the ultimate strength needs allowables.ultimate");
   if (m.yield2 && (!m.yield1 || !(*m.yield2 > *m.yield1))) v["yield2"].fail("yield2 must be above yield1");
   if (m.tangent1 && !(*m.tangent1 < m.E)) v["tangent1"].fail("the tangent modulus must be below E");
   return m;
@@ -65,6 +70,11 @@ SectionSpec read_section(const Value& v) {
   s.local_buckling = v["local_buckling"].flag();
   if (s.local_buckling && s.shape != "tube") v["local_buckling"].fail("local buckling applies to thin-walled round tubes");
   return s;
+}
+
+std::optional<FittingSpec> read_fitting(const Value& v) {
+  if (!v.present()) return std::nullopt;
+  return FittingSpec{v["allowable_load"].quantity(), v["fitting_factor"].number(), v["breaks"].flag()};
 }
 
 }  // namespace
@@ -120,6 +130,8 @@ SeatSpec read_seat(const Value& v) {
       if (item.name == name) return true;
     return false;
   };
+  std::set<long> absorber_elements;  // an absorber replaces its element's beam
+  for (const Value& a : v["absorbers"].items()) absorber_elements.insert(a["element"].integer());
   std::set<int> element_ids;
   for (const Value& e : v["elements"].items()) {
     ElementSpec el;
@@ -140,6 +152,11 @@ SeatSpec read_seat(const Value& v) {
     check_codes(e["release_i"], el.release_i);
     check_codes(e["release_j"], el.release_j);
     el.elastic = e["elastic"].flag();
+    el.fitting = {read_fitting(e["fitting_i"]), read_fitting(e["fitting_j"])};
+    for (const char* key : {"fitting_i", "fitting_j"})
+      if (e[key].present() && absorber_elements.count(el.id))
+        e[key].fail("element " + std::to_string(el.id) + " is an energy absorber (seat.absorbers): it strokes by "
+                    "its own law, and a fitting (with its rupture) applies to a beam");
     seat.elements.push_back(el);
   }
   for (const Value& s : v["supports"].items()) {
@@ -205,6 +222,7 @@ SeatSpec read_seat(const Value& v) {
     AbsorberSpec ab;
     ab.element = static_cast<int>(a["element"].integer());
     if (!element_ids.count(ab.element)) a["element"].fail("no element " + std::to_string(ab.element));
+
     ab.type = a["type"].choice();
     ab.load = a["load"].optional_quantity();
     if (a["curve"].present()) ab.curve = a["curve"].table(Table1D::Outside::Hold);

@@ -100,21 +100,13 @@ Eigen::Vector3d beam_end_position(const SeatModel& m, const SeatState& s, int e,
 
 namespace {
 
-// A ruptured beam carries nothing; its trial stresses are cleared so that what reads the trial
-// (the structure envelope, the snapshot) sees an unloaded element, not the state it broke in.
-void clear_open_beam(SeatState& s, int e) {
-  BeamTrial& trial = s.ws.beam_trial[e];
-  for (std::vector<double>& stress : trial.stress) std::fill(stress.begin(), stress.end(), 0.0);
-  trial.end_force_W.setZero();
-}
-
 void assemble_all(const SeatModel& m, SeatState& s, bool want_tangent, bool elastic_tangent) {
   s.ws.f_int.setZero(m.ndof());
   if (want_tangent) s.ws.K.setZero(m.ndof(), m.ndof());
-  for (int e = 0; e < m.nbeam; ++e) {
-    if (s.beam_open[e]) clear_open_beam(s, e);
-    else assemble_beam(m, s, e, want_tangent, elastic_tangent);
-  }
+  // A ruptured beam carries nothing. Its trial keeps the state it broke in: the structure
+  // envelope folds that peak after the solve that opened it (which has re-solved without it).
+  for (int e = 0; e < m.nbeam; ++e)
+    if (!s.beam_open[e]) assemble_beam(m, s, e, want_tangent, elastic_tangent);
   for (int a = 0; a < m.nabsorber; ++a) assemble_absorber(m, s, a, want_tangent, elastic_tangent);
 }
 
@@ -146,10 +138,10 @@ void open_worst_rupture(const SeatModel& m, SeatState& s, double time) {
   std::optional<Rupture> worst;
   for (int e = 0; e < m.nbeam; ++e) {
     if (s.beam_open[e] || !m.beam_rupture[e].any()) continue;
-    const BeamResult& r = s.beam_result[e];
+    const BeamTrial& trial = s.ws.beam_trial[e];
     std::optional<Rupture> rupture =
-        check_rupture(m.beam_rupture[e], m.section[m.beam_section[e]], m.material[m.beam_material[e]],
-                      s.ws.beam_trial[e], {r.end_i_E.head<3>(), r.end_j_E.head<3>()});
+        check_rupture(m.beam_rupture[e], m.section[m.beam_section[e]], m.material[m.beam_material[e]], trial,
+                      {-trial.end_force_W.segment<3>(0), -trial.end_force_W.segment<3>(6)});
     if (!rupture || (worst && rupture->value / rupture->limit <= worst->value / worst->limit)) continue;
     worst = rupture;
     worst->beam = e;

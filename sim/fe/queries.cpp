@@ -62,6 +62,8 @@ std::vector<SnapBeam> snapshot_beams(const SeatModel& m, const SeatState& s, con
     b.radius = sec.buckling_diameter > 0.0 ? 0.5 * sec.buckling_diameter : std::sqrt(sec.area / 3.14159265358979);
     b.stress = s.beam_result[e].peak_stress;
     b.plastic_strain = s.beam_result[e].peak_plastic_strain;
+    for (const Rupture& r : s.ruptures)
+      if (r.beam == e) b.broken_end = r.end;
     beams.push_back(std::move(b));
   }
   for (int a = 0; a < m.nabsorber; ++a) {

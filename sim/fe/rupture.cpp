@@ -25,7 +25,7 @@ void keep_worst(std::optional<Rupture>& worst, const Rupture& candidate) {
 
 std::optional<Rupture> check_rupture(const RuptureLaw& law, const Section& section, const Material& material,
                                      const BeamTrial& trial,
-                                     const std::array<Eigen::Vector3d, 2>& end_force_E) {
+                                     const std::array<Eigen::Vector3d, 2>& end_force_W) {
   std::optional<Rupture> worst;
   for (int end = 0; end < 2; ++end) {
     const std::vector<double>& stress = trial.stress[end];
@@ -33,12 +33,12 @@ std::optional<Rupture> check_rupture(const RuptureLaw& law, const Section& secti
       const SectionPoint& p = section.points[k];
       // σ = E·(ε − εp) (material.h) solved for the total strain.
       const double strain = stress[k] / material.E + trial.fibre[end][k].plastic_strain;
-      if (law.strain) keep_worst(worst, {0, end, RuptureCause::Strain, std::abs(strain), *law.strain, 0.0, end_force_E[end], p.y, p.z});
-      if (law.stress) keep_worst(worst, {0, end, RuptureCause::Stress, std::abs(stress[k]), *law.stress, 0.0, end_force_E[end], p.y, p.z});
+      if (law.strain) keep_worst(worst, {0, end, RuptureCause::Strain, std::abs(strain), *law.strain, 0.0, end_force_W[end], p.y, p.z});
+      if (law.stress) keep_worst(worst, {0, end, RuptureCause::Stress, std::abs(stress[k]), *law.stress, 0.0, end_force_W[end], p.y, p.z});
     }
     if (const std::optional<FittingLaw>& f = law.fitting[end])
-      keep_worst(worst, {0, end, RuptureCause::Fitting, f->fitting_factor * end_force_E[end].norm(), f->allowable_load, 0.0,
-                         end_force_E[end]});
+      keep_worst(worst, {0, end, RuptureCause::Fitting, f->fitting_factor * end_force_W[end].norm(), f->allowable_load, 0.0,
+                         end_force_W[end]});
   }
   return worst;
 }

@@ -50,15 +50,15 @@ struct Rupture {
   double value = 0.0;  // what reached the limit: strain 1, stress Pa, factored fitting load N
   double limit = 0.0;  // in the same unit
   double time = 0.0;   // s, of the committed state that reached it
-  Eigen::Vector3d force_E = Eigen::Vector3d::Zero();  // the end's force at rupture, element axes, N
+  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  // the element's pull on the node at that end, W, N
   double y = 0.0, z = 0.0;  // section point (strain, stress), element axes, m
 };
 
 // The committed trial of one beam against its law: the cause whose value exceeds its limit by the
-// largest ratio, at the end and section point where it does; empty if none is reached. The end
-// forces are those of BeamResult (node on element, element axes).
+// largest ratio, at the end and section point where it does; empty if none is reached.
+// `end_force_W`: the element's force on the node at each end, W (a fitting carries its magnitude).
 std::optional<Rupture> check_rupture(const RuptureLaw& law, const Section& section, const Material& material,
                                      const BeamTrial& trial,
-                                     const std::array<Eigen::Vector3d, 2>& end_force_E);
+                                     const std::array<Eigen::Vector3d, 2>& end_force_W);
 
 }  // namespace sim::fe

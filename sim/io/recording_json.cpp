@@ -88,7 +88,8 @@ json to_json(const Snapshot& s) {
     json line = json::array();
     for (const auto& p : b.centerline_W) line.push_back(vec(p));
     j["beams"].push_back({{"element", b.element}, {"centerline_W", line}, {"radius", b.radius}, {"stress", b.stress},
-                          {"plastic_strain", b.plastic_strain}, {"is_absorber", b.is_absorber}});
+                          {"plastic_strain", b.plastic_strain}, {"is_absorber", b.is_absorber},
+                          {"yield_allowable", b.yield_allowable}, {"broken_end", b.broken_end}});
   }
   j["surfaces"] = json::array();
   for (const SnapSurface& f : s.surfaces) {
@@ -120,7 +121,8 @@ Snapshot snapshot_from_json(const json& j) {
     s.belts.push_back(belt);
   }
   for (const json& b : j.at("beams")) {
-    SnapBeam beam{b.at("element"), {}, b.at("radius"), b.at("stress"), b.at("plastic_strain"), b.at("is_absorber")};
+    SnapBeam beam{b.at("element"), {}, b.at("radius"), b.at("stress"), b.at("plastic_strain"), b.at("is_absorber"),
+                  b.value("yield_allowable", 0.0), b.value("broken_end", -1)};
     for (const json& p : b.at("centerline_W")) beam.centerline_W.push_back(vec(p));
     s.beams.push_back(beam);
   }
@@ -309,6 +311,12 @@ json to_json(const StructureResult& r) {
                                 {"force_S", {a.force_S.x(), a.force_S.y(), a.force_S.z()}}, {"peak", a.peak},
                                 {"time", a.time}, {"allowable", optional_number(a.allowable)},
                                 {"fitting_factor", a.fitting_factor}});
+  j["breakable_elements"] = r.breakable_elements;
+  j["ruptures"] = json::array();
+  for (const RuptureEvent& e : r.ruptures)
+    j["ruptures"].push_back({{"element", e.element}, {"end", e.end}, {"cause", e.cause}, {"value", e.value},
+                             {"limit", e.limit}, {"unit", e.unit}, {"time", e.time},
+                             {"force_S", {e.force_S.x(), e.force_S.y(), e.force_S.z()}}, {"where", e.where}});
   return j;
 }
 
@@ -356,6 +364,13 @@ StructureResult structure_from_json(const json& j) {
     l.allowable = number_or_empty(a, "allowable");
     l.fitting_factor = a.at("fitting_factor");
     r.attachments.push_back(l);
+  }
+  r.breakable_elements = j.value("breakable_elements", 0);
+  for (const json& e : j.value("ruptures", json::array())) {
+    const json& f = e.at("force_S");
+    r.ruptures.push_back({e.at("element"), e.at("end"), e.at("cause"), e.at("value"), e.at("limit"), e.at("unit"),
+                          e.at("time"), Eigen::Vector3d(f[0].get<double>(), f[1].get<double>(), f[2].get<double>()),
+                          e.at("where")});
   }
   return r;
 }

@@ -152,6 +152,17 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
             i < 3 ? "force" : "moment",
             [node, i](const Model& m, const State& s) { return fe::support_reaction(m.seat->fe, *s.seat, node)[i]; });
     }
+    // A fitting's load (the element's end force, magnitude) and the ruptures so far: a seat that
+    // breaks shows it in its channels, the count stepping at each rupture.
+    for (const SeatCouplingModel::Fitting& f : m.seat->fittings)
+      add("seat.fitting.e" + std::to_string(f.element) + "." + (f.end == 0 ? "i" : "j") + ".force", "N", "seat", "force",
+          [f](const Model&, const State& s) {
+            const fe::BeamResult& r = s.seat->beam_result[f.beam];  // zero once the beam broke
+            return (f.end == 0 ? r.end_i_E : r.end_j_E).head<3>().norm();
+          });
+    if (!fe.beam_rupture.empty())
+      add("seat.ruptures", "1", "seat", "dimensionless",
+          [](const Model&, const State& s) { return static_cast<double>(s.seat->ruptures.size()); });
     for (int node : m.seat->recorded_node)
       for (int i = 0; i < 3; ++i)
         add("seat.node.n" + std::to_string(fe.node_id[node]) + ".displacement." + kAxes[i], "m", "seat", "length",
@@ -251,7 +262,11 @@ void Recorder::snapshot(const Model& m, const State& s) {
       snap.meshes.push_back({f.mesh, X.R_WF, X.point_W(f.p_FM)});
     }
   }
-  if (m.seat) snap.beams = fe::snapshot_beams(m.seat->fe, *s.seat, s.sled.R_WS, s.sled.p_WSo_W);
+  if (m.seat) {
+    snap.beams = fe::snapshot_beams(m.seat->fe, *s.seat, s.sled.R_WS, s.sled.p_WSo_W);
+    for (size_t e = 0; e < m.seat->beam_design.size(); ++e)  // beams first, in fe order, then absorbers
+      snap.beams[e].yield_allowable = m.seat->beam_design[e].allowables.yield.value_or(0.0);
+  }
   for (size_t k = 0; k < m.contacts.size(); ++k) {
     const ContactResult& c = s.contact_result[k];
     if (c.force.normal > 0.0) snap.forces.push_back({m.contacts[k].channel, c.force.p_WC, c.force.f_A_W});

@@ -28,6 +28,20 @@ fe::Material make_material(const MaterialSpec& m) {
   return fe::trilinear_material(m.E, nu, m.density, *m.yield1, tangent1, yield2, m.tangent2.value_or(tangent1));
 }
 
+// The rupture law of beam `beam` (element e of `material`), and its fittings into `fittings`.
+fe::RuptureLaw rupture_law(const MaterialSpec& material, const ElementSpec& e, int beam,
+                           std::vector<SeatCouplingModel::Fitting>& fittings) {
+  fe::RuptureLaw law;
+  if (material.rupture == "elongation") law.strain = material.allowables.elongation;
+  if (material.rupture == "ultimate") law.stress = material.allowables.ultimate;
+  for (int end = 0; end < 2; ++end) {
+    if (!e.fitting[end]) continue;
+    fittings.push_back({beam, end, e.id, *e.fitting[end]});
+    if (e.fitting[end]->breaks) law.fitting[end] = fe::FittingLaw{e.fitting[end]->allowable_load, e.fitting[end]->fitting_factor};
+  }
+  return law;
+}
+
 fe::EndReleases releases(const std::string& codes) {
   fe::EndReleases r{};
   for (int k = 0; k < 6; ++k) r[k] = codes[k] == '1';
@@ -102,6 +116,7 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
     return twins[name] = twin.id;
   };
   std::vector<SeatCouplingModel::BeamDesign> design;
+  std::vector<SeatCouplingModel::Fitting> fittings;
   for (const ElementSpec& e : seat.elements) {
     if (absorber_elements.count(e.id)) continue;
     fe::BeamSpec b;
@@ -123,6 +138,7 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
     b.reference_node = e.reference_node;
     b.release_i = releases(e.release_i);
     b.release_j = releases(e.release_j);
+    b.rupture = rupture_law(material, e, static_cast<int>(spec.beams.size()), fittings);
     spec.beams.push_back(b);
   }
   for (const AbsorberSpec& a : seat.absorbers) {
@@ -211,6 +227,7 @@ SeatCouplingModel build_seat_coupling(const SeatSpec& seat, const std::string& d
     m.support_allowable.push_back(s.allowable);
   }
   m.beam_design = std::move(design);
+  m.fittings = std::move(fittings);
   if (const auto& ps = seat.permanent_set) {
     for (const PermanentSetSpec::Point& p : ps->points) m.permanent_set.push_back({p, m.fe.node_index(p.node)});
     m.unload_steps = ps->unload_steps;

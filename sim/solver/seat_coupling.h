@@ -56,6 +56,15 @@ struct SeatCouplingModel {
   };
   std::vector<BeamDesign> beam_design;
   std::vector<LoadAllowableSpec> support_allowable;  // (nsupport)
+  // The fittings at beam ends (elements[].fitting_i|j), in element order: margins against their end
+  // force, and a rupture law on the beam when they break.
+  struct Fitting {
+    int beam = 0;     // fe beam index
+    int end = 0;      // 0: i, 1: j
+    int element = 0;  // deck id
+    FittingSpec spec;
+  };
+  std::vector<Fitting> fittings;
   // seat.permanent_set, with node indices.
   struct PermanentSetPoint {
     PermanentSetSpec::Point spec;

@@ -1,5 +1,6 @@
 #include "sim/solver/structure_envelope.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/criteria/structure_verdicts.h"
@@ -74,6 +75,14 @@ StructureEnvelope initial_envelope(const Model& m) {
       a.fitting_factor = m.seat->support_allowable[k].fitting_factor;
       env.attachments.push_back(a);
     }
+    for (const SeatCouplingModel::Fitting& f : m.seat->fittings) {
+      AttachmentLoad a;
+      a.kind = "fitting";
+      a.name = "element " + std::to_string(f.element) + " end " + (f.end == 0 ? "i" : "j");
+      a.allowable = f.spec.allowable_load;
+      a.fitting_factor = f.spec.fitting_factor;
+      env.attachments.push_back(a);
+    }
   }
   for (const AnchorLoadPoint& p : m.anchors) {
     AttachmentLoad a;
@@ -94,6 +103,9 @@ void update_envelope(const Model& m, const State& s, double t, StructureEnvelope
     fold_beams(m, s, t, env);
     for (size_t k = 0; k < m.seat->support_node.size(); ++k, ++next)  // the load on the fitting: −reaction
       fold_load(env.attachments[next], -fe::support_reaction(m.seat->fe, *s.seat, m.seat->support_node[k]).head<3>(), t);
+    // The element's pull on its node (FE W is S); a broken beam's trial keeps the load it broke at.
+    for (const SeatCouplingModel::Fitting& f : m.seat->fittings)
+      fold_load(env.attachments[next++], -s.seat->ws.beam_trial[f.beam].end_force_W.segment<3>(6 * f.end), t);
   }
   if (!s.belts_active) return;  // not fitted yet (seating)
   const Eigen::Matrix3d R_SW = s.sled.R_WS.transpose();
@@ -126,8 +138,39 @@ StructureResult structure_result(const Model& m, const StructureEnvelope& env) {
   return r;
 }
 
+namespace {
+
+// The seat's ruptures, with deck ids and units.
+std::vector<RuptureEvent> rupture_events(const fe::SeatModel& fe, const fe::SeatState& s) {
+  std::vector<RuptureEvent> events;
+  for (const fe::Rupture& r : s.ruptures) {
+    RuptureEvent ev;
+    ev.element = fe.beam_id[r.beam];
+    ev.end = r.end == 0 ? "i" : "j";
+    ev.cause = fe::to_string(r.cause);
+    ev.value = r.value;
+    ev.limit = r.limit;
+    ev.unit = r.cause == fe::RuptureCause::Strain ? "1" : r.cause == fe::RuptureCause::Stress ? "Pa" : "N";
+    ev.time = r.time;
+    ev.force_S = r.force_W;  // the FE frame W is the seat's S
+    ev.where = r.cause == fe::RuptureCause::Fitting
+                   ? "fitting at element " + std::to_string(ev.element) + " end " + ev.end
+                   : section_point_text(ev.element, SectionPeak{0.0, r.time, r.end, r.y, r.z});
+    events.push_back(ev);
+  }
+  return events;
+}
+
+}  // namespace
+
 void record_structure(const Model& m, const State& s, Recording& rec) {
   rec.structure = structure_result(m, s.structure);
+  if (m.seat) {
+    rec.structure.ruptures = rupture_events(m.seat->fe, *s.seat);
+    const std::vector<fe::RuptureLaw>& laws = m.seat->fe.beam_rupture;
+    rec.structure.breakable_elements =
+        static_cast<int>(std::count_if(laws.begin(), laws.end(), [](const fe::RuptureLaw& l) { return l.any(); }));
+  }
   if (m.seat && !m.seat->permanent_set.empty()) {
     rec.structure.springback_requested = true;
     if (!rec.facts.completed()) {

@@ -3,6 +3,7 @@
 // the solver's model builder reads; nothing in it refers to YAML. Each struct mirrors one schema
 // in deck_schema.cpp (docs/deck.md lists the keys, units and defaults).
 #include <Eigen/Core>
+#include <array>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -195,6 +196,17 @@ struct MaterialSpec {
   std::optional<double> yield1, tangent1, yield2, tangent2;  // Pa
   double density = 2700.0;           // kg/m^3
   AllowablesSpec allowables;
+  // Rupture law of its beams (sim/fe/rupture.h): none, or open at the allowable's elongation
+  // (strain) or ultimate (stress).
+  std::string rupture = "none";      // none | elongation | ultimate
+};
+
+// A fitting at an element end (a joint, a pin, a bolted lug): its allowable load (magnitude of
+// the end force), the fitting factor on the load, and whether reaching it breaks the end.
+struct FittingSpec {
+  double allowable_load = 0.0;  // N
+  double fitting_factor = 1.0;
+  bool breaks = false;
 };
 
 // What an attachment (a seat support on the floor track, a belt anchor) may carry: its allowable
@@ -226,6 +238,7 @@ struct ElementSpec {
   int reference_node = 0;
   std::string release_i = "000000", release_j = "000000";
   bool elastic = false;              // SOM-TA flag 1: no yield, no local buckling
+  std::array<std::optional<FittingSpec>, 2> fitting;  // at end i, end j
 };
 
 struct SupportSpec {

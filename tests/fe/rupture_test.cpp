@@ -61,7 +61,7 @@ TEST(Rupture, BarOpensAtTheIncrementThatReachesItsRuptureStrain) {
   EXPECT_DOUBLE_EQ(r.limit, 0.103);
   EXPECT_DOUBLE_EQ(r.time, 21 / 40.0);
   // The load it carried, σ(0.105)·A, is what the end transmitted.
-  EXPECT_NEAR(std::abs(r.force_E.x()), bar_stress(0.105) * kTube.area, 1e-6 * bar_stress(0.105) * kTube.area);
+  EXPECT_NEAR(r.force_W.norm(), bar_stress(0.105) * kTube.area, 1e-6 * bar_stress(0.105) * kTube.area);
   // The same load re-solved without the element: the bar carries nothing any more.
   EXPECT_NEAR(bar.state.reaction.head<3>().norm(), 0.0, 1e-6);
   for (int e = 0; e < bar.model.nbeam; ++e) EXPECT_NEAR(bar.state.beam_result[e].end_i_E.head<3>().norm(), 0.0, 1e-6);
