@@ -87,7 +87,7 @@ Table rupture_table(const sim::StructureResult& r, sim::UnitSystem units) {
   Table t;
   t.caption = "Ruptures (in the order the elements broke; each carries nothing from then on)";
   t.header = {"Element", "End", "Cause", "At", "Value", "Limit", "Load on the end", "Where"};
-  t.widths = {0.6, 0.4, 0.6, 0.7, 0.85, 0.85, 0.9, 2.2};
+  t.widths = {0.8, 0.4, 0.6, 0.7, 0.85, 0.85, 0.9, 2.0};
   t.numeric = {true, false, false, true, true, true, true, false};
   for (const sim::RuptureEvent& e : r.ruptures) {
     t.rows.push_back({{std::to_string(e.element)},
