@@ -86,17 +86,23 @@ TEST(Rupture, NothingOpensBelowTheLaw) {
   EXPECT_GT(bar.state.reaction.head<3>().norm(), 0.9 * bar_stress(0.2) * kTube.area);
 }
 
-// Node 2 between two collinear steel bars, 1 m each, clamped at nodes 1 and 3, pushed along x by
-// F = 40 kN·t: each bar carries F/2 until the fitting of bar 1 at node 2 (allowable 10 kN,
+const Material kSteel = elastic_material(200e9, 0.3, 7850);
+
+// Node 2 between two collinear steel bars along x, 1 m each, clamped at nodes 1 and 3, with a
+// fitting on bar 1 at node 2.
+SeatModel two_bar_frame(const FittingLaw& fitting) {
+  SeatSpec spec = straight_beam({0, 0, 0}, {2, 0, 0}, 2, kTube, kSteel);
+  spec.beams[0].rupture.fitting[1] = fitting;
+  spec.supports.push_back({3, all(DofCode::Fixed), {}});
+  return build_seat_model(spec);
+}
+
+// The two-bar frame pushed along x by F = 40 kN·t: each bar carries F/2 until the fitting of bar 1 at node 2 (allowable 10 kN,
 // factor 1.15) reaches 1.15·F/2 = 10 kN, at F = 17.39 kN (t = 0.4348 s), solved at t = k/100.
 TEST(Rupture, FittingBreaksAtItsAllowableAndTheLoadRedistributes) {
-  const Material steel = elastic_material(200e9, 0.3, 7850);
-  SeatSpec spec = straight_beam({0, 0, 0}, {2, 0, 0}, 2, kTube, steel);
-  spec.beams[0].rupture.fitting[1] = FittingLaw{10e3, 1.15};
-  spec.supports.push_back({3, all(DofCode::Fixed), {}});
-  const SeatModel m = build_seat_model(spec);
+  const SeatModel m = two_bar_frame({10e3, 1.15});
   SeatState s = initial_state(m);
-  const double EA = steel.E * kTube.area;
+  const double EA = kSteel.E * kTube.area;
   int broke_at = 0;
   for (int k = 1; k <= 60; ++k) {
     const double F = 40e3 * k / 100.0;
@@ -121,13 +127,9 @@ TEST(Rupture, FittingBreaksAtItsAllowableAndTheLoadRedistributes) {
 // The same frame under displacement control (node 2 driven along x, λ unknown): the load factor
 // falls to that of one bar when the fitting breaks, and the limit load is the one it broke at.
 TEST(Rupture, DisplacementControlPassesTheRuptureAsALimitPoint) {
-  const Material steel = elastic_material(200e9, 0.3, 7850);
-  SeatSpec spec = straight_beam({0, 0, 0}, {2, 0, 0}, 2, kTube, steel);
-  spec.beams[0].rupture.fitting[1] = FittingLaw{9.5e3, 1.0};
-  spec.supports.push_back({3, all(DofCode::Fixed), {}});
-  const SeatModel m = build_seat_model(spec);
+  const SeatModel m = two_bar_frame({9.5e3, 1.0});
   SeatState s = initial_state(m);
-  const double k_bar = steel.E * kTube.area;  // EA/L, L = 1 m
+  const double k_bar = kSteel.E * kTube.area;  // EA/L, L = 1 m
   Eigen::VectorXd unit = zero_load(m);
   add_nodal_load(m, unit, 1, {1.0, 0, 0});
   std::vector<double> targets;
@@ -147,8 +149,7 @@ TEST(Rupture, DisplacementControlPassesTheRuptureAsALimitPoint) {
 // its load but has nothing left to carry it to the support, so the quasi-static solver holds it
 // (a free DoF without stiffness would make K_T singular) and the support carries nothing.
 TEST(Rupture, APieceThatBreaksLooseIsHeldAndLoadsNothing) {
-  const Material steel = elastic_material(200e9, 0.3, 7850);
-  SeatSpec spec = straight_beam({0, 0, 0}, {1, 0, 0}, 2, kTube, steel);
+  SeatSpec spec = straight_beam({0, 0, 0}, {1, 0, 0}, 2, kTube, kSteel);
   spec.beams[1].rupture.fitting[0] = FittingLaw{500.0, 1.0};
   const SeatModel m = build_seat_model(spec);
   SeatState s = initial_state(m);
@@ -168,8 +169,7 @@ TEST(Rupture, APieceThatBreaksLooseIsHeldAndLoadsNothing) {
 // twice the static force, so its 30 kN fitting breaks; from the next step on the mass is free and
 // accelerates at F/m exactly.
 TEST(Rupture, DynamicSeatReleasesTheMassItCarried) {
-  const Material steel = elastic_material(200e9, 0.3, 7850);
-  SeatSpec spec = straight_beam({0, 0, 0}, {0.5, 0, 0}, 1, kTube, steel);
+  SeatSpec spec = straight_beam({0, 0, 0}, {0.5, 0, 0}, 1, kTube, kSteel);
   spec.lump_element_mass = false;
   spec.beams[0].rupture.fitting[1] = FittingLaw{30e3, 1.0};
   spec.masses.push_back({2, 2.0, 1e-3});
