@@ -179,6 +179,25 @@ void warn_elastic_past_yield(const StructureResult& r, std::vector<ModelWarning>
   }
 }
 
+// A plastic element whose stress passed its ultimate strength before its strain reached the
+// elongation at break: the material curve (yield1 … tangent2) hardens past Ftu, which the
+// material cannot, so its stresses there are not physical (a curve should flatten at Ftu).
+void warn_curve_past_ultimate(const StructureResult& r, std::vector<ModelWarning>& warnings) {
+  for (const ElementMargin& e : r.elements) {
+    if (e.declared_elastic || !e.ultimate || std::abs(e.stress.value) <= *e.ultimate) continue;
+    if (e.elongation && std::abs(e.strain.value) >= *e.elongation) continue;  // it broke: the margins say so
+    const double ratio = std::abs(e.stress.value) / *e.ultimate;
+    warnings.push_back({"seat.curve_past_ultimate",
+                        "element " + std::to_string(e.element) + " (" + e.material + ") reaches " +
+                            mpa(std::abs(e.stress.value)) + " at t = " + number_text(e.stress.time, 4) + " s, " +
+                            number_text(ratio, 3) + " times its ultimate strength " + mpa(*e.ultimate) +
+                            ", at a strain " + number_text(std::abs(e.strain.value), 3) +
+                            (e.elongation ? " below its elongation at break " + number_text(*e.elongation, 3) : "") +
+                            ": its stress-strain curve hardens past Ftu, so the stresses above it are not physical",
+                        e.stress.time, "element " + std::to_string(e.element), ratio});
+  }
+}
+
 }  // namespace
 
 std::string section_point_text(int element, const SectionPeak& p) {
@@ -199,6 +218,7 @@ void judge_structure(const StructureResult& r, std::vector<Verdict>& verdicts, s
       verdicts.push_back(attachments(r, "fitting", make_verdict("seat.fittings", "fitting strength (fitting factor, 14 CFR 25.625)",
                                                                 "Every fitting holds (fitting factor × peak load ≤ allowable)", "N")));
     warn_elastic_past_yield(r, warnings);
+    warn_curve_past_ultimate(r, warnings);
   } else if (r.seat == SeatStructure::Rigid) {
     Verdict v = make_verdict("25.562(c)(7)", "14 CFR 25.562(c)(7)", "Every seat attachment holds", "N");
     v.note = "not assessed: the seat is rigid, its attachments are not modelled";

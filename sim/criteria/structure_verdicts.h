@@ -17,7 +17,9 @@
 // seat has no modelled supports: 25.562(c)(7) is not assessed; without a seat it is not listed.
 //
 // Warnings: an element declared elastic whose |σ| passed its yield (the allowable Fty, else the
-// material curve's yield1) — the elastic model no longer describes it.
+// material curve's yield1) — the elastic model no longer describes it; a plastic element whose
+// |σ| passed Ftu before its |ε| reached the elongation at break — its curve hardens past what the
+// material can carry.
 #include <vector>
 
 #include "sim/core/structure_result.h"

@@ -144,6 +144,61 @@ TEST(StructureVerdicts, AnElasticMemberPastYieldWarnsWithTheRatio) {
   EXPECT_NE(w[0].message.find("1379 MPa"), std::string::npos) << w[0].message;
 }
 
+// A plastic member at 802 MPa against a 655 MPa Ftu with a strain of 0.05 below its 0.10 elongation:
+// the curve hardened past what the material carries (the plastic CAMI seat's element 12).
+TEST(StructureVerdicts, APlasticMemberPastUltimateBeforeItsElongationWarnsOfItsCurve) {
+  ElementMargin past = element(12, 802e6, 655e6, false, 517e6);
+  past.elongation = 0.10;
+  past.strain.value = 0.05;
+  ElementMargin broken = past;  // past its elongation too: it broke, and the margins say so
+  broken.element = 13;
+  broken.strain.value = 0.12;
+  std::vector<Verdict> v;
+  std::vector<ModelWarning> w;
+  judge_structure(fe_seat({past, broken, element(14, 600e6, 655e6, false, 517e6)}), v, w);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].id, "seat.curve_past_ultimate");
+  EXPECT_EQ(w[0].where, "element 12");
+  EXPECT_NEAR(w[0].ratio, 802.0 / 655.0, 1e-12);
+  EXPECT_EQ(find(v, "seat.members.ultimate").pass, false);  // the warning does not soften the verdict
+}
+
+// With a rupture law: no rupture passes, any rupture fails with the first one's numbers; without
+// any law the verdict is not listed. Element-end fittings are judged like the attachments.
+TEST(StructureVerdicts, RuptureAndFittingVerdicts) {
+  StructureResult r = fe_seat({element(1, 100e6, 400e6)});
+  std::vector<Verdict> v;
+  std::vector<ModelWarning> w;
+  judge_structure(r, v, w);
+  EXPECT_THROW(find(v, "seat.rupture"), std::out_of_range);
+  EXPECT_THROW(find(v, "seat.fittings"), std::out_of_range);
+
+  r.breakable_elements = 2;
+  AttachmentLoad fitting;
+  fitting.kind = "fitting";
+  fitting.name = "element 1 end j";
+  fitting.peak = 9000.0;
+  fitting.allowable = 10000.0;
+  fitting.fitting_factor = 1.15;  // 10,350 N > 10,000 N
+  r.attachments.push_back(fitting);
+  v.clear();
+  judge_structure(r, v, w);
+  EXPECT_EQ(find(v, "seat.rupture").pass, true);
+  EXPECT_EQ(find(v, "seat.fittings").pass, false);
+  EXPECT_NEAR(*find(v, "seat.fittings").value, 10350.0, 1e-9);
+
+  r.ruptures.push_back({1, "j", "fitting", 10350.0, 10000.0, "N", 0.084, Eigen::Vector3d::Zero(), "fitting at element 1 end j"});
+  r.ruptures.push_back({2, "i", "stress", 410e6, 400e6, "Pa", 0.090, Eigen::Vector3d::Zero(), "element 2, end i"});
+  v.clear();
+  judge_structure(r, v, w);
+  const Verdict& broke = find(v, "seat.rupture");
+  EXPECT_EQ(broke.pass, false);
+  EXPECT_EQ(*broke.value, 10350.0);
+  EXPECT_EQ(broke.unit, "N");
+  EXPECT_EQ(broke.time, 0.084);
+  EXPECT_NE(broke.note.find("2 elements broke"), std::string::npos) << broke.note;
+}
+
 // An elastic model past yield cannot decide failure either way: 1.38 GPa in an elastic member is
 // not evidence that it broke, nor is the verdict a pass.
 TEST(StructureVerdicts, AnElasticMemberPastYieldLeavesTheStrengthVerdictOpen) {
