@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fe_run_util.h"
+#include "oracles/rigid_plastic_stroke.h"
 #include "sim/core/recording.h"
 
 namespace fe_samples {
@@ -174,20 +175,6 @@ TEST(DynamicSeat, StartsAtRestInEquilibriumWithItsWeight) {
   for (double value : z.values) EXPECT_NEAR(value, sag, 1e-3 * std::abs(sag));
 }
 
-// Stroke at t_end = 68 ms of a rigid–plastic absorber carrying mass m under a symmetric triangular
-// floor pulse of peak A at t_p = T/2 (T = 68 ms), the absorber's own acceleration a_c = F/m − g_s
-// (g_s: gravity along the stroke). The floor drives the mass through the tube: stroking starts at
-// t₁ = t_p·a_c/A, when a(t) reaches a_c, and then s̈ = a(t) − a_c, s(t₁) = ṡ(t₁) = 0, so
-//   s(T) = ∫_{t₁}^{T} (T − τ)·(a(τ) − a_c) dτ
-//        = A/t_p·[T·(t_p² − t₁²)/2 − (t_p³ − t₁³)/3] − a_c·[T·(t_p − t₁) − (t_p² − t₁²)/2]
-//          + A·(T − t_p)²/3 − a_c·(T − t_p)²/2
-// while ṡ stays positive (5.6 m/s at T here: it still strokes).
-double triangle_pulse_stroke(double A, double T, double a_c) {
-  const double tp = 0.5 * T, t1 = tp * a_c / A;
-  return A / tp * (T * (tp * tp - t1 * t1) / 2 - (tp * tp * tp - t1 * t1 * t1) / 3) -
-         a_c * (T * (tp - t1) - (tp * tp - t1 * t1) / 2) + A * (T - tp) * (T - tp) / 3 - a_c * (T - tp) * (T - tp) / 2;
-}
-
 // A dynamic seat on a flat-plateau absorber (issue 16 item 3): 83 kg on a crash tube stroking at
 // 8,902 N with no hardening, a 37 g / 68 ms triangle (tests/data/samples/dynamic_crash_tube.yaml).
 // Its stroking tangent is 0, and the stable step from the tangent alone was infinite: the seat took
@@ -216,11 +203,11 @@ TEST(DynamicSeat, MassOnAFlatCrashTubeStrokesAsTheRigidPlasticClosedForm) {
     const size_t at_T = static_cast<size_t>(std::lround(T / 1e-3));
     ASSERT_LT(at_T, stroke.values.size());
     ASSERT_NEAR(run->recording->time[at_T], T, 1e-9);
-    const double expected = triangle_pulse_stroke(A, T, F / m - g);
+    const double expected = oracles::triangle_pulse_stroke(A, T, F / m - g);
     EXPECT_NEAR(stroke.values[at_T], expected, 0.005 * expected) << "gravity " << g;
   }
-  EXPECT_NEAR(triangle_pulse_stroke(A, T, F / m), 0.2063, 5e-5);
-  EXPECT_NEAR(triangle_pulse_stroke(A, T, F / m - kG), 0.2231, 5e-5);
+  EXPECT_NEAR(oracles::triangle_pulse_stroke(A, T, F / m), 0.2063, 5e-5);
+  EXPECT_NEAR(oracles::triangle_pulse_stroke(A, T, F / m - kG), 0.2231, 5e-5);
 }
 
 // The helicopter sample (a dynamic seat since session 5) at its deck's dt_max and at half of it:

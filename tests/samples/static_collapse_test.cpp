@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fe_run_util.h"
+#include "oracles/bent_cantilever.h"
 #include "sim/core/units.h"
 #include "sim/io/recording_io.h"
 
@@ -129,10 +130,8 @@ TEST(StaticCollapseRun, CantileverUnloadedUnderDisplacementControlKeepsThePerman
   ASSERT_TRUE(run.recording.has_value());
   const sim::Recording& rec = *run.recording;
   ASSERT_FALSE(rec.facts.diverged) << rec.facts.divergence_message;
-  const double E = 200e9, sy = 250e6, b = 0.02, d = 0.04, L = 0.5;
-  const double EI = E * b * d * d * d / 12, kappa_y = 2 * sy / (E * d), My = EI * kappa_y;
-  const double kappa_max = 3 * kappa_y, M_max = My * (1.5 - 0.5 / 9.0);
-  auto deflection = [L](double kappa) { return (1 - std::cos(kappa * L)) / kappa; };
+  const oracles::BentCantilever beam{200e9, 250e6, 0.02, 0.04, 0.5};
+  const double kappa_max = 3 * beam.first_yield_curvature(), M_max = beam.moment(kappa_max);
   // The limit load is the end moment, in N·m (it was reported as 0 N: a resultant of no forces).
   const nlohmann::json summary = nlohmann::json::parse(run.summary);
   const nlohmann::json& c = summary["static_collapse"];
@@ -147,7 +146,7 @@ TEST(StaticCollapseRun, CantileverUnloadedUnderDisplacementControlKeepsThePerman
   const sim::Channel* u = rec.find("seat.static.displacement");
   ASSERT_TRUE(lambda && u);
   ASSERT_EQ(u->values.size(), 81u);
-  EXPECT_NEAR(u->values[40], -deflection(kappa_max), 1e-9);
+  EXPECT_NEAR(u->values[40], -beam.tip_deflection(kappa_max), 1e-9);
   EXPECT_NEAR(lambda->values[40], M_max, 0.002 * M_max);
   std::optional<double> set;  // the deflection where the moment is zero on the way back
   for (size_t k = 41; k < u->values.size(); ++k)
@@ -156,10 +155,10 @@ TEST(StaticCollapseRun, CantileverUnloadedUnderDisplacementControlKeepsThePerman
       set = -(u->values[k - 1] + f * (u->values[k] - u->values[k - 1]));
     }
   ASSERT_TRUE(set.has_value()) << "the moment never returned to zero";
-  const double closed_form = deflection(kappa_max - M_max / EI);
+  const double closed_form = beam.permanent_set(kappa_max, M_max);
   EXPECT_NEAR(*set, closed_form, 0.002 * closed_form);
   EXPECT_NEAR(closed_form, 0.012150, 5e-7);
-  const double from_fe_moment = deflection(kappa_max - lambda->values[40] / EI);
+  const double from_fe_moment = beam.permanent_set(kappa_max, lambda->values[40]);
   EXPECT_NEAR(*set, from_fe_moment, 1e-5 * from_fe_moment);
 }
 
