@@ -34,6 +34,7 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(app)
+add_subdirectory(tools)
 
 if(SEATSIM_BUILD_TESTS)
   enable_testing()

@@ -15,6 +15,7 @@ seatsim_test_suite(render     DEPS seatsim_render)
 seatsim_test_suite(report     DEPS seatsim_report)
 seatsim_test_suite(samples    DEPS seatsim_solver seatsim_deck seatsim_io)
 seatsim_test_suite(app        DEPS seatsim_deck)
+seatsim_test_suite(validation DEPS seatsim_validation)
 # Suites that run the seatsim executable get its path.
 foreach(suite app samples solver)
   if(TARGET ${suite}_tests)
