@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds seatsim with gcc's AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/
-# (RelWithDebInfo at -O1) and runs the ctest suite under them; any sanitizer report fails the
+# (RelWithDebInfo at -O1) and runs the ctest suite under them (less the label validation_figures,
+# below); any sanitizer report fails the
 # test that made it. docs/robustness.md ("Sanitizers") says what is checked and how long it takes.
 #
 #   scripts/sanitize.sh [CTEST_ARGS...]     e.g. scripts/sanitize.sh -L 'deck|testdata'
@@ -36,7 +37,11 @@ export LSAN_OPTIONS="suppressions=$root/scripts/lsan-suppressions.txt:print_supp
 
 start=$SECONDS
 status=0
-(cd build-asan && ctest --output-on-failure -j"$jobs" --timeout 1800 "$@") || status=$?
+# Less the label validation_figures (the committed tables of docs/validation.md against fresh runs,
+# which the Release stage of .ci/run checks): under the sanitizers its runs give the Release
+# build's figures byte for byte, the samples label runs the samples themselves sanitized, and it
+# would add about 5 min of CPU (docs/validation.md, "How the tables are made").
+(cd build-asan && ctest --output-on-failure -j"$jobs" --timeout 1800 -LE validation_figures "$@") || status=$?
 echo "seatsim: sanitized suite took $((SECONDS - start)) s (CPU time, build and suite:)"
 times
 exit $status

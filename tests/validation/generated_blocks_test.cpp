@@ -1,9 +1,16 @@
-// Tests tools/validation/generated_blocks.cpp: the marker comments of docs/validation.md.
+// Tests tools/validation/generated_blocks.cpp (the marker comments of docs/validation.md) and that
+// the document holds exactly the blocks tools/validation/blocks.cpp writes, each once.
 #include "tools/validation/generated_blocks.h"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
 #include <stdexcept>
+
+#include "tools/validation/blocks.h"
 
 namespace validation {
 namespace {
@@ -44,6 +51,18 @@ TEST(GeneratedBlocks, UnbalancedMarkersAreErrors) {
   EXPECT_THROW(generated_blocks("<!-- generated:a begin -->\n<!-- generated:a end -->\n"
                                 "<!-- generated:a begin -->\n<!-- generated:a end -->\n"),
                std::runtime_error);
+}
+
+// Every block the generator writes stands in docs/validation.md, and nothing else is marked as
+// generated there: a table whose writer was removed would otherwise never be checked again.
+TEST(GeneratedBlocks, TheDocumentHoldsExactlyTheGeneratedBlocks) {
+  std::ifstream in(std::filesystem::path(SEATSIM_SOURCE_DIR) / kDocument);
+  ASSERT_TRUE(in) << kDocument;
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::set<std::string> in_document, written;
+  for (const GeneratedBlock& b : generated_blocks(text)) in_document.insert(b.name);
+  for (const Block& b : blocks()) written.insert(b.name);
+  EXPECT_EQ(in_document, written);
 }
 
 }  // namespace
