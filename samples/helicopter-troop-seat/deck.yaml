@@ -164,7 +164,7 @@ solver:
   dt: 1.0e-4
   # The dynamic seat advances in substeps of its stable step after each occupant step and holds
   # the occupants' loads of that step: 0.1 ms keeps the staggering error below 2 % of the stroke
-  # (0.25 ms and 0.05 ms give 30.0 and 30.6 mm; docs/validation.md section 3).
+  # (docs/validation.md section 3 tables the runs at 0.25, 0.1 and 0.05 ms).
   dt_max: 1.0e-4
 
 output:

@@ -3,9 +3,9 @@
 # Release codes: six per end, 1 = released (Fx Fy Fz Mx My Mz). Elements not listed with
 # releases are rigidly connected.
 # `elastic: true` is the listing's element flag 1: SOM-TA 5.3 ran every element but the two EAs
-# (flag 0) elastic, whatever the material cards say. With the trilinear data active instead, the
-# warp alone yields the rear legs and the front tube and the seat collapses at t = 0.28 s
-# (docs/validation.md, "Plastic seat").
+# (flag 0) elastic, whatever the material cards say. With the trilinear data active instead
+# (validation/seats/cami-a83-085-plastic/elements.yaml) the seat yields widely; docs/validation.md
+# §1.2.1 compares the two.
 # Forged pan supports (front half section 1, rear half section 2), aluminium.
 - {id: 1, nodes: [1, 2], section: pan support front, material: 2024-T3 Al, elastic: true, reference_node: 5}
 - {id: 2, nodes: [2, 3], section: pan support rear, material: 2024-T3 Al, elastic: true, reference_node: 6}   # ASSUMED ref 6 (OCR "6?")
