@@ -31,8 +31,10 @@ class Evaluator {
     for (const std::string& occ : occupants) {
       head(occ);
       chest(occ);
+      pelvis(occ);
       seat_pan(occ);
       compression_peak(occ, Body::Lumbar, "lumbar_load", "Lumbar load (peak compression)");
+      tension_peak(occ, Body::Lumbar, "lumbar_tension", "Lumbar load (peak tension)");
       compression_peak(occ, Body::FemurLeft, "femur_left", "Left femur axial load (peak compression)");
       compression_peak(occ, Body::FemurRight, "femur_right", "Right femur axial load (peak compression)");
       neck(occ);
@@ -112,10 +114,10 @@ class Evaluator {
     c.channel = channel;
     c.t_start = w.t_start;
     c.t_end = w.t_end;
-    if (const Limit* l = limited ? regulation_.find(c.id) : nullptr) {
-      c.limit = l->value;
-      c.higher_is_worse = l->higher_is_worse;
-      c.regulation = l->clause;
+    if (const Requirement* r = limited ? regulation_.find(c.id) : nullptr) {
+      c.limit = r->limit;
+      c.higher_is_worse = r->higher_is_worse;
+      c.regulation = r->citation;
     }
     results_.push_back(std::move(c));
   }
@@ -142,11 +144,31 @@ class Evaluator {
         "1", a->channel);
   }
 
+  // The largest positive value (0 if none): the peak upward acceleration along z (the
+  // "deceleration" of a body moving down into its seat), or the peak tension of a load cell.
+  static WindowResult positive_peak(std::span<const double> time, const std::vector<double>& values) {
+    WindowResult w = peak_max(time, values);
+    w.value = std::max(0.0, w.value);
+    return w;
+  }
+
+  // MIL-S-85510's 14.5 G is a seat load factor, not a pelvis injury tolerance: read at the
+  // seat-pan class (CFC 60), not the pelvis's injury class (1000).
+  void pelvis(const std::string& occ) {
+    const ChannelRole* r = role(occ, Body::Pelvis, Kind::Acceleration, Axis::Z);
+    if (!r) return;
+    const Signal s = prepared(*r, Cfc::k60);
+    add(occ, "pelvis_accel_z", "Pelvis acceleration along z, CFC 60 (peak upward)", positive_peak(time_, s.values),
+        "m/s^2", s.channel);
+  }
+
   void seat_pan(const std::string& occ) {
     const ChannelRole* r = role(occ, Body::SeatPan, Kind::Acceleration, Axis::Z);
     if (!r) return;
     const Signal s = prepared(*r);
     add(occ, "dri", "Dynamic response index (spinal compression)", dri(time_, s.values).compression, "1", s.channel);
+    add(occ, "seat_pan_accel_z", "Seat-pan acceleration along z (peak upward)", positive_peak(time_, s.values), "m/s^2",
+        s.channel);
   }
 
   void compression_peak(const std::string& occ, Body body, const char* id, const char* label) {
@@ -156,6 +178,13 @@ class Evaluator {
     WindowResult w = peak_min(time_, s.values);  // J211: compression negative
     w.value = std::max(0.0, -w.value);
     add(occ, id, label, w, "N", s.channel);
+  }
+
+  void tension_peak(const std::string& occ, Body body, const char* id, const char* label) {
+    const ChannelRole* r = role(occ, body, Kind::Force, Axis::Z);
+    if (!r) return;
+    const Signal s = prepared(*r);
+    add(occ, id, label, positive_peak(time_, s.values), "N", s.channel);
   }
 
   void neck(const std::string& occ) {

@@ -1,11 +1,13 @@
 #pragma once
 // Evaluates every criterion the mapped channels allow, for one regulation, and attaches that
-// regulation's limits. docs/criteria.md lists what each body region yields:
+// regulation's limits: a criterion a requirement of the regulation judges gets its limit (none:
+// reported only) and citation (regulation.h). docs/criteria.md lists what each region yields:
 //
 //   head accel (x, y, z or resultant)   hic, hic15, hic36, head_si, head_peak
 //   chest accel                         chest_a3ms, chest_si
-//   seat-pan accel z                    dri
-//   lumbar force z                      lumbar_load (peak compression)
+//   pelvis accel z                      pelvis_accel_z (peak upward, CFC 60)
+//   seat-pan accel z                    dri, seat_pan_accel_z (peak upward)
+//   lumbar force z                      lumbar_load (peak compression), lumbar_tension
 //   femur force z                       femur_left, femur_right (peak compression)
 //   upper neck Fx, Fz, My               neck_tension, neck_compression, neck_flexion, neck_extension,
 //                                       nij_nte, nij_ntf, nij_nce, nij_ncf, nij

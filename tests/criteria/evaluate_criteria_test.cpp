@@ -93,7 +93,7 @@ TEST(Regulation, NamesAndAliases) {
   EXPECT_EQ(find_regulation("FAR25").name, "14cfr25.562");
   EXPECT_EQ(find_regulation("29.562").name, "14cfr29.562");
   EXPECT_EQ(find_regulation("MIL-S-85510").name, "mil-s-85510");
-  EXPECT_NEAR(find_regulation("mil-s-58095a").find("lumbar_load")->value, 6670.0, 0.0);
+  EXPECT_NEAR(find_regulation("mil-s-58095a").find("lumbar_load")->limit.value(), 6670.0, 0.0);
   try {
     find_regulation("part 99");
     FAIL();
