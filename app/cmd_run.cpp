@@ -9,7 +9,7 @@
 #include "app/progress.h"
 #include "seatsim/version.h"
 #include "sim/criteria/evaluate_criteria.h"
-#include "sim/criteria/regulation.h"
+#include "sim/criteria/judge_requirements.h"
 #include "sim/deck/load_deck.h"
 #include "sim/io/recording_io.h"
 #include "sim/solver/build_model.h"
@@ -51,7 +51,10 @@ int run(const RunArgs& a, const GlobalOptions& global) {
                                             : "rigid seat" + (deck.seat.name.empty() ? "" : ": " + deck.seat.name);
   sim::solver::add_test_data(deck.test_data, deck.path.string(), rec);
   if (model.regulation != "none" && rec.time.size() >= 2)  // none when the run diverged while seating
-    sim::evaluate_criteria(rec, sim::solver::criteria_mapping(model), sim::find_regulation(model.regulation));
+    sim::evaluate_criteria(rec, sim::solver::criteria_mapping(model), model.rule);
+  rec.facts.rule = model.rule.title;
+  sim::judge_requirements(model.rule, rec);
+  rec.facts.not_applicable = sim::not_applicable(model.rule, rec);
   progress.done(!rec.facts.completed() ? "" : "simulated " + std::to_string(rec.facts.steps) + " steps to t = " +
                                                std::to_string(rec.facts.t_end) + " s");
   print_warnings(rec.warnings);

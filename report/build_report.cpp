@@ -13,6 +13,7 @@
 
 #include "report/build_common.h"
 #include "report/channel_names.h"
+#include "report/requirements_table.h"
 #include "report/structure_section.h"
 #include "sim/core/display_text.h"
 
@@ -126,31 +127,6 @@ std::string upper(std::string text) {
   return text;
 }
 
-// What the requirements besides the criteria say: the failed ones, the ones not assessed (and
-// why), and the model's warnings. The full list is in the Structure section.
-std::vector<Block> requirement_summary(const sim::Recording& rec) {
-  std::vector<Block> out;
-  const sim::VerdictCounts n = sim::count_verdicts(rec.verdicts);
-  if (n.total() == 0 && rec.warnings.empty()) return out;
-  std::string failed, open;
-  for (const sim::Verdict& v : rec.verdicts) {
-    if (v.pass && !*v.pass) failed += (failed.empty() ? "" : "; ") + v.title + " (" + v.where + ")";
-    if (!v.pass) open += (open.empty() ? "" : "; ") + v.title;
-  }
-  if (n.failed)
-    out.push_back(Paragraph{"FAIL: " + std::to_string(n.failed) + " of " + std::to_string(n.total()) +
-                                " structure requirements are not met: " + failed + ".", Style::Fail});
-  if (n.not_assessed)
-    out.push_back(Paragraph{"NOT ASSESSED: " + std::to_string(n.not_assessed) + " of " + std::to_string(n.total()) +
-                                " structure requirements could not be judged (data missing, or a model past its "
-                                "assumption: the Structure section says which), so the run is not a pass: " + open + ".",
-                            Style::Strong});
-  if (n.passed && !n.failed && !n.not_assessed)
-    out.push_back(Paragraph{"PASS: all " + std::to_string(n.passed) + " structure requirements are met.", Style::Pass});
-  for (const std::string& w : grouped_warnings(rec.warnings)) out.push_back(Paragraph{w, Style::Fail});
-  return out;
-}
-
 std::string owner_title(const std::string& occupant) { return occupant.empty() ? "Seat" : "Occupant " + occupant; }
 
 // ---------------------------------------------------------------------------------------------
@@ -160,7 +136,6 @@ std::string owner_title(const std::string& occupant) { return occupant.empty() ?
 Section summary_section(const sim::Recording& rec, const ReportOptions& opt) {
   const sim::UnitSystem units = units_of(rec, opt);
   Section s{"summary", "Summary", {}, false};
-  const CriteriaCounts n = count_criteria(rec);
   if (rec.facts.diverged) {
     s.blocks.push_back(Paragraph{"DIVERGED: the solution diverged at t = " + ms(rec.facts.t_end) + ". " +
                                      rec.facts.divergence_message + " Results below cover the run up to that time.",
@@ -179,29 +154,8 @@ Section summary_section(const sim::Recording& rec, const ReportOptions& opt) {
     s.blocks.push_back(Paragraph{"The run completed to t = " + ms(rec.facts.t_end) + " in " + std::to_string(rec.facts.steps) +
                                      " steps.", Style::Normal});
   }
-  if (n.failed > 0) {
-    s.blocks.push_back(Paragraph{"FAIL: " + std::to_string(n.failed) + " of " + std::to_string(n.passed + n.failed) +
-                                     " criteria with a limit are not met.", Style::Fail});
-  } else if (rec.facts.completed()) {
-    s.blocks.push_back(Paragraph{"PASS: all " + std::to_string(n.passed) + " criteria with a limit are met" +
-                                     (n.reported ? " (" + std::to_string(n.reported) + " more reported without a limit)." : "."),
-                                 Style::Pass});
-  }
-  if (n.failed > 0) {
-    Table t;
-    t.caption = "Criteria not met";
-    t.header = {"Occupant", "Criterion", "Value", "Limit", "Margin", "Regulation"};
-    t.widths = {0.9, 1.8, 0.9, 0.9, 0.8, 1.6};
-    t.numeric = {false, false, true, true, true, false};
-    for (const sim::CriterionResult& c : rec.criteria) {
-      if (c.pass()) continue;
-      t.rows.push_back({{c.occupant.empty() ? "seat" : c.occupant}, {c.label, Style::Strong}, {display_value(c.value, c.unit, units)},
-                        {display_value(*c.limit, c.unit, units)}, {percent(c.margin()), Style::Fail}, {c.regulation}});
-      t.row_fail.push_back(true);
-    }
-    s.blocks.push_back(t);
-  }
-  for (Block& b : requirement_summary(rec)) s.blocks.push_back(std::move(b));
+  // The report opens with the verdict of every requirement of the rule (requirements_table.h).
+  for (Block& b : requirements_blocks(rec, units)) s.blocks.push_back(std::move(b));
   if (opt.frames.empty()) s.blocks.push_back(Paragraph{"Frames skipped: " + opt.frames_skipped_reason + ".", Style::Note});
   s.blocks.push_back(Paragraph{rec.test_data.empty() ? "No test data were given; there is no test comparison."
                                                      : std::to_string(rec.test_data.size()) + " test channels are overlaid and rated (ISO/TS 18571).",

@@ -65,13 +65,16 @@ struct Document {
   std::string subtitle;
   std::string program;     // "seatsim 0.1.0"
   std::string deck_hash;   // footer
-  std::string verdict;     // "PASS" / "FAIL" / "INCOMPLETE" / "DIVERGED" / "INTERRUPTED" / "COMPARISON"
+  std::string verdict;     // "PASS" / "FAIL" / "INCOMPLETE" / "REPORTED" / "DIVERGED" / "INTERRUPTED" / "COMPARISON"
   bool pass = true;
   std::vector<Section> sections;
 };
 
-// A verdict drawn in the neutral accent colour: a comparison judges nothing, and an incomplete run
-// (nothing failed, something not assessed) is neither a pass nor a fail.
-inline bool neutral_verdict(const Document& d) { return d.verdict == "COMPARISON" || d.verdict == "INCOMPLETE"; }
+// A verdict drawn in the neutral accent colour: a comparison judges nothing, an incomplete run
+// (nothing failed, something not assessed) is neither a pass nor a fail, nor is a run that had
+// nothing to judge (reported only).
+inline bool neutral_verdict(const Document& d) {
+  return d.verdict == "COMPARISON" || d.verdict == "INCOMPLETE" || d.verdict == "REPORTED";
+}
 
 }  // namespace report

@@ -18,25 +18,6 @@ std::string optional_value(const std::optional<double>& v, const char* unit, sim
   return v ? display_value(*v, unit, units) : "—";
 }
 
-Table requirements_table(const sim::Recording& rec, sim::UnitSystem units) {
-  Table t;
-  t.caption = "Structure requirements";
-  t.header = {"Requirement", "Value", "Limit", "Verdict", "Where, and why"};
-  t.widths = {1.8, 0.9, 0.9, 0.8, 2.4};
-  t.numeric = {false, true, true, false, false};
-  for (const sim::Verdict& v : rec.verdicts) {
-    const Style style = !v.pass ? Style::Note : *v.pass ? Style::Pass : Style::Fail;
-    const std::string why = v.where + (v.where.empty() || v.note.empty() ? "" : "; ") + v.note;
-    t.rows.push_back({{v.title + (v.requirement.empty() ? "" : " — " + v.requirement), Style::Strong},
-                      {v.value ? display_value(*v.value, v.unit, units) : "—"},
-                      {v.limit ? display_value(*v.limit, v.unit, units) : "—"},
-                      {sim::verdict_word(v.pass), style},
-                      {why}});
-    t.row_fail.push_back(v.pass && !*v.pass);
-  }
-  return t;
-}
-
 Table margin_table(const sim::StructureResult& r, sim::UnitSystem units) {
   Table t;
   t.caption = "Margins of safety per beam element, worst first";
@@ -172,9 +153,10 @@ std::string margin_text(const std::optional<double>& ms) {
 
 Section structure_section(const sim::Recording& rec, sim::UnitSystem units) {
   const sim::StructureResult& r = rec.structure;
-  if (r.seat != sim::SeatStructure::FiniteElement && r.attachments.empty() && rec.verdicts.empty()) return {};
+  if (r.seat != sim::SeatStructure::FiniteElement && r.attachments.empty()) return {};
   Section s{"structure", "Structure", {}, true};
-  if (!rec.verdicts.empty()) s.blocks.push_back(requirements_table(rec, units));
+  s.blocks.push_back(Paragraph{"The seat's requirements and their verdicts open the report (Summary); below is "
+                               "what they were judged from.", Style::Note});
   for (const std::string& w : grouped_warnings(rec.warnings)) s.blocks.push_back(Paragraph{w, Style::Fail});
   if (!r.elements.empty()) {
     s.blocks.push_back(Paragraph{"MS = allowable / |actual| − 1 at the worst section point over the run; ultimate "

@@ -1,6 +1,6 @@
 #pragma once
-// The report's "Structure" section: the seat's requirement verdicts, the warnings of the model,
-// the margin-of-safety table worst first, the attachment loads, and the seat coloured by its
+// The report's "Structure" section (its verdicts open the report: requirements_table.h): the
+// warnings of the model, the margin-of-safety table worst first, the attachment loads, and the seat coloured by its
 // worst stress over its yield allowable.
 #include <string>
 #include <vector>

@@ -22,7 +22,8 @@ ordered_json criterion_json(const sim::CriterionResult& c) {
   j["limit"] = optional_number(c.limit);
   j["higher_is_worse"] = c.higher_is_worse;
   j["margin"] = c.limit ? ordered_json(c.margin()) : ordered_json(nullptr);
-  j["pass"] = c.pass();
+  j["pass"] = c.limit ? ordered_json(c.pass()) : ordered_json(nullptr);  // without a limit: reported, not passed
+  j["status"] = !c.limit ? "reported" : c.pass() ? "pass" : "fail";
   j["regulation"] = c.regulation;
   j["channel"] = c.channel;
   j["t_start_s"] = c.t_start;
@@ -38,10 +39,13 @@ ordered_json verdict_json(const sim::Verdict& v) {
   j["value"] = optional_number(v.value);
   j["limit"] = optional_number(v.limit);
   j["unit"] = v.unit;
+  j["higher_is_worse"] = v.higher_is_worse;
   j["pass"] = v.pass ? ordered_json(*v.pass) : ordered_json(nullptr);
+  j["status"] = sim::verdict_word(v);
   j["time_s"] = v.time;
   j["where"] = v.where;
   j["note"] = v.note;
+  j["source"] = v.source;
   return j;
 }
 
@@ -75,15 +79,9 @@ ordered_json structure_json(const sim::StructureResult& r) {
           {"permanent_set", permanent}, {"springback_failure", r.springback_failure}};
 }
 
-std::string failure_message(const sim::CriterionResult& c) {
-  const std::string rel = c.higher_is_worse ? " > limit " : " < limit ";
-  return c.label + " = " + format_number(c.value, 5) + " " + c.unit + rel + format_number(*c.limit, 5) + " " + c.unit +
-         (c.regulation.empty() ? "" : " (" + c.regulation + ")");
-}
-
 // "value 1.38e+09 Pa, limit 4.41e+08 Pa at t = 0.12 s; element 12, end i ...; note"
 std::string verdict_message(const sim::Verdict& v) {
-  std::string m = v.title + ": " + sim::verdict_word(v.pass);
+  std::string m = (v.requirement.empty() ? "" : v.requirement + ": ") + v.title + ": " + sim::verdict_word(v);
   if (v.value) m += "; value " + format_number(*v.value, 5) + " " + v.unit;
   if (v.limit) m += ", limit " + format_number(*v.limit, 5) + " " + v.unit;
   if (v.value) m += " at t = " + format_number(v.time, 4) + " s";
@@ -92,30 +90,39 @@ std::string verdict_message(const sim::Verdict& v) {
   return m;
 }
 
-struct RequirementSuite {
+// "Lap belt tension (peak) = 4817.2 N: reported (no limit)"
+std::string reported_message(const sim::CriterionResult& c) {
+  return c.label + " = " + format_number(c.value, 5) + " " + c.unit + ": reported (no limit)";
+}
+
+struct Suite {
   std::string xml;
   int tests = 0, failures = 0, skipped = 0;
+
+  // One <testcase>: passed with its message as output, failed, or skipped (not assessed, reported).
+  void add(const std::string& classname, const std::string& name, const std::string& message, std::optional<bool> pass,
+           const std::string& type = "requirement") {
+    ++tests;
+    const std::string msg = xml_escape(message);
+    xml += "    <testcase classname=\"" + xml_escape(classname) + "\" name=\"" + xml_escape(name) + "\">\n";
+    if (!pass) ++skipped, xml += "      <skipped message=\"" + msg + "\" />\n";
+    else if (!*pass) ++failures, xml += "      <failure message=\"" + msg + "\" type=\"" + type + "\">" + msg + "</failure>\n";
+    else xml += "      <system-out>" + msg + "</system-out>\n";
+    xml += "    </testcase>\n";
+  }
+  std::string wrapped(const std::string& name) const {
+    return "  <testsuite name=\"" + xml_escape(name) + "\" tests=\"" + std::to_string(tests) + "\" failures=\"" +
+           std::to_string(failures) + "\" errors=\"0\" skipped=\"" + std::to_string(skipped) + "\">\n" + xml +
+           "  </testsuite>\n";
+  }
 };
 
-// The recording's own verdicts (structure, occupant requirements) as suite "requirements": a
-// failure for a verdict not met, skipped for one not assessed, the value in every message.
-RequirementSuite requirements_suite(const std::vector<sim::Verdict>& verdicts) {
-  RequirementSuite r;
-  if (verdicts.empty()) return r;
-  std::string cases;
-  for (const sim::Verdict& v : verdicts) {
-    ++r.tests;
-    const std::string msg = xml_escape(verdict_message(v));
-    cases += "    <testcase classname=\"seatsim.requirements\" name=\"" + xml_escape(v.id) + "\">\n";
-    if (!v.pass) ++r.skipped, cases += "      <skipped message=\"" + msg + "\" />\n";
-    else if (!*v.pass) ++r.failures, cases += "      <failure message=\"" + msg + "\" type=\"requirement\">" + msg + "</failure>\n";
-    else cases += "      <system-out>" + msg + "</system-out>\n";
-    cases += "    </testcase>\n";
-  }
-  r.xml = "  <testsuite name=\"requirements\" tests=\"" + std::to_string(r.tests) + "\" failures=\"" +
-          std::to_string(r.failures) + "\" errors=\"0\" skipped=\"" + std::to_string(r.skipped) + "\">\n" + cases +
-          "  </testsuite>\n";
-  return r;
+// Every verdict as suite "requirements": a failure for a requirement not met, skipped for one
+// not assessed or reported, value, limit and unit in every message.
+Suite requirements_suite(const std::vector<sim::Verdict>& verdicts) {
+  Suite s;
+  for (const sim::Verdict& v : verdicts) s.add("seatsim.requirements", v.id, verdict_message(v), v.pass);
+  return s;
 }
 
 }  // namespace
@@ -129,11 +136,12 @@ std::string summary_json(const sim::Recording& rec) {
   j["version"] = f.program_version;
   j["title"] = rec.scene.title;
   j["deck"] = {{"path", f.deck_path}, {"hash", f.deck_hash}, {"units", sim::unit_system_name(rec.scene.deck_units)}};
-  const std::vector<sim::Verdict> verdicts = sim::all_verdicts(rec);
+  const std::vector<sim::Verdict>& verdicts = sim::all_verdicts(rec);
   const sim::VerdictCounts vn = sim::count_verdicts(verdicts);
   const std::string verdict = sim::overall_verdict(rec);
   j["verdict"] = verdict;
   j["pass"] = verdict == "pass";
+  j["rule"] = rec.facts.rule;
   j["run"] = {{"completed", f.completed()},
               {"reason", f.diverged ? "diverged: " + f.divergence_message
                          : f.interrupted ? "interrupted: " + f.interruption : std::string()},
@@ -166,10 +174,12 @@ std::string summary_json(const sim::Recording& rec) {
                             {"displacement_at_limit_m", c->control_at_limit}, {"limit_passed", c->limit_passed}};
   }
   j["criteria_counts"] = {{"total", n.total}, {"passed", n.passed}, {"failed", n.failed}, {"reported_only", n.reported}};
-  j["verdict_counts"] = {{"total", vn.total()}, {"passed", vn.passed}, {"failed", vn.failed}, {"not_assessed", vn.not_assessed}};
+  j["verdict_counts"] = {{"total", vn.total()}, {"passed", vn.passed}, {"failed", vn.failed},
+                         {"not_assessed", vn.not_assessed}, {"reported", vn.reported}};
   ordered_json vlist = ordered_json::array();
   for (const sim::Verdict& v : verdicts) vlist.push_back(verdict_json(v));
   j["verdicts"] = vlist;
+  j["not_applicable"] = rec.facts.not_applicable;
   ordered_json warnings = ordered_json::array();
   for (const sim::ModelWarning& w : rec.warnings)
     warnings.push_back({{"id", w.id}, {"message", w.message}, {"time_s", w.time}, {"where", w.where}, {"ratio", w.ratio}});
@@ -186,7 +196,7 @@ std::string summary_json(const sim::Recording& rec) {
     o["model"] = info ? info->model : std::string();
     o["mass_kg"] = info ? ordered_json(info->mass) : ordered_json(nullptr);
     ordered_json list = ordered_json::array();
-    bool pass = true;
+    bool pass = true;  // no criterion of the occupant over its limit
     for (const sim::CriterionResult& c : rec.criteria)
       if (c.occupant == owner) list.push_back(criterion_json(c)), pass = pass && c.pass();
     o["pass"] = pass;
@@ -209,45 +219,31 @@ std::string summary_json(const sim::Recording& rec) {
 }
 
 std::string junit_xml(const sim::Recording& rec) {
-  const CriteriaCounts n = count_criteria(rec);
   std::string suites;
+  int tests = 0, failures = 0, skipped = 0;
+  auto add_suite = [&](const Suite& s, const std::string& name) {
+    if (s.tests == 0) return;
+    suites += s.wrapped(name);
+    tests += s.tests, failures += s.failures, skipped += s.skipped;
+  };
+  add_suite(requirements_suite(sim::all_verdicts(rec)), "requirements");
+  // The criteria no requirement limits, per occupant: reported, so skipped, never passed. A
+  // criterion with a limit is a requirement's verdict above.
   for (const std::string& owner : criteria_owners(rec)) {
-    const std::string suite = owner.empty() ? "seat" : owner;
-    int tests = 0, failures = 0;
-    std::string cases;
-    for (const sim::CriterionResult& c : rec.criteria) {
-      if (c.occupant != owner) continue;
-      ++tests;
-      cases += "    <testcase classname=\"seatsim.criteria." + xml_escape(suite) + "\" name=\"" + xml_escape(c.id) + "\"";
-      if (c.pass()) {
-        cases += " />\n";
-      } else {
-        ++failures;
-        const std::string msg = failure_message(c);
-        cases += ">\n      <failure message=\"" + xml_escape(msg) + "\" type=\"criterion\">" + xml_escape(msg) + "</failure>\n    </testcase>\n";
-      }
-    }
-    suites += "  <testsuite name=\"" + xml_escape(suite) + "\" tests=\"" + std::to_string(tests) + "\" failures=\"" +
-              std::to_string(failures) + "\" errors=\"0\" skipped=\"0\">\n" + cases + "  </testsuite>\n";
+    const std::string name = owner.empty() ? "seat" : owner;
+    Suite s;
+    for (const sim::CriterionResult& c : rec.criteria)
+      if (c.occupant == owner && !c.limit) s.add("seatsim.criteria." + name, c.id, reported_message(c), std::nullopt);
+    add_suite(s, "reported." + name);
   }
-  const RequirementSuite req = requirements_suite(rec.verdicts);
-  suites += req.xml;
   const sim::RunFacts& f = rec.facts;
-  suites += "  <testsuite name=\"run\" tests=\"1\" failures=\"" + std::string(f.completed() ? "0" : "1") +
-            "\" errors=\"0\" skipped=\"0\">\n    <testcase classname=\"seatsim.run\" name=\"solution_completed\"";
-  if (!f.completed()) {
-    const std::string why = f.diverged ? f.divergence_message : f.interruption;
-    suites += ">\n      <failure message=\"" + xml_escape((f.diverged ? "diverged: " : "interrupted: ") + why) +
-              "\" type=\"" + (f.diverged ? "divergence" : "interrupted") + "\">" + xml_escape(why) +
-              "</failure>\n    </testcase>\n";
-  }
-  else
-    suites += " />\n";
-  suites += "  </testsuite>\n";
-  const int tests = n.total + req.tests + 1;
-  const int failures = n.failed + req.failures + (f.completed() ? 0 : 1);
+  Suite run;
+  const std::string why = f.diverged ? "diverged: " + f.divergence_message : "interrupted: " + f.interruption;
+  run.add("seatsim.run", "solution_completed", f.completed() ? "completed to t = " + format_number(f.t_end, 4) + " s" : why,
+          f.completed(), f.diverged ? "divergence" : "interrupted");
+  add_suite(run, "run");
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"seatsim\" tests=\"" + std::to_string(tests) +
-         "\" failures=\"" + std::to_string(failures) + "\" errors=\"0\" skipped=\"" + std::to_string(req.skipped) +
+         "\" failures=\"" + std::to_string(failures) + "\" errors=\"0\" skipped=\"" + std::to_string(skipped) +
          "\">\n" + suites + "</testsuites>\n";
 }
 

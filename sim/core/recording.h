@@ -83,6 +83,8 @@ struct RunFacts {
     double speed = 0.0;   // m/s, approach speed at first contact
   };
   std::vector<Impact> impacts;  // impact prediction (SOM-TA seat in front), earliest first
+  std::string rule;                         // the rule the run is judged by: "14 CFR 27.562(c)"
+  std::vector<std::string> not_applicable;  // requirements that apply to no occupant (judge_requirements.h)
   // A seat-only static analysis to collapse (seat.static_collapse), when the deck ran one.
   struct StaticCollapse {
     std::string control;              // the driven DoF, e.g. "node 12 x"

@@ -71,12 +71,22 @@ struct PermanentSet {
   std::optional<double> limit;  // m
 };
 
+// What an energy absorber stroked against what it has (helicopter-seat digest §5 item 5).
+struct AbsorberStroke {
+  int element = 0;                  // element id as numbered in the deck
+  double peak = 0.0;                // m, the largest stroke of the run (a crushed absorber keeps it)
+  double time = 0.0;                // s, when it was first reached
+  std::optional<double> available;  // m, the stroke it has (max_stroke); empty: not given
+  bool bottomed = false;            // it reached `available` and stroked no further
+};
+
 enum class SeatStructure { None, Rigid, FiniteElement };
 
 struct StructureResult {
   SeatStructure seat = SeatStructure::None;  // what the deck's seat is
   std::vector<ElementMargin> elements;       // in element order
   std::vector<AttachmentLoad> attachments;   // supports first, then anchors
+  std::vector<AbsorberStroke> absorbers;     // in absorber order
   double assessed_until = 0.0;               // s, the last accepted time the envelope saw
   // Springback: whether it was run (a seat.permanent_set was given), its result, and why not
   // when it could not be formed (a run that diverged, an unloading that did not converge).

@@ -73,6 +73,27 @@ Verdict make_verdict(std::string id, std::string requirement, std::string title,
   return v;
 }
 
+// The verdict of check `key`: named, titled and cited by the rule's requirement that judges it,
+// else by the check's own key and wording.
+Verdict check_verdict(const Regulation& rule, const std::string& key, std::string requirement, std::string title,
+                      std::string unit) {
+  for (const Requirement& r : rule.requirements)
+    if (r.judges == Judges::Seat && r.check == key) {
+      Verdict v = make_verdict(r.key, r.citation, r.title, std::move(unit));
+      v.limit = r.limit;
+      v.higher_is_worse = r.higher_is_worse;
+      v.source = r.source;
+      return v;
+    }
+  return make_verdict(key, std::move(requirement), std::move(title), std::move(unit));
+}
+
+const Requirement* asks(const Regulation& rule, const std::string& key) {
+  for (const Requirement& r : rule.requirements)
+    if (r.judges == Judges::Seat && r.check == key) return &r;
+  return nullptr;
+}
+
 // A member verdict: each element's margin of one kind at its worst section point.
 struct MemberCheck {
   std::optional<double> (ElementMargin::*margin)() const;
@@ -91,15 +112,15 @@ Verdict members(const StructureResult& r, Verdict v, const MemberCheck& check) {
   return over_items(v, items, "elements", check.missing);
 }
 
-Verdict members_ultimate(const StructureResult& r) {
-  return members(r, make_verdict("seat.members.ultimate", "no failure under ultimate load (14 CFR 25.305(b))",
-                                 "No seat member reaches its ultimate strength", "Pa"),
+Verdict members_ultimate(const StructureResult& r, const Regulation& rule) {
+  return members(r, check_verdict(rule, "seat.members.ultimate", "14 CFR 25.305(b)",
+                                  "No seat member reaches its ultimate strength", "Pa"),
                  {&ElementMargin::margin_ultimate, &ElementMargin::stress, &ElementMargin::ultimate, "ultimate strength"});
 }
 
-Verdict members_elongation(const StructureResult& r) {
-  return members(r, make_verdict("seat.members.elongation", "no failure under ultimate load (14 CFR 25.305(b))",
-                                 "No seat member reaches its elongation at break", "1"),
+Verdict members_elongation(const StructureResult& r, const Regulation& rule) {
+  return members(r, check_verdict(rule, "seat.members.elongation", "14 CFR 25.305(b)",
+                                  "No seat member reaches its elongation at break", "1"),
                  {&ElementMargin::margin_elongation, &ElementMargin::strain, &ElementMargin::elongation,
                   "elongation at break"});
 }
@@ -114,9 +135,9 @@ Verdict attachments(const StructureResult& r, const std::string& kind, Verdict v
 }
 
 // 25.562(c)(8): the points with a limit; points without one are reported, not judged.
-Verdict permanent_set(const StructureResult& r) {
-  Verdict v = make_verdict("25.562(c)(8)", "14 CFR 25.562(c)(8), 25.561(d); limits from the deck (AC 25.562-1B)",
-                           "The seat's permanent deformation stays within its limits (no impeded evacuation)", "m");
+Verdict permanent_set(const StructureResult& r, const Regulation& rule) {
+  Verdict v = check_verdict(rule, "seat.permanent_set", "limits from the deck (AC 25.562-1B)",
+                            "The seat's permanent deformation stays within its limits (no impeded evacuation)", "m");
   if (!r.springback_requested) {
     v.note = "not assessed: no permanent-set points declared (seat.permanent_set)";
     return v;
@@ -136,6 +157,75 @@ Verdict permanent_set(const StructureResult& r) {
   }
   v = over_items(v, items, "points", "limit");
   v.time = r.assessed_until;  // after the event
+  return v;
+}
+
+std::string element_text(const AbsorberStroke& a) { return "absorber element " + std::to_string(a.element); }
+
+// No absorber bottoms: each strokes less than it has. One that bottomed fails it (its load went
+// on into the structure, solid); one without a stroke given leaves it open.
+Verdict absorber_travel(const StructureResult& r, Verdict v) {
+  if (r.absorbers.empty()) {
+    v.note = std::string("not assessed: ") + (r.seat == SeatStructure::Rigid ? "the seat is rigid, " : "") +
+             "no energy absorber is modelled";
+    return v;
+  }
+  const AbsorberStroke* worst = nullptr;
+  std::vector<std::string> missing;
+  for (const AbsorberStroke& a : r.absorbers) {
+    if (!a.available) {
+      missing.push_back(std::to_string(a.element));
+      continue;
+    }
+    const auto used = [](const AbsorberStroke& x) { return x.bottomed ? 2.0 : x.peak / *x.available; };
+    if (!worst || used(a) > used(*worst)) worst = &a;
+  }
+  if (worst) {
+    v.value = worst->peak;
+    v.limit = *worst->available;
+    v.time = worst->time;
+    v.where = element_text(*worst) + (worst->bottomed ? ", bottomed" : "");
+  }
+  const bool failed = worst && worst->bottomed;
+  if (failed) v.pass = false;
+  else if (worst && missing.empty()) v.pass = true;
+  if (!missing.empty())
+    v.note = std::string(failed ? "also not assessed: " : "not assessed: ") + "absorber elements " + id_list(missing) +
+             " have no stroke available (max_stroke)";
+  else if (worst)
+    v.note = "largest stroke used " + number_text(100.0 * worst->peak / *worst->available, 3) + " % of the stroke available";
+  return v;
+}
+
+// Every absorber has at least the requirement's stroke (a minimum of its design, not of the run).
+Verdict absorber_stroke(const StructureResult& r, Verdict v) {
+  if (r.seat == SeatStructure::Rigid) {
+    v.note = "not assessed: the seat is rigid, no energy absorber is modelled";
+    return v;
+  }
+  if (r.absorbers.empty()) {
+    v.value = 0.0;
+    v.pass = v.limit ? std::optional<bool>(false) : std::nullopt;
+    v.where = "the seat";
+    v.note = "the seat has no energy absorber";
+    return v;
+  }
+  const AbsorberStroke* least = nullptr;
+  std::vector<std::string> missing;
+  for (const AbsorberStroke& a : r.absorbers) {
+    if (!a.available) missing.push_back(std::to_string(a.element));
+    else if (!least || *a.available < *least->available) least = &a;
+  }
+  if (least) {
+    v.value = *least->available;
+    v.where = element_text(*least);
+  }
+  const bool failed = least && v.limit && *least->available < *v.limit;
+  if (failed) v.pass = false;
+  else if (least && missing.empty() && v.limit) v.pass = true;
+  if (!missing.empty())
+    v.note = std::string(failed ? "also not assessed: " : "not assessed: ") + "absorber elements " + id_list(missing) +
+             " have no stroke available (max_stroke)";
   return v;
 }
 
@@ -159,24 +249,39 @@ std::string section_point_text(int element, const SectionPeak& p) {
          number_text(p.y * 1e3, 4) + ", " + number_text(p.z * 1e3, 4) + ") mm";
 }
 
-void judge_structure(const StructureResult& r, std::vector<Verdict>& verdicts, std::vector<ModelWarning>& warnings) {
+const std::vector<std::string>& seat_check_keys() {
+  static const std::vector<std::string> keys = {"seat.members.ultimate", "seat.members.elongation", "seat.permanent_set",
+                                                "seat.attachments",      "seat.belt_anchors",       "seat.absorber_travel",
+                                                "seat.absorber_stroke"};
+  return keys;
+}
+
+void judge_structure(const StructureResult& r, const Regulation& rule, std::vector<Verdict>& verdicts,
+                     std::vector<ModelWarning>& warnings) {
+  const auto attachments_verdict = [&] {
+    return check_verdict(rule, "seat.attachments", "14 CFR 25.785(f)(3)",
+                         "Every seat attachment holds (fitting factor × peak load ≤ allowable)", "N");
+  };
   if (r.seat == SeatStructure::FiniteElement) {
-    verdicts.push_back(members_ultimate(r));
-    verdicts.push_back(members_elongation(r));
-    verdicts.push_back(permanent_set(r));
-    verdicts.push_back(attachments(r, "support", make_verdict("25.562(c)(7)", "14 CFR 25.562(c)(7)",
-                                                              "Every seat attachment holds (fitting factor × peak load ≤ allowable)",
-                                                              "N")));
+    verdicts.push_back(members_ultimate(r, rule));
+    verdicts.push_back(members_elongation(r, rule));
+    if (asks(rule, "seat.permanent_set") || r.springback_requested) verdicts.push_back(permanent_set(r, rule));
+    verdicts.push_back(attachments(r, "support", attachments_verdict()));
     warn_elastic_past_yield(r, warnings);
-  } else if (r.seat == SeatStructure::Rigid) {
-    Verdict v = make_verdict("25.562(c)(7)", "14 CFR 25.562(c)(7)", "Every seat attachment holds", "N");
+  } else if (r.seat == SeatStructure::Rigid && asks(rule, "seat.attachments")) {
+    Verdict v = attachments_verdict();
     v.note = "not assessed: the seat is rigid, its attachments are not modelled";
     verdicts.push_back(v);
   }
   const bool any_anchor = std::any_of(r.attachments.begin(), r.attachments.end(), [](const AttachmentLoad& a) { return a.kind == "anchor"; });
   if (any_anchor)
-    verdicts.push_back(attachments(r, "anchor", make_verdict("seat.belt_anchors", "belt anchorage strength (fitting factor, 14 CFR 25.625)",
-                                                             "Every belt anchor holds (fitting factor × peak load ≤ allowable)", "N")));
+    verdicts.push_back(attachments(r, "anchor", check_verdict(rule, "seat.belt_anchors", "14 CFR 25.625",
+                                                              "Every belt anchor holds (fitting factor × peak load ≤ allowable)", "N")));
+  if (r.seat == SeatStructure::None) return;
+  if (asks(rule, "seat.absorber_travel"))
+    verdicts.push_back(absorber_travel(r, check_verdict(rule, "seat.absorber_travel", "", "", "m")));
+  if (asks(rule, "seat.absorber_stroke"))
+    verdicts.push_back(absorber_stroke(r, check_verdict(rule, "seat.absorber_stroke", "", "", "m")));
 }
 
 }  // namespace sim

@@ -179,7 +179,7 @@ json to_json(const RunFacts& f) {
           {"seat_coupling", f.seat_coupling}, {"integrator", f.integrator}, {"diverged", f.diverged},
           {"divergence_message", f.divergence_message}, {"interrupted", f.interrupted},
           {"interruption", f.interruption}, {"pulse", f.pulse}, {"initial_loads", f.initial_loads},
-          {"impacts", impacts_json(f.impacts)}};
+          {"impacts", impacts_json(f.impacts)}, {"rule", f.rule}, {"not_applicable", f.not_applicable}};
   if (const auto& c = f.static_collapse)
     j["static_collapse"] = {{"control", c->control}, {"limit_load_factor", c->limit_load_factor},
                             {"limit_load", c->limit_load}, {"control_at_limit", c->control_at_limit},
@@ -209,6 +209,8 @@ RunFacts facts_from_json(const json& j) {
   f.initial_loads = j.at("initial_loads").get<std::map<std::string, double>>();
   for (const json& i : j.value("impacts", json::array()))
     f.impacts.push_back({i.at("contact"), i.at("time"), i.at("speed")});
+  f.rule = j.value("rule", std::string());
+  f.not_applicable = j.value("not_applicable", std::vector<std::string>());
   if (j.contains("static_collapse")) {
     const json& c = j.at("static_collapse");
     f.static_collapse = RunFacts::StaticCollapse{c.at("control"),          c.at("limit_load_factor"),
@@ -260,7 +262,8 @@ SectionPeak section_peak_from_json(const json& j) {
 json to_json(const Verdict& v) {
   return {{"id", v.id}, {"requirement", v.requirement}, {"title", v.title}, {"value", optional_number(v.value)},
           {"limit", optional_number(v.limit)}, {"unit", v.unit}, {"higher_is_worse", v.higher_is_worse},
-          {"pass", v.pass ? json(*v.pass) : json(nullptr)}, {"time", v.time}, {"where", v.where}, {"note", v.note}};
+          {"pass", v.pass ? json(*v.pass) : json(nullptr)}, {"reported", v.reported}, {"time", v.time},
+          {"where", v.where}, {"note", v.note}, {"source", v.source}};
 }
 
 Verdict verdict_from_json(const json& j) {
@@ -273,9 +276,11 @@ Verdict verdict_from_json(const json& j) {
   v.unit = j.at("unit");
   v.higher_is_worse = j.at("higher_is_worse");
   if (!j.at("pass").is_null()) v.pass = j.at("pass").get<bool>();
+  v.reported = j.value("reported", false);
   v.time = j.at("time");
   v.where = j.at("where");
   v.note = j.at("note");
+  v.source = j.value("source", std::string());
   return v;
 }
 
@@ -309,6 +314,10 @@ json to_json(const StructureResult& r) {
                                 {"force_S", {a.force_S.x(), a.force_S.y(), a.force_S.z()}}, {"peak", a.peak},
                                 {"time", a.time}, {"allowable", optional_number(a.allowable)},
                                 {"fitting_factor", a.fitting_factor}});
+  j["absorbers"] = json::array();
+  for (const AbsorberStroke& a : r.absorbers)
+    j["absorbers"].push_back({{"element", a.element}, {"peak", a.peak}, {"time", a.time},
+                              {"available", optional_number(a.available)}, {"bottomed", a.bottomed}});
   return j;
 }
 
@@ -357,6 +366,8 @@ StructureResult structure_from_json(const json& j) {
     l.fitting_factor = a.at("fitting_factor");
     r.attachments.push_back(l);
   }
+  for (const json& a : j.value("absorbers", json::array()))
+    r.absorbers.push_back({a.at("element"), a.at("peak"), a.at("time"), number_or_empty(a, "available"), a.at("bottomed")});
   return r;
 }
 

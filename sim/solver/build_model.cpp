@@ -423,6 +423,7 @@ Model build_model(const DeckSpec& deck) {
   m.solver = deck.solver;
   m.output = deck.output;
   m.regulation = deck.regulation;
+  m.rule = find_regulation(deck.regulation);
   m.dual_upper_torso_straps = deck.dual_upper_torso_straps;
   m.tree.gravity_W = Vector3d(0, 0, -deck.gravity);
   m.occupant_specs = deck.occupants;

@@ -20,6 +20,7 @@
 #include "sim/contact/tabulated_contact.h"
 #include "sim/contact/triangle_mesh.h"
 #include "sim/core/recording.h"
+#include "sim/criteria/regulation.h"
 #include "sim/multibody/tree.h"
 #include "sim/pulse/crash_pulse.h"
 #include "sim/restraint/segment_belt.h"
@@ -179,6 +180,7 @@ struct Model {
   SolverSpec solver;
   OutputSpec output;
   std::string regulation;
+  Regulation rule = find_regulation("none");  // the deck's rule with its own requirements added (build_model)
   bool dual_upper_torso_straps = false;
   std::vector<OccupantSpec> occupant_specs;  // for the initial state
   std::string deck_path, deck_hash;

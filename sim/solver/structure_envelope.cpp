@@ -126,8 +126,37 @@ StructureResult structure_result(const Model& m, const StructureEnvelope& env) {
   return r;
 }
 
+namespace {
+
+// Each absorber's stroke at the end (a crushed absorber keeps its stroke, so this is its largest),
+// the first channel sample that reached it, and what the model gives it.
+std::vector<AbsorberStroke> absorber_strokes(const Model& m, const State& s, const Recording& rec) {
+  std::vector<AbsorberStroke> out;
+  if (!m.seat) return out;
+  const fe::SeatModel& fe = m.seat->fe;
+  for (int a = 0; a < fe.nabsorber; ++a) {
+    AbsorberStroke x;
+    x.element = fe.absorber_id[a];
+    x.peak = fe::absorber_stroke(*s.seat, a);
+    x.bottomed = fe::absorber_bottomed(fe, *s.seat, a);
+    if (std::isfinite(fe.absorber_law[a].max_stroke)) x.available = fe.absorber_law[a].max_stroke;
+    x.time = s.mb.t;
+    if (const Channel* c = rec.find("seat.absorber.e" + std::to_string(x.element) + ".stroke"))
+      for (size_t i = 0; i < c->values.size() && i < rec.time.size(); ++i)
+        if (c->values[i] >= x.peak) {
+          x.time = rec.time[i];
+          break;
+        }
+    out.push_back(x);
+  }
+  return out;
+}
+
+}  // namespace
+
 void record_structure(const Model& m, const State& s, Recording& rec) {
   rec.structure = structure_result(m, s.structure);
+  rec.structure.absorbers = absorber_strokes(m, s, rec);
   if (m.seat && !m.seat->permanent_set.empty()) {
     rec.structure.springback_requested = true;
     if (!rec.facts.completed()) {
@@ -140,7 +169,7 @@ void record_structure(const Model& m, const State& s, Recording& rec) {
       }
     }
   }
-  judge_structure(rec.structure, rec.verdicts, rec.warnings);
+  judge_structure(rec.structure, m.rule, rec.verdicts, rec.warnings);
 }
 
 }  // namespace sim::solver

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sim/core/recording.h"
+#include "sim/criteria/regulation.h"
 #include "sim/criteria/structure_verdicts.h"
 
 namespace sim {
@@ -31,6 +32,9 @@ StructureResult fe_seat(std::vector<ElementMargin> elements) {
   r.elements = std::move(elements);
   return r;
 }
+
+const Regulation& part25() { return find_regulation("14cfr25.562"); }
+const Regulation& none() { return find_regulation("none"); }
 
 const Verdict& find(const std::vector<Verdict>& v, const std::string& id) {
   for (const Verdict& x : v)
@@ -63,7 +67,7 @@ TEST(Margins, ElementsSortWorstFirstAndUnassessedLast) {
 TEST(StructureVerdicts, AllMembersWithinUltimatePass) {
   std::vector<Verdict> v;
   std::vector<ModelWarning> w;
-  judge_structure(fe_seat({element(1, 100e6, 400e6), element(2, 390e6, 400e6)}), v, w);
+  judge_structure(fe_seat({element(1, 100e6, 400e6), element(2, 390e6, 400e6)}), part25(), v, w);
   const Verdict& u = find(v, "seat.members.ultimate");
   ASSERT_TRUE(u.pass.has_value());
   EXPECT_TRUE(*u.pass);
@@ -77,7 +81,7 @@ TEST(StructureVerdicts, AllMembersWithinUltimatePass) {
 TEST(StructureVerdicts, OneMemberPastUltimateFailsEvenWithOthersUnassessed) {
   std::vector<Verdict> v;
   std::vector<ModelWarning> w;
-  judge_structure(fe_seat({element(1, 500e6, 400e6), element(2, 100e6, std::nullopt)}), v, w);
+  judge_structure(fe_seat({element(1, 500e6, 400e6), element(2, 100e6, std::nullopt)}), part25(), v, w);
   const Verdict& u = find(v, "seat.members.ultimate");
   EXPECT_EQ(u.pass, std::optional<bool>(false));
   EXPECT_NE(u.note.find("also not assessed: elements 2 have no ultimate strength"), std::string::npos) << u.note;
@@ -86,7 +90,7 @@ TEST(StructureVerdicts, OneMemberPastUltimateFailsEvenWithOthersUnassessed) {
 TEST(StructureVerdicts, AMemberWithoutAllowableIsNotAssessedNeverPass) {
   std::vector<Verdict> v;
   std::vector<ModelWarning> w;
-  judge_structure(fe_seat({element(1, 100e6, 400e6), element(7, 100e6, std::nullopt)}), v, w);
+  judge_structure(fe_seat({element(1, 100e6, 400e6), element(7, 100e6, std::nullopt)}), part25(), v, w);
   const Verdict& u = find(v, "seat.members.ultimate");
   EXPECT_FALSE(u.pass.has_value());
   EXPECT_NE(u.note.find("not assessed: elements 7 have no ultimate strength"), std::string::npos) << u.note;
@@ -104,11 +108,11 @@ TEST(StructureVerdicts, AttachmentsAreJudgedAfterTheirFittingFactor) {
   r.attachments.push_back(a);
   std::vector<Verdict> v;
   std::vector<ModelWarning> w;
-  judge_structure(r, v, w);
+  judge_structure(r, part25(), v, w);
   EXPECT_EQ(find(v, "25.562(c)(7)").pass, std::optional<bool>(true));  // 10 kN ≤ 12.5 kN
   r.attachments[0].fitting_factor = 1.33;                              // 13.3 kN > 12.5 kN
   v.clear();
-  judge_structure(r, v, w);
+  judge_structure(r, part25(), v, w);
   const Verdict& c7 = find(v, "25.562(c)(7)");
   EXPECT_EQ(c7.pass, std::optional<bool>(false));
   EXPECT_DOUBLE_EQ(*c7.value, 13.3e3);
@@ -121,14 +125,69 @@ TEST(StructureVerdicts, ARigidSeatCannotBeJudgedForAttachment) {
   r.seat = SeatStructure::Rigid;
   std::vector<Verdict> v;
   std::vector<ModelWarning> w;
-  judge_structure(r, v, w);
+  judge_structure(r, part25(), v, w);
   ASSERT_EQ(v.size(), 1u);
   EXPECT_EQ(v[0].id, "25.562(c)(7)");
   EXPECT_FALSE(v[0].pass.has_value());
   EXPECT_NE(v[0].note.find("rigid"), std::string::npos);
   v.clear();
-  judge_structure(StructureResult{}, v, w);  // no seat at all: no seat requirement
+  judge_structure(StructureResult{}, part25(), v, w);  // no seat at all: no seat requirement
   EXPECT_TRUE(v.empty());
+  judge_structure(r, none(), v, w);  // a rule that does not ask for them: a rigid seat's attachments are not listed
+  EXPECT_TRUE(v.empty());
+  judge_structure(r, find_regulation("14cfr27.562"), v, w);  // 27.562 numbers them (c)(2)
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].id, "27.562(c)(2)");
+  EXPECT_EQ(v[0].requirement, "14 CFR 27.562(c)(2)");
+}
+
+// A check the rule does not name keeps its own key; one it names takes the paragraph.
+TEST(StructureVerdicts, TheRuleNamesTheChecksItAsksFor) {
+  StructureResult r = fe_seat({element(1, 100e6, 400e6)});
+  std::vector<Verdict> v;
+  std::vector<ModelWarning> w;
+  judge_structure(r, none(), v, w);
+  EXPECT_NO_THROW(find(v, "seat.attachments"));
+  EXPECT_THROW(find(v, "seat.permanent_set"), std::out_of_range);  // no points and not asked: not listed
+  v.clear();
+  judge_structure(r, find_regulation("14cfr29.562"), v, w);
+  EXPECT_EQ(find(v, "29.562(c)(1)").pass, std::optional<bool>(true));  // the members' ultimate check is (c)(1)
+  EXPECT_NO_THROW(find(v, "29.562(c)(2)"));
+  EXPECT_EQ(find(v, "29.562(c)(1)").title, "The seating device system stays intact (no seat member breaks)");
+}
+
+AbsorberStroke absorber(int element, double peak, std::optional<double> available, bool bottomed = false) {
+  return {element, peak, 0.05, available, bottomed};
+}
+
+// MIL-S-85510 (troop seat, cabin): at least 12 in of stroke available, and none bottoms.
+TEST(StructureVerdicts, AbsorbersAreJudgedForTheStrokeTheyHaveAndTheStrokeTheyUse) {
+  const Regulation& troop = find_regulation("mil-s-85510");
+  StructureResult r = fe_seat({});
+  r.absorbers = {absorber(11, 0.03, 0.254), absorber(12, 0.05, 0.3048)};
+  std::vector<Verdict> v;
+  std::vector<ModelWarning> w;
+  judge_structure(r, troop, v, w);
+  const Verdict& available = find(v, "stroke-available");
+  EXPECT_EQ(available.pass, std::optional<bool>(false));  // 10 in < 12 in
+  EXPECT_DOUBLE_EQ(*available.value, 0.254);
+  EXPECT_DOUBLE_EQ(*available.limit, 12 * 0.0254);
+  EXPECT_FALSE(available.higher_is_worse);
+  EXPECT_EQ(available.where, "absorber element 11");
+  const Verdict& used = find(v, "stroke-used");
+  EXPECT_EQ(used.pass, std::optional<bool>(true));
+  EXPECT_DOUBLE_EQ(*used.value, 0.05);  // the larger fraction of its stroke: 0.05 / 0.3048 > 0.03 / 0.254
+  r.absorbers[0].bottomed = true;
+  r.absorbers[0].peak = 0.254;
+  r.absorbers[1].available.reset();
+  v.clear();
+  judge_structure(r, troop, v, w);
+  EXPECT_EQ(find(v, "stroke-used").pass, std::optional<bool>(false));  // bottomed
+  EXPECT_NE(find(v, "stroke-used").note.find("also not assessed: absorber elements 12"), std::string::npos);
+  EXPECT_FALSE(find(v, "stroke-available").pass.has_value() && *find(v, "stroke-available").pass);
+  v.clear();
+  judge_structure(r, none(), v, w);  // not asked: not listed
+  EXPECT_THROW(find(v, "seat.absorber_travel"), std::out_of_range);
 }
 
 TEST(StructureVerdicts, AnElasticMemberPastYieldWarnsWithTheRatio) {
@@ -136,7 +195,7 @@ TEST(StructureVerdicts, AnElasticMemberPastYieldWarnsWithTheRatio) {
   std::vector<ModelWarning> w;
   judge_structure(fe_seat({element(19, 1379e6, std::nullopt, true, 307.5e6), element(2, 300e6, std::nullopt, true, 307.5e6),
                            element(3, 400e6, std::nullopt, false, 307.5e6)}),
-                  v, w);
+                  part25(), v, w);
   ASSERT_EQ(w.size(), 1u);  // element 2 is below yield, element 3 is elastic-plastic (yielding is modelled)
   EXPECT_EQ(w[0].id, "seat.elastic_past_yield");
   EXPECT_EQ(w[0].where, "element 19");
@@ -149,7 +208,7 @@ TEST(StructureVerdicts, AnElasticMemberPastYieldWarnsWithTheRatio) {
 TEST(StructureVerdicts, AnElasticMemberPastYieldLeavesTheStrengthVerdictOpen) {
   std::vector<Verdict> v;
   std::vector<ModelWarning> w;
-  judge_structure(fe_seat({element(19, 1379e6, 440e6, true, 307.5e6), element(2, 100e6, 440e6, true, 307.5e6)}), v, w);
+  judge_structure(fe_seat({element(19, 1379e6, 440e6, true, 307.5e6), element(2, 100e6, 440e6, true, 307.5e6)}), part25(), v, w);
   const Verdict& u = find(v, "seat.members.ultimate");
   EXPECT_FALSE(u.pass.has_value());
   EXPECT_NE(u.note.find("elements 19 are declared elastic and passed their yield"), std::string::npos) << u.note;
@@ -157,32 +216,8 @@ TEST(StructureVerdicts, AnElasticMemberPastYieldLeavesTheStrengthVerdictOpen) {
   EXPECT_EQ(w.size(), 1u);
   v.clear();
   w.clear();
-  judge_structure(fe_seat({element(19, 1379e6, 440e6, false, 307.5e6)}), v, w);  // elastic-plastic: it does fail
+  judge_structure(fe_seat({element(19, 1379e6, 440e6, false, 307.5e6)}), part25(), v, w);  // elastic-plastic: it does fail
   EXPECT_EQ(find(v, "seat.members.ultimate").pass, std::optional<bool>(false));
-}
-
-TEST(Verdicts, CriteriaWithALimitJoinTheListAndTheRunIsIncompleteWhileAnyIsOpen) {
-  Recording r;
-  CriterionResult hic;
-  hic.occupant = "center";
-  hic.id = "hic15";
-  hic.value = 500;
-  hic.limit = 1000;
-  CriterionResult reported = hic;
-  reported.id = "head_peak";
-  reported.limit.reset();  // reported only: judges no requirement
-  r.criteria = {hic, reported};
-  EXPECT_EQ(all_verdicts(r).size(), 1u);
-  EXPECT_EQ(all_verdicts(r)[0].id, "center.hic15");
-  EXPECT_EQ(overall_verdict(r), "pass");
-  Verdict open;
-  open.id = "seat.members.ultimate";
-  r.verdicts.push_back(open);
-  EXPECT_EQ(overall_verdict(r), "incomplete");
-  r.criteria[0].value = 1200;
-  EXPECT_EQ(overall_verdict(r), "fail");
-  r.facts.diverged = true;
-  EXPECT_EQ(overall_verdict(r), "diverged");
 }
 
 }  // namespace

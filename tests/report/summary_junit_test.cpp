@@ -35,8 +35,8 @@ TEST(SummaryJson, CountsAndPerOccupantCriteria) {
   for (const auto& o : j["occupants"])
     for (const auto& c : o["criteria"]) {
       ++total;
-      for (const char* key : {"name", "value", "unit", "limit", "pass"}) EXPECT_TRUE(c.contains(key)) << key;
-      if (!c["pass"].get<bool>()) {
+      for (const char* key : {"name", "value", "unit", "limit", "pass", "status"}) EXPECT_TRUE(c.contains(key)) << key;
+      if (c["status"] == "fail") {
         ++failing;
         EXPECT_EQ(c["id"], "lumbar_load");
         EXPECT_DOUBLE_EQ(c["value"].get<double>(), 7100.0);
@@ -45,8 +45,18 @@ TEST(SummaryJson, CountsAndPerOccupantCriteria) {
     }
   EXPECT_EQ(total, report_test::kCriteriaTotal);
   EXPECT_EQ(failing, report_test::kCriteriaFailed);
-  // The reported-only criterion has a null limit.
-  EXPECT_TRUE(j["occupants"][1]["criteria"][5]["limit"].is_null());
+  // The reported-only criterion has a null limit, and is neither passed nor failed.
+  const nlohmann::json& reported = j["occupants"][1]["criteria"][5];
+  EXPECT_TRUE(reported["limit"].is_null());
+  EXPECT_TRUE(reported["pass"].is_null());
+  EXPECT_EQ(reported["status"], "reported");
+  // Every limited criterion is a verdict: 15 met, 1 not.
+  EXPECT_EQ(j["verdict_counts"]["passed"], 15);
+  EXPECT_EQ(j["verdict_counts"]["failed"], 1);
+  EXPECT_EQ(j["verdict_counts"]["reported"], 0);
+  EXPECT_EQ(j["verdicts"].size(), 16u);
+  EXPECT_EQ(j["verdicts"][6]["id"], "center.lumbar_load");
+  EXPECT_EQ(j["verdicts"][6]["status"], "fail");
   EXPECT_EQ(j["correlation"].size(), 4u);
   EXPECT_DOUBLE_EQ(j["correlation"][0]["rating"]["R"].get<double>(), 0.894);
 }
@@ -75,16 +85,24 @@ TEST(SummaryJson, OnlyWallTimeDiffersBetweenRunsOfOneDeck) {
   EXPECT_EQ(a, summary_json(report_test::make_recording({.wall_time = 10.0})));
 }
 
-TEST(JunitXml, EachCriterionATestCaseFailuresMarked) {
+// One test case per verdict, with value, limit and unit in its message; a criterion without a
+// limit is a skipped ("reported") case, never a passed one.
+TEST(JunitXml, EachVerdictATestCaseAndReportedCriteriaSkipped) {
   const sim::Recording rec = report_test::make_recording();
   const std::string xml = junit_xml(rec);
-  // 17 criteria + the "solution_completed" case.
-  EXPECT_EQ(count(xml, "<testcase "), static_cast<size_t>(report_test::kCriteriaTotal + 1));
+  // 16 verdicts + 1 reported criterion + the "solution_completed" case.
+  EXPECT_EQ(count(xml, "<testcase "), 18u);
   EXPECT_EQ(count(xml, "<failure "), static_cast<size_t>(report_test::kCriteriaFailed));
-  EXPECT_NE(xml.find("<testsuites name=\"seatsim\" tests=\"18\" failures=\"1\""), std::string::npos) << xml.substr(0, 200);
-  EXPECT_NE(xml.find("<testsuite name=\"center\" tests=\"6\" failures=\"1\""), std::string::npos);
-  EXPECT_NE(xml.find("name=\"lumbar_load\">\n      <failure"), std::string::npos);
-  EXPECT_NE(xml.find("14 CFR 25.562(c)(7)"), std::string::npos);
+  EXPECT_NE(xml.find("<testsuites name=\"seatsim\" tests=\"18\" failures=\"1\" errors=\"0\" skipped=\"1\""),
+            std::string::npos) << xml.substr(0, 200);
+  EXPECT_NE(xml.find("<testsuite name=\"requirements\" tests=\"16\" failures=\"1\""), std::string::npos);
+  EXPECT_NE(xml.find("name=\"center.lumbar_load\">\n      <failure message=\"14 CFR 25.562(c)(7): Lumbar compressive "
+                     "load: fail; value 7100.0 N, limit 6672.0 N"),
+            std::string::npos) << xml;
+  EXPECT_NE(xml.find("<testsuite name=\"reported.center\" tests=\"1\" failures=\"0\" errors=\"0\" skipped=\"1\">"),
+            std::string::npos);
+  EXPECT_NE(xml.find("name=\"head_excursion\">\n      <skipped message=\"Head excursion, forward = 0.61200 m: reported (no limit)\""),
+            std::string::npos) << xml;
   // Well-formed XML (xmllint, from libxml2-utils).
   const auto dir = report_test::fresh_dir("junit");
   sim::Recording diverged = rec;

@@ -31,7 +31,8 @@ struct SyntheticOptions {
   double wall_time = 12.5;  // s
 };
 
-// Criteria counts of make_recording(): 17 total, 15 passed, 1 failed, 1 reported only.
+// Criteria counts of make_recording(): 17 total, 15 passed, 1 failed, 1 reported only; a
+// verdict for each of the 16 with a limit.
 inline constexpr int kCriteriaTotal = 17;
 inline constexpr int kCriteriaFailed = 1;
 inline constexpr int kCriteriaPassed = 15;
@@ -129,6 +130,22 @@ inline sim::Recording make_recording(const SyntheticOptions& opt = {}) {
                           "center.head.p.x", 0.12, 0.12});
   rec.criteria.push_back({"", "floor_deformation", "Seat retained under floor warpage", 1.0, "1", 1.0, false,
                           "14 CFR 25.562(b)(2)", "", 0.0, 0.0});
+  // Each limit belongs to a requirement, whose verdict a run's judge_requirements would give.
+  for (const sim::CriterionResult& c : rec.criteria) {
+    if (!c.limit) continue;
+    sim::Verdict v;
+    v.id = (c.occupant.empty() ? std::string("seat") : c.occupant) + "." + c.id;
+    v.requirement = c.regulation;
+    v.title = c.label;
+    v.value = c.value;
+    v.limit = c.limit;
+    v.unit = c.unit;
+    v.higher_is_worse = c.higher_is_worse;
+    v.pass = c.pass();
+    v.time = c.t_start;
+    v.where = c.channel;
+    rec.verdicts.push_back(v);
+  }
 
   // Snapshots: a side-view seat frame (front leg, rear leg, pan, back, absorber) whose rear leg
   // bends forward as the pulse loads it.

@@ -69,7 +69,8 @@ TEST_F(CamiReport, PdfHasTheExpectedSections) {
   for (const char* s : {"Summary", "Run manifest", "Crash pulse", "Frames", "Injury and load criteria", "Time histories",
                         "Seat results", "Deck hash (SHA-256)", "Energy balance error", "Occupant aisle", "Occupant center",
                         "Occupant window", "Sled acceleration (sled.accel.x)", "Time [ms]", "Acceleration [g]",
-                        "Structure requirements", "Margins of safety per beam element, worst first",
+                        "Requirements of 14 CFR 25.562(c), then the seat's model checks",
+                        "Margins of safety per beam element, worst first",
                         "Attachment loads (seat axes)", "NOT ASSESSED", "WARNING: element 19 (2024-T3 Al, declared elastic)",
                         "Impact prediction: first contacts",
                         "chest_knee_window", "Page 1 of"})

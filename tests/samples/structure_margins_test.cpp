@@ -87,7 +87,7 @@ TEST(StructureMargins, AFittingOverItsAllowableFailsTheAttachmentRequirement) {
   EXPECT_NEAR(foot["peak_N"].get<double>(), kLoad, 1e-6 * kLoad);  // the load on the fitting is the tip load
   EXPECT_NEAR(foot["force_S_N"][0].get<double>(), kLoad, 1e-6 * kLoad);  // pulled along +x, as the post is
   EXPECT_NEAR(foot["ms"].get<double>(), 1500.0 / (1.33 * kLoad) - 1.0, 1e-6);
-  const nlohmann::json* attach = verdict(s, "25.562(c)(7)");
+  const nlohmann::json* attach = verdict(s, "seat.attachments");  // regulation none: the check's own key
   ASSERT_NE(attach, nullptr);
   EXPECT_EQ((*attach)["pass"], false);  // a failure outweighs the support without an allowable (node 4)
   EXPECT_NEAR((*attach)["value"].get<double>(), 1.33 * kLoad, 1e-5 * kLoad);
@@ -106,7 +106,8 @@ TEST(StructureMargins, TheFailedRequirementIsAFailedJUnitCaseAndExitsOneWhenAske
   std::ifstream in(out / "junit.xml");
   const std::string junit((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(junit.find("<testsuite name=\"requirements\""), std::string::npos) << junit;
-  EXPECT_NE(junit.find("name=\"25.562(c)(7)\">\n      <failure message=\"Every seat attachment holds"), std::string::npos)
+  EXPECT_NE(junit.find("name=\"seat.attachments\">\n      <failure message=\"14 CFR 25.785(f)(3): Every seat attachment holds"),
+            std::string::npos)
       << junit;
   EXPECT_NE(junit.find("value 2660.0 N, limit 1500.0 N"), std::string::npos) << junit;  // the value is in the message
   fs::remove_all(out);
@@ -119,7 +120,7 @@ TEST(StructureMargins, AllAttachmentsWithinTheirAllowablesPass) {
                                     {"allowable_load: 1500 N", "allowable_load: 3 kN"},
                                     {"  loads:\n", "  permanent_set:\n    points:\n      - {name: post top, node: 3, limit: 1 mm}\n  loads:\n"}});
   const nlohmann::json s = summary_of(run_deck(deck, "--no-frames"));
-  EXPECT_EQ((*verdict(s, "25.562(c)(7)"))["pass"], true) << s["verdicts"].dump(1);
+  EXPECT_EQ((*verdict(s, "seat.attachments"))["pass"], true) << s["verdicts"].dump(1);
   EXPECT_EQ(s["verdict"], "pass") << s["verdicts"].dump(1);
   EXPECT_EQ(s["pass"], true);
   fs::remove(deck);
@@ -168,7 +169,7 @@ TEST(Springback, APlasticBarKeepsItsPlasticElongation) {
   const nlohmann::json& middle = s["structure"]["permanent_set"][1];
   EXPECT_NEAR(middle["value_m"].get<double>(), set / 2, 1e-8 * set);
   EXPECT_TRUE(middle["limit_m"].is_null());
-  const nlohmann::json* c8 = verdict(s, "25.562(c)(8)");
+  const nlohmann::json* c8 = verdict(s, "seat.permanent_set");  // regulation none: the check's own key
   ASSERT_NE(c8, nullptr);
   EXPECT_EQ((*c8)["pass"], false);  // 12.4 mm against the 10 mm limit
   EXPECT_NEAR((*c8)["value"].get<double>(), set, 1e-8 * set);
@@ -176,19 +177,24 @@ TEST(Springback, APlasticBarKeepsItsPlasticElongation) {
 }
 
 // An elastic post springs back to where it started; without seat.permanent_set the requirement is
-// listed as not assessed.
+// listed as not assessed where the rule asks for it (25.562(c)(8)), and not listed where it does not.
 TEST(Springback, AnElasticPostComesBackAndUndeclaredPointsAreNotAssessed) {
   const std::string deck = variant({{"  loads:\n", "  permanent_set:\n    points:\n      - {name: post top, node: 3, limit: 1 mm}\n  loads:\n"}});
   const nlohmann::json s = summary_of(run_deck(deck, "--no-frames"));
   const nlohmann::json& top = s["structure"]["permanent_set"][0];
   EXPECT_LT(top["value_m"].get<double>(), 1e-9);  // the loaded tip moved 3.9 mm
-  EXPECT_EQ((*verdict(s, "25.562(c)(8)"))["pass"], true);
+  EXPECT_EQ((*verdict(s, "seat.permanent_set"))["pass"], true);
   fs::remove(deck);
   const nlohmann::json plain = summary_of(run_test_deck("seat_only_margins.yaml", "--no-frames"));
-  const nlohmann::json* c8 = verdict(plain, "25.562(c)(8)");
-  ASSERT_NE(c8, nullptr);
+  EXPECT_EQ(verdict(plain, "seat.permanent_set"), nullptr);
+  const std::string part25 = variant({{"criteria: \\{regulation: none\\}", "criteria: {regulation: far25.562}"}});
+  const nlohmann::json asked = summary_of(run_deck(part25, "--no-frames"));
+  fs::remove(part25);
+  const nlohmann::json* c8 = verdict(asked, "25.562(c)(8)");
+  ASSERT_NE(c8, nullptr) << asked["verdicts"].dump(1);
   EXPECT_TRUE((*c8)["pass"].is_null());
   EXPECT_NE((*c8)["note"].get<std::string>().find("seat.permanent_set"), std::string::npos);
+  EXPECT_EQ((*verdict(asked, "25.562(c)(7)"))["requirement"], "14 CFR 25.562(c)(7)");
 }
 
 }  // namespace

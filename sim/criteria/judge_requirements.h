@@ -1,0 +1,31 @@
+#pragma once
+// The verdicts of a rule's requirements (regulation.h) on a run whose criteria are evaluated
+// (evaluate_criteria.h) and whose seat is judged (structure_verdicts.h):
+//
+//   (rule, recording.criteria, recording.scene.occupants, recording.verdicts) -> recording.verdicts
+//
+// in the rule's order, then the seat's checks no requirement names. Per requirement:
+//
+//   judges a criterion   one verdict per occupant, "<occupant>.<key>": pass or fail against the
+//                        limit; "reported" without one; "not assessed" when the occupant's
+//                        channels do not give the criterion (the note names the missing role)
+//   judges the seat      the seat check's verdict (already named "<key>" by judge_structure)
+//   not modelled         one "not assessed" verdict per occupant, saying what is missing
+//
+// A requirement that applies only "where upper torso straps are used" (or a lap belt) gives no
+// verdict to an occupant without them; not_applicable() lists those.
+#include <string>
+#include <vector>
+
+#include "sim/core/recording.h"
+#include "sim/criteria/regulation.h"
+
+namespace sim {
+
+void judge_requirements(const Regulation& rule, Recording& recording);
+
+// "<occupant>: <key>, <key> (no upper torso straps)" for every requirement that does not apply to
+// an occupant of `recording`, one entry per occupant; empty when all apply.
+std::vector<std::string> not_applicable(const Regulation& rule, const Recording& recording);
+
+}  // namespace sim
