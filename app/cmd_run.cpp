@@ -50,7 +50,7 @@ int run(const RunArgs& a, const GlobalOptions& global) {
                    : deck.seat.type == "fe" ? (deck.seat.name.empty() ? "finite-element seat" : deck.seat.name)
                                             : "rigid seat" + (deck.seat.name.empty() ? "" : ": " + deck.seat.name);
   sim::solver::add_test_data(deck.test_data, deck.path.string(), rec);
-  if (model.regulation != "none" && rec.time.size() >= 2)  // none when the run diverged while seating
+  if (!model.rule.requirements.empty() && rec.time.size() >= 2)  // none when the run diverged while seating
     sim::evaluate_criteria(rec, sim::solver::criteria_mapping(model), model.rule);
   rec.facts.rule = model.rule.title;
   sim::judge_requirements(model.rule, rec);

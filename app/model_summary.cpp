@@ -97,7 +97,9 @@ std::string model_summary(const sim::DeckSpec& d) {
   out << "output:  " << prints << " snapshots every " << d.output.print_interval << " s, channels every "
       << d.output.channel_interval << " s, views:";
   for (const sim::ViewSpec& v : d.output.views) out << " " << v.name;
-  out << "\ncriteria: " << d.regulation << "\n";
+  out << "\ncriteria: " << d.regulation;
+  if (!d.requirements.empty()) out << " and " << d.requirements.size() << " requirement(s) of the deck";
+  out << "\n";
   if (!d.test_data.empty()) out << "test data: " << d.test_data.size() << " file(s)\n";
   return out.str();
 }

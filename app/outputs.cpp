@@ -58,6 +58,8 @@ void write_products(const sim::Recording& rec, const OutputFolder& out, const Ou
     po.minimum_pulse = minimum_pulse(rec);
     report::write_report(rec, out.path(), po);
     if (!o.quiet) std::cerr << "seatsim: wrote " << (out.path() / "report.html").string() << ", report.pdf, summary.json, junit.xml\n";
+  } else {
+    report::write_summary(rec, out.path());  // the verdicts are written with or without the report
   }
   out.finish();
 }

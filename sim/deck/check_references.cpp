@@ -1,4 +1,5 @@
 // Cross-section checks: unique names, and every name that points elsewhere finds its target.
+#include <algorithm>
 #include <set>
 
 #include "sim/deck/readers.h"
@@ -41,6 +42,18 @@ void check_references(const Value& deck, const DeckSpec& spec) {
     const Value at = deck["seat"]["static_collapse"];
     if (spec.seat.type != "fe") at.fail("a static analysis needs an fe seat, found type '" + spec.seat.type + "'");
     if (!spec.occupants.empty()) at.fail("a static analysis loads the seat alone; the deck has occupants (remove them or the analysis)");
+  }
+
+  const std::vector<Value> occupants = deck["occupants"].items();
+  for (size_t i = 0; i < spec.occupants.size(); ++i) {
+    const std::optional<int> node = spec.occupants[i].seat_pan_node;
+    if (!node) continue;
+    const Value at = occupants[i]["seat_pan_node"];
+    if (spec.seat.type != "fe")
+      at.fail("a seat-pan node needs an fe seat (a rigid seat's pan is the sled), found " +
+              (spec.seat.type.empty() ? std::string("no seat") : "a " + spec.seat.type + " seat"));
+    if (std::none_of(spec.seat.nodes.begin(), spec.seat.nodes.end(), [&](const NodeSpec& n) { return n.id == *node; }))
+      at.fail("no seat node " + std::to_string(*node));
   }
 
   const std::vector<Value> surfaces = deck["surfaces"].items();

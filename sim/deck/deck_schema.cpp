@@ -2,6 +2,8 @@
 // default and meaning; docs/deck.md and docs/deck.schema.json are generated from this file.
 #include "sim/deck/schema.h"
 
+#include "sim/criteria/criterion_catalogue.h"
+
 #include <memory>
 
 namespace sim::deck {
@@ -374,6 +376,9 @@ const Schema& occupant_schema() {
                       "somta-part572-50th-3d, somta-human-50th-3d, tti-95th-male, tti-5th-female, tti-6yr-child), "
                       "a path to an occupant file, or an inline definition.").req(),
           integer("place", "Seat place 1..3 (left to right) on a multi-place seat.").def("1").range(1, 3),
+          integer("seat_pan_node", "fe seat: the node of the seat-pan accelerometer under this occupant; its "
+                  "acceleration in S is <occupant>.seat_pan.accel.x|y|z, the DRI input (absent: no seat-pan channel; "
+                  "a rigid seat's pan is the sled).").range(1, 1e9),
           enm("posture", {"reference", "initial"}, "Which stored posture to start from, before the position's "
               "joint angles are applied (absent: initial if the file has one, else reference)."),
           map("position", posture_schema(), "Initial position.").req(),
@@ -807,12 +812,41 @@ const Schema& output_schema() {
   return s;
 }
 
+const std::vector<std::string> kRules = {"none",         "far25.562",   "far23.562", "far27.562",
+                                         "far29.562",    "mil-s-58095a", "mil-s-85510", "fmvss208",
+                                         "fmvss208-5th", "faa-oblique-seat", "somta"};
+
+std::vector<std::string> criterion_ids() {
+  std::vector<std::string> ids;
+  for (const CriterionInfo& c : criterion_catalogue()) ids.emplace_back(c.id);
+  return ids;
+}
+
+const Schema& requirement_schema() {
+  static const Schema s{"requirement", "A requirement the deck adds to its rule, or one whose limit it replaces "
+                        "(docs/criteria.md lists every rule's paragraphs).",
+      {
+          str("paragraph", "A paragraph of `rule` (its key, e.g. 27.562(c)(7), or its paragraph, which names all "
+              "its rows): judged with this entry's limit, title and source where given."),
+          enm("rule", kRules, "The rule `paragraph` is of (default: criteria.regulation); a paragraph of another "
+              "rule is added to the deck's."),
+          enm("criterion", criterion_ids(), "A criterion to judge: a new requirement (instead of a paragraph)."),
+          str("id", "Key of a new requirement, in its verdicts' ids (default: the criterion)."),
+          str("title", "What it judges, as the verdict table says it."),
+          any("limit", "The limit, in the criterion's unit (a force, moment, acceleration, length or a plain "
+              "number); absent: the paragraph's own limit, or reported only."),
+          str("source", "Where the limit comes from (required with a limit: every limit carries its source)."),
+      }};
+  return s;
+}
+
 const Schema& criteria_schema() {
   static const Schema s{"criteria", "Injury and load criteria and the regulation they are judged by.",
       {
-          enm("regulation", {"none", "far25.562", "far23.562", "far27.562", "far29.562", "mil-s-58095a",
-                             "mil-s-85510", "fmvss208"}, "Limits table.").def("far25.562"),
+          enm("regulation", kRules, "The rule whose requirements judge the run (docs/criteria.md).").def("far25.562"),
           boolean("dual_upper_torso_straps", "25.562(c)(6): 2,000 lb limit for dual straps.").def("false"),
+          list("requirements", requirement_schema(), "Requirements added to the rule's, or paragraphs with "
+               "another limit."),
       }};
   return s;
 }

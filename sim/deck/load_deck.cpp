@@ -118,6 +118,7 @@ DeckSpec load_deck(const std::filesystem::path& path, const LoadOptions& given) 
   }
   spec.regulation = deck["criteria"]["regulation"].choice();
   spec.dual_upper_torso_straps = deck["criteria"]["dual_upper_torso_straps"].flag();
+  spec.requirements = deck::read_requirements(deck["criteria"]);
   for (const deck::Value& v : deck["test_data"].items()) spec.test_data.push_back(deck::read_test_data(v));
   deck::check_references(deck, spec);
 

@@ -305,6 +305,7 @@ OccupantSpec read_occupant(const Value& v, const LoadOptions& options, LoadConte
     o.model.file = resolved;
   }
   o.place = static_cast<int>(v["place"].integer());
+  if (v["seat_pan_node"].present()) o.seat_pan_node = static_cast<int>(v["seat_pan_node"].integer());
   if (v["posture"].present()) {
     o.posture = v["posture"].choice();
     if (o.posture == "initial" && !o.model.initial_posture)

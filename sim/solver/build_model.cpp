@@ -9,6 +9,7 @@
 #include "sim/pulse/standard_pulse.h"
 #include "sim/solver/criteria_roles.h"
 #include "sim/solver/occupant_builder.h"
+#include "sim/solver/requirements_model.h"
 
 namespace sim::solver {
 namespace {
@@ -45,6 +46,19 @@ void add_rigid_seat(const SeatSpec& seat, Model& m) {
     const Vector3d B1(x0, y0 + hw, pan_z(x0)), B2 = B1 + r.back_height * up, B3 = B2 - Vector3d(0, r.width, 0);
     m.surfaces.push_back(rigid_plane("seat_back_" + n, contact::FinitePlane::from_corners(B1, B2, B3)));
   }
+}
+
+// The seat-pan accelerometer under an occupant: its FE node, or the middle of its rigid place's pan
+// (the sled at that point); none without a seat, or on an FE seat without a seat_pan_node.
+std::optional<SeatPanModel> seat_pan(const DeckSpec& deck, const OccupantSpec& o, const Model& m) {
+  if (o.seat_pan_node && m.seat) return SeatPanModel{m.seat->fe.node_index(*o.seat_pan_node), Vector3d::Zero()};
+  if (!m.rigid_seat) return std::nullopt;
+  for (const RigidPlaceSpec& r : deck.seat.places)
+    if (r.place == o.place) {
+      const double x = r.back_x + 0.5 * r.pan_depth;
+      return SeatPanModel{-1, Vector3d(x, r.center_y, r.pan_height + x * std::tan(r.pan_angle))};
+    }
+  return std::nullopt;
 }
 
 void add_surface(const SurfaceSpec& s, Model& m) {
@@ -423,7 +437,6 @@ Model build_model(const DeckSpec& deck) {
   m.solver = deck.solver;
   m.output = deck.output;
   m.regulation = deck.regulation;
-  m.rule = find_regulation(deck.regulation);
   m.dual_upper_torso_straps = deck.dual_upper_torso_straps;
   m.tree.gravity_W = Vector3d(0, 0, -deck.gravity);
   m.occupant_specs = deck.occupants;
@@ -438,6 +451,7 @@ Model build_model(const DeckSpec& deck) {
     if (deck.seat.type == "rigid") add_rigid_seat(deck.seat, m), m.rigid_seat = true;
     if (deck.seat.type == "fe") m.seat = build_seat_coupling(deck.seat, m.deck_path);
   });
+  for (size_t i = 0; i < deck.occupants.size(); ++i) m.occupants[i].seat_pan = seat_pan(deck, deck.occupants[i], m);
   for (size_t i = 0; i < deck.surfaces.size(); ++i) building(deck, item("surfaces", i), [&] { add_surface(deck.surfaces[i], m); });
   for (size_t i = 0; i < deck.contacts.size(); ++i)
     building(deck, item("contacts", i), [&] { add_contacts(deck.contacts[i], m.deck_path, m); });
@@ -451,6 +465,7 @@ Model build_model(const DeckSpec& deck) {
     add_joint_resistances(q, m);
   });
   check_test_data(deck.test_data, deck.path.string(), m);
+  m.rule = deck_rule(deck, m, criteria_mapping(m));  // needs the occupants' channels and the belts
   return m;
 }
 

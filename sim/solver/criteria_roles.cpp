@@ -40,6 +40,9 @@ CriteriaMapping criteria_mapping(const Model& m) {
             map.roles.push_back(role(a.channel + ".accel." + axis_name, occ.name, body, Kind::Acceleration, axis));
           map.roles.push_back(role(a.channel + ".accel.res", occ.name, body, Kind::Acceleration, Axis::Resultant));
         }
+    if (occ.seat_pan)  // seat_pan.h: the DRI input
+      for (const auto& [axis_name, axis] : kAxes)
+        map.roles.push_back(role(occ.name + ".seat_pan.accel." + axis_name, occ.name, Body::SeatPan, Kind::Acceleration, axis));
     for (const LoadCellModel& c : occ.load_cells)
       for (const auto& [name, body] : kLoadCells)
         if (c.channel == occ.name + "." + name)

@@ -50,6 +50,13 @@ struct LoadCellModel {
   Eigen::Matrix3d R_BL;         // cell axes in the mount body frame
 };
 
+// The seat-pan accelerometer under an occupant (seat_pan.h): an FE seat node, or a fixed point of
+// a rigid seat's pan.
+struct SeatPanModel {
+  int fe_node = -1;                                 // FE node index; < 0: the fixed point p_S
+  Eigen::Vector3d p_S = Eigen::Vector3d::Zero();    // rigid pan: the point in S, m
+};
+
 struct OccupantModel {
   std::string name;             // "center"
   std::string model_name;       // "hybrid3-50th"
@@ -59,6 +66,7 @@ struct OccupantModel {
   std::vector<Eigen::Vector3d> p_BGo;   // (nbody) segment frame origin in the body frame, m
   std::vector<AccelerometerModel> accelerometers;
   std::vector<LoadCellModel> load_cells;
+  std::optional<SeatPanModel> seat_pan;  // none: no seat-pan channels
   double mass = 0.0;            // kg
 };
 

@@ -10,6 +10,7 @@
 #include "sim/restraint/somta_restraint.h"
 #include "sim/solver/dynamics.h"
 #include "sim/solver/multi_belt.h"
+#include "sim/solver/seat_pan.h"
 
 namespace sim::solver {
 namespace {
@@ -78,6 +79,12 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
           return (s.sled.R_WS.transpose() * (p_W - s.sled.p_WSo_W))[i];
         });
     }
+    if (occ.seat_pan)  // the seat-pan accelerometer's place; seat_pan.h forms its acceleration after the run
+      for (int i = 0; i < 3; ++i)
+        add(occ.name + ".seat_pan.position." + kAxes[i], "m", occ.name + "_kinematics", "length",
+            [o = static_cast<size_t>(&occ - m.occupants.data()), i](const Model& m, const State& s) {
+              return seat_pan_position_S(m, s, m.occupants[o])[i];
+            });
     for (size_t k = 0; k < m.resistances.size(); ++k) {  // SOM-TA 4.4.2.3: the 2-D spine and neck beams' loads
       const JointResistanceModel& r = m.resistances[k];
       if (!r.arc_beam || r.body < occ.first_body || r.body >= occ.first_body + occ.nbody) continue;

@@ -5,6 +5,8 @@
 //   sled.accel.{x,y,z}, sled.velocity.{x,y,z}, sled.position.{x,y,z}     in S (m/s², m/s, m)
 //   <occ>.<accelerometer>.accel.{x,y,z,res}     a − g in segment axes, what a sensor reads (m/s²)
 //   <occ>.<accelerometer>.position.{x,y,z}      the point in S (m)
+//   <occ>.seat_pan.position.{x,y,z}             the seat-pan accelerometer's point in S (m); its
+//                                                accel.{x,y,z} are added after the run (seat_pan.h)
 //   <occ>.<load cell>.force.{x,y,z}, .moment.{x,y,z}   SAE J211 signs: Fz positive in tension (N, N·m)
 //   <occ>.cushion.<ellipsoid>_<surface>.force  and  <occ>.contact.<...>.force   normal force (N)
 //   <contact>.penetration                        δ while touching, else 0 (m)

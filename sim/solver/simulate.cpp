@@ -13,6 +13,7 @@
 #include "sim/solver/dynamics.h"
 #include "sim/solver/last_evaluation.h"
 #include "sim/solver/recorder.h"
+#include "sim/solver/seat_pan.h"
 #include "sim/solver/seating.h"
 #include "sim/solver/static_collapse.h"
 
@@ -275,6 +276,7 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
   for (const contact::ImpactTracker::Hit& h : s.impacts.hits())
     if (h.body < static_cast<int>(m.contacts.size()))
       rec.facts.impacts.push_back({m.contacts[h.body].name, h.record.time, h.record.approach_speed});
+  add_seat_pan_accelerations(m, rec);
   record_structure(m, s, rec);
   rec.facts.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return rec;

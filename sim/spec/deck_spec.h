@@ -169,6 +169,7 @@ struct OccupantSpec {
   std::string model_name;            // standard name, file or "inline"
   OccupantModelSpec model;
   int place = 1;
+  std::optional<int> seat_pan_node;  // fe seat: node id of the seat-pan accelerometer (absent: none)
   Eigen::Vector3d p_SP{0, 0, 0};     // root origin in the sled frame, m
   Eigen::Vector3d orientation{0, 0, 0};  // root yaw, pitch, roll in S, rad
   std::string posture;               // reference | initial
@@ -391,6 +392,19 @@ struct TestDataSpec {
   std::vector<std::pair<std::string, std::string>> channels;  // test -> sim
 };
 
+// A requirement the deck adds to its rule, or a paragraph whose limit it replaces
+// (criteria.requirements). Exactly one of `paragraph` and `criterion` is given.
+struct RequirementSpec {
+  std::string rule;             // the rule of `paragraph` (a find_regulation name)
+  std::string paragraph;        // a key or paragraph of `rule`; empty: a new requirement
+  std::string criterion;        // a new requirement: the criterion_catalogue id it judges
+  std::string id;               // a new requirement's key (default: the criterion)
+  std::string title, source;    // empty: the paragraph's own
+  std::optional<double> limit;  // SI, in the criterion's unit; empty: the paragraph's own, or none
+  SourceLocation where;         // of its `paragraph` or `criterion` key, for what the model finds later
+  std::string key_path;         // "criteria.requirements[0].criterion"
+};
+
 struct DeckSpec {
   std::filesystem::path path;        // the deck file
   std::string hash;                  // SHA-256 over the deck and every included file
@@ -408,6 +422,7 @@ struct DeckSpec {
   OutputSpec output;
   std::string regulation = "far25.562";
   bool dual_upper_torso_straps = false;
+  std::vector<RequirementSpec> requirements;
   std::vector<TestDataSpec> test_data;
   // Where each item of the deck was written ("occupants[0]", "seat", "contacts[2]"...), so that
   // what only the model can find is still reported at its place.

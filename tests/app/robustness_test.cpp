@@ -51,6 +51,24 @@ void expect_refused(const fs::path& dir, const std::string& pattern) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Requirements (criteria.requirements): one the occupant's channels cannot give is refused at
+// its key, whether it names a criterion or another rule's paragraph; a rule's own paragraph the
+// deck did not touch is "not assessed" instead (tests/criteria/judge_requirements_test.cpp).
+
+TEST(BadDecks, ARequirementWhoseChannelRoleTheOccupantLacks) {
+  const std::string rule = "criteria:\n  regulation: far25.562";
+  expect_refused(deck_with("requirement_role", {{rule, rule + "\n  requirements:\n    - {criterion: neck_flexion, "
+                                                              "limit: 1700 lbf*in, source: SOM-TA 4.4.2.3}"}}),
+                 R"(deck\.yaml:52:19: criteria\.requirements\[0\]\.criterion: expected a requirement the occupants' )"
+                 R"(channels can give: occupant 'center' \(two-link-test\) has no upper neck load cell moment channel for )"
+                 R"(neck_flexion, found 'neck_flexion')");
+  expect_refused(deck_with("requirement_role_paragraph", {{rule, rule + "\n  requirements:\n    - {rule: somta, "
+                                                                        "paragraph: neck-extension}"}}),
+                 R"(deck\.yaml:52:32: criteria\.requirements\[0\]\.paragraph: expected a requirement .* for )"
+                 R"(neck_extension, found 'neck-extension')");
+}
+
+// ---------------------------------------------------------------------------------------------
 // YAML strictness
 
 TEST(BadDecks, DuplicateKeyInAFreeNamedMapping) {

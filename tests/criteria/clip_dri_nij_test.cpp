@@ -8,6 +8,7 @@
 #include "sim/criteria/acceleration_clip.h"
 #include "sim/criteria/dri.h"
 #include "sim/criteria/nij.h"
+#include "tests/criteria/dri_half_sine.h"
 
 namespace sim {
 namespace {
@@ -68,31 +69,6 @@ TEST(Dri, StepEqualsAnalyticResponse) {
   EXPECT_NEAR(dri(t, a, m).compression.value * g / accel, 1.4857, 1e-4);  // DRI per g of a step
 }
 
-// δ(t) for z̈ = A sin(Ωt) on [0, T], then free vibration; closed form (docs/criteria.md §DRI).
-double half_sine_delta(double A, double T, const DriModel& m, double time) {
-  const double w = m.natural_frequency, z = m.damping_ratio, wd = w * std::sqrt(1.0 - z * z), W = kPi / T;
-  const double den = std::pow(w * w - W * W, 2) + std::pow(2 * z * w * W, 2);
-  auto particular = [&](double x, double& d, double& v) {
-    d = A * ((w * w - W * W) * std::sin(W * x) - 2 * z * w * W * std::cos(W * x)) / den;
-    v = A * W * ((w * w - W * W) * std::cos(W * x) + 2 * z * w * W * std::sin(W * x)) / den;
-  };
-  auto free = [&](double d0, double v0, double x, double& d, double& v) {
-    const double e = std::exp(-z * w * x), b = (v0 + z * w * d0) / wd;
-    d = e * (d0 * std::cos(wd * x) + b * std::sin(wd * x));
-    v = e * ((-z * w * d0 + wd * b) * std::cos(wd * x) + (-z * w * b - wd * d0) * std::sin(wd * x));
-  };
-  double dp0, vp0;
-  particular(0.0, dp0, vp0);
-  const double x = std::min(time, T);
-  double dp, vp, dh, vh;
-  particular(x, dp, vp);
-  free(-dp0, -vp0, x, dh, vh);  // homogeneous part cancels the particular solution's start
-  if (time <= T) return dp + dh;
-  double d, v;
-  free(dp + dh, vp + vh, time - T, d, v);
-  return d;
-}
-
 TEST(Dri, HalfSineEqualsAnalyticResponse) {
   const DriModel m;
   const double A = 20 * g, T = 0.05;
@@ -103,23 +79,12 @@ TEST(Dri, HalfSineEqualsAnalyticResponse) {
     t.push_back(tk);
     a.push_back(tk < T ? A * std::sin(kPi * tk / T) : 0.0);
   }
-  // Analytic maximum: dense scan then golden-section refinement.
-  double best_t = 0.0, best = -1.0;
-  for (int k = 0; k <= 30000; ++k) {
-    const double d = half_sine_delta(A, T, m, k * 1e-5);
-    if (d > best) { best = d; best_t = k * 1e-5; }
-  }
-  double lo = best_t - 1e-5, hi = best_t + 1e-5;
-  for (int i = 0; i < 100; ++i) {
-    const double m1 = lo + (hi - lo) * 0.382, m2 = lo + (hi - lo) * 0.618;
-    if (half_sine_delta(A, T, m, m1) > half_sine_delta(A, T, m, m2)) hi = m2; else lo = m1;
-  }
-  const double want = m.natural_frequency * m.natural_frequency * half_sine_delta(A, T, m, 0.5 * (lo + hi)) / g;
+  const dri_test::Peak want = dri_test::half_sine_dri(A, T, m);
   const DriResult r = dri(t, a, m);
   // The only error is the linear interpolation of the sine between samples, ≈ (Ω dt)²/12 ≈ 1.3e-9
   // relative (Ω = π/T); 1e-8 leaves a margin for the peak's sensitivity.
-  EXPECT_NEAR(r.compression.value / want, 1.0, 1e-8);
-  EXPECT_NEAR(r.compression.t_start, 0.5 * (lo + hi), 1e-5);
+  EXPECT_NEAR(r.compression.value / want.dri, 1.0, 1e-8);
+  EXPECT_NEAR(r.compression.t_start, want.time, 1e-5);
 }
 
 TEST(Dri, RejectsBadModel) {
