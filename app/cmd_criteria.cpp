@@ -35,8 +35,9 @@ nlohmann::json to_json(const std::vector<sim::CriterionResult>& results, const s
                         {"value", r.value},       {"unit", r.unit},       {"channel", r.channel},
                         {"t_start", r.t_start},   {"t_end", r.t_end},     {"regulation", r.regulation}};
     c["limit"] = r.limit ? nlohmann::json(*r.limit) : nlohmann::json(nullptr);
-    c["pass"] = r.pass();
-    c["margin"] = r.margin();
+    c["pass"] = r.limit ? nlohmann::json(r.pass()) : nlohmann::json(nullptr);  // no limit: reported, not passed
+    c["status"] = !r.limit ? "reported" : r.pass() ? "pass" : "fail";
+    c["margin"] = r.limit ? nlohmann::json(r.margin()) : nlohmann::json(nullptr);
     out["criteria"].push_back(std::move(c));
   }
   return out;
@@ -73,7 +74,7 @@ void add_criteria_command(CLI::App& root, const GlobalOptions& /*global*/, int& 
       ->required();
   cmd->add_option("--regulation", options->regulation,
                   "limits to apply: 14cfr25.562, 14cfr23.562, 14cfr27.562, 14cfr29.562, mil-s-58095a, mil-s-85510, "
-                  "fmvss208, fmvss208-5th, none")
+                  "fmvss208, fmvss208-5th, faa-oblique-seat, somta, none")
       ->capture_default_str();
   cmd->add_flag("--json", options->json, "print JSON instead of a table");
   cmd->add_flag("--fail-on-criteria", options->fail_on_criteria, "exit 1 when a criterion exceeds its limit");

@@ -12,6 +12,13 @@ Cell result_cell(const sim::Verdict& v) {
   return *v.pass ? Cell{"pass", Style::Pass} : Cell{"FAIL", Style::Fail};
 }
 
+// "a.x,a.y" as "a.x, a.y": a list of channels may wrap between its names.
+std::string spaced(std::string text) {
+  for (size_t at = 0; (at = text.find(',', at)) != std::string::npos; ++at)
+    if (at + 1 < text.size() && text[at + 1] != ' ') text.insert(at + 1, " ");
+  return text;
+}
+
 std::string optional_value(const std::optional<double>& x, const std::string& unit, sim::UnitSystem units) {
   return x ? display_value(*x, unit, units) : "—";
 }
@@ -21,10 +28,10 @@ Table requirements_table(const sim::Recording& rec, sim::UnitSystem units) {
   t.caption = "Requirements" + (rec.facts.rule.empty() ? std::string() : " of " + rec.facts.rule) +
               ", then the seat's model checks";
   t.header = {"Requirement", "What is judged", "Value", "Limit", "Result", "Where, and why"};
-  t.widths = {1.25, 2.0, 0.8, 0.8, 0.75, 2.2};
+  t.widths = {1.4, 1.9, 0.8, 0.8, 0.75, 2.15};
   t.numeric = {false, false, true, true, false, false};
   for (const sim::Verdict& v : sim::all_verdicts(rec)) {
-    const std::string why = v.where + (v.where.empty() || v.note.empty() ? "" : "; ") + v.note +
+    const std::string why = spaced(v.where) + (v.where.empty() || v.note.empty() ? "" : "; ") + v.note +
                             (v.value && v.time > 0.0 ? " (at " + ms(v.time) + ")" : "");
     const std::string limit = v.limit ? (v.higher_is_worse ? "≤ " : "≥ ") + display_value(*v.limit, v.unit, units) : "—";
     t.rows.push_back({{v.requirement.empty() ? v.id : v.requirement, Style::Strong},

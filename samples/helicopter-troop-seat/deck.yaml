@@ -17,8 +17,14 @@
 # Pulse: 14 CFR 27.562(b)(1) Test 1 (30 g, 30 ft/s, seat 30 deg nose-down; the thesis's
 # Table 1.2 civil column). MIL-S-58095A Test 1 (46-51 g, 50 ft/s) is not run: a one-mass estimate
 # with this EA (74 kg stroking at 8.9 kN, 12.2 g) needs 0.34 m of stroke, more than the tube's
-# 0.254 m, whereas 27.562 Test 1 needs about 0.09 m. The judgement is the thesis's lumbar
-# criterion, 6.67 kN (regulation mil-s-58095a; the same 1,500 lb as 27.562(c)).
+# 0.254 m, whereas 27.562 Test 1 needs about 0.09 m.
+#
+# Judged by 14 CFR 27.562(c) (its lumbar 1,500 lb is the thesis's 6.67 kN criterion) and, as a
+# troop seat, by the MIL-S-85510(AS) requirements the helicopter-seat digest gives: seat-pan and
+# occupant deceleration 14.5 G (digest §1.3), the EA's stroke available at least 12 in for a
+# cabin seat and not bottoming (Table 1.2 note 3, §5 item 5), and the DRI of the seat pan
+# (SOM-TA eqs. 104-105), reported: no source gives it a limit. The seat-pan accelerometer is node
+# 9, the upper connection's centre at pan height, where the pan's load enters the crash tube.
 title: Helicopter troop seat with crash-tube EA - vertical crash (27.562 Test 1)
 description: >
   Stroking troop seat after Mhaskar (2008): C/Ep back frame sliding in roller bearings, a
@@ -34,6 +40,7 @@ occupants:
   - name: trooper
     model: somta-part572-50th-3d
     place: 1
+    seat_pan_node: 9
     position:
       pelvis: [0.0943, 0.0, 0.6338]
       joints: {elbow_left: -30, elbow_right: -30}
@@ -175,4 +182,8 @@ output:
     - {name: oblique, preset: oblique, projection: perspective}
 
 criteria:
-  regulation: mil-s-58095a
+  regulation: far27.562
+  requirements:
+    - {rule: mil-s-85510, paragraph: deceleration}  # seat pan and occupant, 14.5 G
+    - {rule: mil-s-85510, paragraph: stroke}        # 12 in available (cabin), and no bottoming
+    - {rule: mil-s-85510, paragraph: DRI}           # reported

@@ -5,9 +5,12 @@
 // step on the helicopter sample, whose massless seat was not converged.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -259,6 +262,48 @@ TEST(DynamicSeat, HelicopterSampleIsConvergedInTheStep) {
   for (const auto& [contact, load] : coarse.recording->facts.initial_loads) preload += load;
   EXPECT_GT(preload, 0.5 * 729.5);
   EXPECT_LT(preload, 1.1 * 729.5);
+}
+
+// The troop seat judged (issue 17 item 6): 14 CFR 27.562(c), and the MIL-S-85510 rows the deck
+// adds: the seat pan (node 9) and the occupant against 14.5 G, the crash tube's stroke against the
+// 12 in a cabin seat must have (the tube has 10 in: a fail) and against bottoming, and the DRI
+// of the seat pan, reported. Each verdict's value is the run's own criterion or channel.
+TEST(DynamicSeat, HelicopterSampleIsJudgedForDecelerationStrokeAndDri) {
+  const DeckRun run = run_deck(sample_deck("helicopter-troop-seat"));
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  const nlohmann::json s = nlohmann::json::parse(run.summary);
+  EXPECT_EQ(s["rule"], "14 CFR 27.562(c)");
+  EXPECT_EQ(s["verdict"], "fail");
+  std::map<std::string, nlohmann::json> v;
+  for (const nlohmann::json& x : s["verdicts"]) v[x["id"]] = x;
+  const auto criterion = [&](const std::string& id) {
+    for (const sim::CriterionResult& c : run.recording->criteria)
+      if (c.occupant == "trooper" && c.id == id) return c;
+    throw std::runtime_error("no criterion " + id);
+  };
+  const nlohmann::json& lumbar = v.at("trooper.27.562(c)(7)");
+  EXPECT_EQ(lumbar["status"], "fail");  // 12.4 kN against 1,500 lb (docs/validation.md 3)
+  EXPECT_EQ(lumbar["value"].get<double>(), criterion("lumbar_load").value);
+  const nlohmann::json& pan = v.at("trooper.mil-s-85510/seat-pan-deceleration");
+  EXPECT_NEAR(pan["limit"].get<double>(), 14.5 * sim::kStandardGravity, 1e-12);
+  EXPECT_EQ(pan["value"].get<double>(), criterion("seat_pan_accel_z").value);
+  EXPECT_EQ(criterion("seat_pan_accel_z").channel, "trooper.seat_pan.accel.z");
+  EXPECT_EQ(v.at("trooper.mil-s-85510/occupant-deceleration")["value"].get<double>(), criterion("pelvis_accel_z").value);
+  const nlohmann::json& available = v.at("mil-s-85510/stroke-available");
+  EXPECT_EQ(available["status"], "fail");
+  EXPECT_EQ(available["value"].get<double>(), 0.254);  // the deck's max_stroke
+  EXPECT_NEAR(available["limit"].get<double>(), 12.0 * 0.0254, 1e-15);
+  const nlohmann::json& used = v.at("mil-s-85510/stroke-used");
+  EXPECT_EQ(used["status"], "pass");
+  const sim::Channel& stroke = channel(*run.recording, "seat.absorber.e11.stroke");
+  // The channel as recording.json keeps it (ten digits): the same stroke.
+  const double peak = *std::max_element(stroke.values.begin(), stroke.values.end());
+  EXPECT_NEAR(used["value"].get<double>(), peak, 1e-9 * peak);
+  const nlohmann::json& dri = v.at("trooper.mil-s-85510/dri");
+  EXPECT_EQ(dri["status"], "reported");
+  EXPECT_TRUE(dri["pass"].is_null());
+  EXPECT_EQ(dri["value"].get<double>(), criterion("dri").value);
+  EXPECT_GT(criterion("dri").value, 1.0);
 }
 
 // A dynamic seat needs mass on every free node: a node joined only by an absorber has none, and

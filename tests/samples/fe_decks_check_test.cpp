@@ -66,7 +66,7 @@ TEST(FeSampleDecks, HelicopterTroopSeatChecks) {
                             "1 absorbers (dynamic)");
   expect_contains(r.output, "occupants: 1");
   expect_contains(r.output, "standard      far27.562-test1");
-  expect_contains(r.output, "criteria: mil-s-58095a");
+  expect_contains(r.output, "criteria: far27.562 and 3 requirement(s) of the deck");
 }
 
 }  // namespace
