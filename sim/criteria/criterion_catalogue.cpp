@@ -1,5 +1,7 @@
 #include "sim/criteria/criterion_catalogue.h"
 
+#include <utility>
+
 namespace sim {
 
 const std::vector<CriterionInfo>& criterion_catalogue() {
@@ -50,20 +52,17 @@ const CriterionInfo* find_criterion(std::string_view id) {
 }
 
 std::string role_text(const CriterionInfo& info) {
-  switch (info.body) {
-    case Body::Head: return "head accelerometer";
-    case Body::Chest: return "chest accelerometer";
-    case Body::Pelvis: return "pelvis accelerometer";
-    case Body::SeatPan: return "seat-pan accelerometer";
-    case Body::UpperNeck: return info.kinds.size() > 1 ? "upper neck load cell (force and moment)"
-                                 : info.kinds[0] == Kind::Moment ? "upper neck load cell moment" : "upper neck load cell force";
-    case Body::Lumbar: return "lumbar load cell";
-    case Body::FemurLeft: return "left femur load cell";
-    case Body::FemurRight: return "right femur load cell";
-    case Body::UpperTorsoStrap: return "upper torso strap";
-    case Body::LapBelt: return "lap belt";
-    case Body::SeatLeg: return "seat-leg load cell";
-  }
+  if (info.body == Body::UpperNeck)  // one cell, read for its force, its moment or both
+    return info.kinds.size() > 1 ? "upper neck load cell (force and moment)"
+           : info.kinds[0] == Kind::Moment ? "upper neck load cell moment" : "upper neck load cell force";
+  static const std::pair<Body, const char*> kNames[] = {
+      {Body::Head, "head accelerometer"},        {Body::Chest, "chest accelerometer"},
+      {Body::Pelvis, "pelvis accelerometer"},    {Body::SeatPan, "seat-pan accelerometer"},
+      {Body::Lumbar, "lumbar load cell"},        {Body::FemurLeft, "left femur load cell"},
+      {Body::FemurRight, "right femur load cell"}, {Body::UpperTorsoStrap, "upper torso strap"},
+      {Body::LapBelt, "lap belt"},               {Body::SeatLeg, "seat-leg load cell"}};
+  for (const auto& [body, name] : kNames)
+    if (body == info.body) return name;
   return "?";
 }
 

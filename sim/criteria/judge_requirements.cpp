@@ -35,8 +35,8 @@ bool applies(const Requirement& r, const Recording& rec, const std::string& occu
 const char* condition_text(Applies a) {
   switch (a) {
     case Applies::Always: return "";
-    case Applies::OneUpperTorsoStrap: return "not one upper torso strap";
-    case Applies::TwoUpperTorsoStraps: return "not two upper torso straps";
+    case Applies::OneUpperTorsoStrap:
+    case Applies::TwoUpperTorsoStraps:
     case Applies::UpperTorsoStraps: return "no upper torso strap";
     case Applies::LapBelt: return "no lap belt";
   }
@@ -106,14 +106,31 @@ void judge_requirements(const Regulation& rule, Recording& rec) {
 }
 
 std::vector<std::string> not_applicable(const Regulation& rule, const Recording& rec) {
-  std::vector<std::string> out;
+  // Per occupant, the paragraphs none of whose rows apply, each with why: "25.562(c)(1),
+  // 25.562(c)(3) (no upper torso strap)"; occupants with the same list share one entry.
+  std::vector<std::pair<std::string, std::string>> lists;  // (occupants, paragraphs)
   for (const OccupantInfo& o : rec.scene.occupants) {
-    std::string list;
-    for (const Requirement& r : rule.requirements)
-      if (r.judges != Judges::Seat && !applies(r, rec, o.name))
-        list += (list.empty() ? "" : ", ") + r.key + " (" + condition_text(r.applies) + ")";
-    if (!list.empty()) out.push_back(o.name + ": " + list);
+    std::vector<std::pair<std::string, std::string>> off;  // (paragraph, why)
+    for (const Requirement& r : rule.requirements) {
+      if (r.judges == Judges::Seat || applies(r, rec, o.name)) continue;
+      const bool some_row_applies = std::any_of(rule.requirements.begin(), rule.requirements.end(), [&](const Requirement& q) {
+        return q.paragraph == r.paragraph && q.judges != Judges::Seat && applies(q, rec, o.name);
+      });
+      const std::pair<std::string, std::string> entry{r.paragraph, condition_text(r.applies)};
+      if (!some_row_applies && std::find(off.begin(), off.end(), entry) == off.end()) off.push_back(entry);
+    }
+    std::string text;
+    for (size_t i = 0; i < off.size(); ++i) {
+      const bool last_of_reason = i + 1 == off.size() || off[i + 1].second != off[i].second;
+      text += (i ? ", " : "") + off[i].first + (last_of_reason ? " (" + off[i].second + ")" : "");
+    }
+    if (text.empty()) continue;
+    auto same = std::find_if(lists.begin(), lists.end(), [&](const auto& l) { return l.second == text; });
+    if (same != lists.end()) same->first += ", " + o.name;
+    else lists.emplace_back(o.name, text);
   }
+  std::vector<std::string> out;
+  for (const auto& [who, what] : lists) out.push_back(who + ": " + what);
   return out;
 }
 

@@ -24,8 +24,9 @@ namespace sim {
 
 void judge_requirements(const Regulation& rule, Recording& recording);
 
-// "<occupant>: <key>, <key> (no upper torso straps)" for every requirement that does not apply to
-// an occupant of `recording`, one entry per occupant; empty when all apply.
+// The paragraphs that apply to an occupant of `recording` through none of their rows, with why:
+// "aisle, window: 25.562(c)(1), 25.562(c)(3) (no upper torso strap)", one entry per list of
+// occupants; empty when every paragraph applies to everyone.
 std::vector<std::string> not_applicable(const Regulation& rule, const Recording& recording);
 
 }  // namespace sim

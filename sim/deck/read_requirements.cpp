@@ -9,13 +9,10 @@
 namespace sim::deck {
 namespace {
 
-// The quantity a limit in `unit` is written as.
+// The quantity a limit in `unit` (an SI unit, as the rule tables write it) is written as.
 Quantity quantity_of_unit(const std::string& unit) {
-  if (unit == "N") return Quantity::Force;
-  if (unit == "N*m") return Quantity::Moment;
-  if (unit == "m/s^2") return Quantity::Acceleration;
-  if (unit == "m") return Quantity::Length;
-  if (unit == "Pa") return Quantity::Stress;
+  for (Quantity q : {Quantity::Force, Quantity::Moment, Quantity::Acceleration, Quantity::Length, Quantity::Stress})
+    if (unit == quantity_info(q).si_unit) return q;
   return Quantity::Dimensionless;
 }
 

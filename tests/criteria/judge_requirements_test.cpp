@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "sim/core/units.h"
 #include "sim/criteria/criterion_catalogue.h"
 #include "sim/criteria/structure_verdicts.h"
@@ -78,11 +80,13 @@ TEST(JudgeRequirements, EveryParagraphOfTheRuleForEachOccupantItAppliesTo) {
   // The seat's attachment verdict sits at (c)(7), titled by the rule.
   EXPECT_EQ(find(r, "25.562(c)(7)")->title, "The seat stays attached at all points of attachment");
   EXPECT_EQ(overall_verdict(r), "fail");
-  // b has no upper torso strap: (c)(1) and (c)(3) do not apply to b, and say so.
-  EXPECT_EQ(not_applicable(rule, r), (std::vector<std::string>{
-                                         "a: 25.562(c)(1)-single (not one upper torso strap)",
-                                         "b: 25.562(c)(1)-single (not one upper torso strap), 25.562(c)(1)-dual (not two "
-                                         "upper torso straps), 25.562(c)(3) (no upper torso strap)"}));
+  // b has no upper torso strap: (c)(1) and (c)(3) do not apply to b, and say so (a's (c)(1) is
+  // judged by its dual-strap row).
+  EXPECT_EQ(not_applicable(rule, r), (std::vector<std::string>{"b: 25.562(c)(1), 25.562(c)(3) (no upper torso strap)"}));
+  Recording three = r;
+  three.scene.occupants.push_back({"c", "hybrid3-50th", 77.0});
+  three.criteria.push_back(criterion("c", "lap_belt", 1.0));
+  EXPECT_EQ(not_applicable(rule, three), (std::vector<std::string>{"b, c: 25.562(c)(1), 25.562(c)(3) (no upper torso strap)"}));
 }
 
 // A requirement without a limit is reported: it is listed with its value, it is neither a pass
@@ -156,6 +160,20 @@ TEST(RequirementTables, RowsAreWellFormed) {
     std::vector<std::string> want;
     for (int k = 1; k <= 7; ++k) want.push_back(std::string(part) + ".562(c)(" + std::to_string(k) + ")");
     EXPECT_EQ(paragraphs(("14cfr" + std::string(part) + ".562").c_str()), want) << part;
+  }
+}
+
+// docs/criteria.md prints every rule's table: each row's key under its rule's heading.
+TEST(RequirementTables, DocsListEveryRow) {
+  std::ifstream in(std::string(SEATSIM_SOURCE_DIR) + "/docs/criteria.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const Regulation& rule : regulations()) {
+    if (rule.requirements.empty()) continue;
+    const size_t at = doc.find("#### `" + rule.name + "`");
+    ASSERT_NE(at, std::string::npos) << rule.name;
+    const size_t end = doc.find("\n#", at + 1);
+    for (const Requirement& q : rule.requirements)
+      EXPECT_NE(doc.substr(at, end - at).find("| `" + q.key + "` |"), std::string::npos) << rule.name << " " << q.key;
   }
 }
 
