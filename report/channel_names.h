@@ -30,10 +30,12 @@ struct Topic {
 };
 
 // The panels in report order. Component channels end in .x/.y/.z, a resultant in .res.
-inline constexpr std::array<Topic, 12> kTopics{{
+inline constexpr std::array<Topic, 13> kTopics{{
     {"head_accel", "Head acceleration, {occ}", true, "", "acceleration", "{occ}.head.accel.*", true},
     {"chest_accel", "Chest acceleration, {occ}", true, "", "acceleration", "{occ}.chest.accel.*", true},
     {"pelvis_accel", "Pelvis acceleration, {occ}", true, "", "acceleration", "{occ}.pelvis.accel.*", true},
+    {"seat_pan_accel", "Seat-pan acceleration (kinematic, seat axes), {occ}", true, "", "acceleration",
+     "{occ}.seat_pan.accel.*", false},
     {"lumbar", "Lumbar load, {occ}", true, "", "force", "{occ}.lumbar.*", false},
     {"femur", "Femur loads, {occ}", true, "", "force", "{occ}.femur*", false},
     {"cushion", "Cushion loads, {occ}", true, "", "force", "{occ}.*cushion*", false},
