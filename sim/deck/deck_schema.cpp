@@ -844,7 +844,8 @@ const Schema& criteria_schema() {
   static const Schema s{"criteria", "Injury and load criteria and the regulation they are judged by.",
       {
           enm("regulation", kRules, "The rule whose requirements judge the run (docs/criteria.md).").def("far25.562"),
-          boolean("dual_upper_torso_straps", "25.562(c)(6): 2,000 lb limit for dual straps.").def("false"),
+          boolean("dual_upper_torso_straps", "Not used: the dual-strap limit (2,000 lb in total, 25.562(c)(1), "
+                  "27.562(c)(6)) applies when the restraint has two or more upper torso straps.").def("false"),
           list("requirements", requirement_schema(), "Requirements added to the rule's, or paragraphs with "
                "another limit."),
       }};
