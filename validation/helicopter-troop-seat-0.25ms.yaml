@@ -21,8 +21,8 @@
 # Pulse: 14 CFR 27.562(b)(1) Test 1 (30 g, 30 ft/s, seat 30 deg nose-down; the thesis's
 # Table 1.2 civil column). MIL-S-58095A Test 1 (46-51 g, 50 ft/s) is not run: a one-mass estimate
 # with this EA (74 kg stroking at 8.9 kN, 12.2 g) needs 0.34 m of stroke, more than the tube's
-# 0.254 m, whereas 27.562 Test 1 needs about 0.09 m. The judgement is the thesis's lumbar
-# criterion, 6.67 kN (regulation mil-s-58095a; the same 1,500 lb as 27.562(c)).
+# 0.254 m, whereas 27.562 Test 1 needs about 0.09 m. Judged as the sample is (14 CFR 27.562(c)
+# with the MIL-S-85510 requirements).
 title: Helicopter troop seat - dt_max 0.25 ms (validation variant)
 description: >
   Stroking troop seat after Mhaskar (2008): C/Ep back frame sliding in roller bearings, a
@@ -38,6 +38,7 @@ occupants:
   - name: trooper
     model: somta-part572-50th-3d
     place: 1
+    seat_pan_node: 9
     position:
       pelvis: [0.0943, 0.0, 0.6338]
       joints: {elbow_left: -30, elbow_right: -30}
@@ -178,4 +179,8 @@ output:
     - {name: oblique, preset: oblique, projection: perspective}
 
 criteria:
-  regulation: mil-s-58095a
+  regulation: far27.562
+  requirements:
+    - {rule: mil-s-85510, paragraph: deceleration}  # seat pan and occupant, 14.5 G
+    - {rule: mil-s-85510, paragraph: stroke}        # 12 in available (cabin), and no bottoming
+    - {rule: mil-s-85510, paragraph: DRI}           # reported

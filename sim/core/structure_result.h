@@ -84,12 +84,22 @@ struct RuptureEvent {
   std::string where;     // "element 12, end j, fibre (y, z) = (...) mm"
 };
 
+// What an energy absorber stroked against what it has (helicopter-seat digest §5 item 5).
+struct AbsorberStroke {
+  int element = 0;                  // element id as numbered in the deck
+  double peak = 0.0;                // m, the largest stroke of the run (a crushed absorber keeps it)
+  double time = 0.0;                // s, when it was first reached
+  std::optional<double> available;  // m, the stroke it has (max_stroke); empty: not given
+  bool bottomed = false;            // it reached `available` and stroked no further
+};
+
 enum class SeatStructure { None, Rigid, FiniteElement };
 
 struct StructureResult {
   SeatStructure seat = SeatStructure::None;  // what the deck's seat is
   std::vector<ElementMargin> elements;       // in element order
   std::vector<AttachmentLoad> attachments;   // supports, then element-end fittings, then anchors
+  std::vector<AbsorberStroke> absorbers;     // in absorber order
   std::vector<RuptureEvent> ruptures;        // in the order the elements broke
   int breakable_elements = 0;                // beams with a rupture law (material or fitting)
   double assessed_until = 0.0;               // s, the last accepted time the envelope saw

@@ -20,6 +20,7 @@
 #include "sim/contact/tabulated_contact.h"
 #include "sim/contact/triangle_mesh.h"
 #include "sim/core/recording.h"
+#include "sim/criteria/regulation.h"
 #include "sim/multibody/tree.h"
 #include "sim/pulse/crash_pulse.h"
 #include "sim/restraint/segment_belt.h"
@@ -49,6 +50,13 @@ struct LoadCellModel {
   Eigen::Matrix3d R_BL;         // cell axes in the mount body frame
 };
 
+// The seat-pan accelerometer under an occupant (seat_pan.h): an FE seat node, or a fixed point of
+// a rigid seat's pan.
+struct SeatPanModel {
+  int fe_node = -1;                                 // FE node index; < 0: the fixed point p_S
+  Eigen::Vector3d p_S = Eigen::Vector3d::Zero();    // rigid pan: the point in S, m
+};
+
 struct OccupantModel {
   std::string name;             // "center"
   std::string model_name;       // "hybrid3-50th"
@@ -58,6 +66,7 @@ struct OccupantModel {
   std::vector<Eigen::Vector3d> p_BGo;   // (nbody) segment frame origin in the body frame, m
   std::vector<AccelerometerModel> accelerometers;
   std::vector<LoadCellModel> load_cells;
+  std::optional<SeatPanModel> seat_pan;  // none: no seat-pan channels
   double mass = 0.0;            // kg
 };
 
@@ -179,6 +188,7 @@ struct Model {
   SolverSpec solver;
   OutputSpec output;
   std::string regulation;
+  Regulation rule = find_regulation("none");  // the deck's rule with its own requirements added (build_model)
   bool dual_upper_torso_straps = false;
   std::vector<OccupantSpec> occupant_specs;  // for the initial state
   std::string deck_path, deck_hash;
