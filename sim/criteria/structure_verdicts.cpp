@@ -168,7 +168,7 @@ Verdict permanent_set(const StructureResult& r, const Regulation& rule) {
 // Any rupture fails the seat, whatever the margins say (a member declared elastic that broke is
 // not credible as a stress, but the model did break it). Listed only where an element can break.
 Verdict no_rupture(const StructureResult& r) {
-  Verdict v = make_verdict("seat.rupture", "no failure under ultimate load (14 CFR 25.305(b), 25.561(b))",
+  Verdict v = make_verdict("seat.rupture", "14 CFR 25.305(b), 25.561(b)",
                            "No seat element or fitting breaks (rupture laws)", "1");
   if (r.ruptures.empty()) {
     v.pass = true;
