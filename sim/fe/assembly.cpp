@@ -142,9 +142,9 @@ void open_worst_rupture(const SeatModel& m, SeatState& s, double time) {
     std::optional<Rupture> rupture =
         check_rupture(m.beam_rupture[e], m.section[m.beam_section[e]], m.material[m.beam_material[e]], trial,
                       {-trial.end_force_W.segment<3>(0), -trial.end_force_W.segment<3>(6)});
-    if (!rupture || (worst && rupture->value / rupture->limit <= worst->value / worst->limit)) continue;
-    worst = rupture;
-    worst->beam = e;
+    if (!rupture) continue;
+    rupture->beam = e;
+    keep_worst(worst, *rupture);
   }
   if (!worst) return;
   worst->time = time;

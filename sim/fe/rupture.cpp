@@ -13,15 +13,10 @@ const char* to_string(RuptureCause cause) {
   return "?";
 }
 
-namespace {
-
-// Keeps the candidate whose value is furthest past its limit (ratio value / limit).
 void keep_worst(std::optional<Rupture>& worst, const Rupture& candidate) {
   if (candidate.value < candidate.limit) return;
   if (!worst || candidate.value / candidate.limit > worst->value / worst->limit) worst = candidate;
 }
-
-}  // namespace
 
 std::optional<Rupture> check_rupture(const RuptureLaw& law, const Section& section, const Material& material,
                                      const BeamTrial& trial,

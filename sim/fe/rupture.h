@@ -54,6 +54,9 @@ struct Rupture {
   double y = 0.0, z = 0.0;  // section point (strain, stress), element axes, m
 };
 
+// Keeps in `worst` the rupture furthest past its limit (value / limit); the earlier one on a tie.
+void keep_worst(std::optional<Rupture>& worst, const Rupture& candidate);
+
 // The committed trial of one beam against its law: the cause whose value exceeds its limit by the
 // largest ratio, at the end and section point where it does; empty if none is reached.
 // `end_force_W`: the element's force on the node at each end, W (a fitting carries its magnitude).
