@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace report {
 
@@ -16,6 +17,7 @@ DisplayUnit display_unit(std::string_view si_unit, sim::UnitSystem system) {
   if (si_unit == "Pa") return english ? DisplayUnit{"ksi", 1.0 / (1000.0 * sim::kPoundForce / (sim::kInch * sim::kInch))}
                                       : DisplayUnit{"MPa", 1e-6};
   if (si_unit == "J") return english ? DisplayUnit{"in·lbf", 1.0 / (sim::kPoundForce * sim::kInch)} : DisplayUnit{"J", 1.0};
+  if (si_unit == "rad") return {"deg", 180.0 / std::numbers::pi};
   if (si_unit == "1" || si_unit.empty()) return {"", 1.0};
   return {std::string(si_unit), 1.0};
 }

@@ -57,6 +57,21 @@ occupant:
     - { name: neck, joint: neck_upper, mount: child, axis: [0, 0, 1] }
     - { name: femur_left, joint: knee_left, mount: parent }
     - { name: femur_right, joint: knee_right, mount: parent }
+  belt_zones:
+    # Where the belts must stay (14 CFR 25.562(c)(3), (c)(4); docs/belts.md "Belt position"), in the
+    # segment frames. Not in the MADYMO source: ASSUMED.
+    shoulder:
+      segment: upper_torso
+      neck: [0.061, 0.043, 0.205]
+      tip: [0.061, 0.188, 0.205]
+      assumed: true
+      note: "on the shoulder line through the shoulder joints (x = 0.061, z = 0.205); neck side = the neck ellipsoid's 0.043 m; tip = the shoulder joint 0.188 m"
+    pelvis:
+      segment: lower_torso
+      thigh: [0.125, 0, 0]
+      iliac_crest: [0.125, 0, 0.072]
+      assumed: true
+      note: "thigh = the hip-joint axis (H-point) height; iliac crest = the anterior superior iliac spines 0.30 x 0.24 m = 72 mm above the hip-joint centres (Bell and Brand's regression, inter-ASIS distance 0.24 m assumed); on the pelvis ellipsoid's front (a = 0.125 m)"
   segments:
     - name: lower_torso
       number: 1

@@ -22,6 +22,21 @@ occupant:
     - { name: neck, joint: head_neck, mount: child, axis: [0, 0, 1] }
     - { name: femur_left, joint: knee_left, mount: parent }
     - { name: femur_right, joint: knee_right, mount: parent }
+  belt_zones:
+    # Where the belts must stay (14 CFR 25.562(c)(3), (c)(4); docs/belts.md "Belt position"), in the
+    # segment frames. Not in SOM-TA: ASSUMED.
+    shoulder:
+      segment: upper_torso
+      neck: [0, 2.0, 6.55]
+      tip: [0, 7.4, 6.55]
+      assumed: true
+      note: "the shoulder line z = L2/2 (the shoulder joints); neck side = Table 4 neck radius 2.0 in; tip = the shoulder joint LS = 7.4 in"
+    pelvis:
+      segment: lower_torso
+      thigh: [4.0, 0, -4.72]
+      iliac_crest: [4.0, 0, -1.89]
+      assumed: true
+      note: "thigh = the hip-joint axis (H-point) height; iliac crest = the anterior superior iliac spines 0.30 x 0.24 m = 72 mm (2.83 in) above the hip-joint centres (Bell and Brand's regression, inter-ASIS distance 0.24 m assumed); on the ellipsoid's front (a = 4.0 in)"
   segments:
     - name: lower_torso
       number: 1

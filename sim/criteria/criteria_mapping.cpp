@@ -24,6 +24,7 @@ const char* kind_name(Kind kind) {
     case Kind::Acceleration: return "acceleration";
     case Kind::Force: return "force";
     case Kind::Moment: return "moment";
+    case Kind::Position: return "position";
   }
   return "?";
 }

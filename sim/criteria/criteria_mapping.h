@@ -30,11 +30,13 @@ enum class Body {
   SeatLeg,          // seat-leg / floor-fitting reaction
 };
 
-enum class Kind { Acceleration, Force, Moment };
+// Position: where a belt lies on the body, as its margin to the nearer edge of the zone it must
+// stay in (m, < 0 off it; restraint/belt_zone.h). Geometric: never filtered.
+enum class Kind { Acceleration, Force, Moment, Position };
 enum class Axis { X, Y, Z, Resultant };
 
 const char* body_name(Body body);  // "head", "upper_neck", "femur_left", ...
-const char* kind_name(Kind kind);  // "acceleration", "force", "moment"
+const char* kind_name(Kind kind);  // "acceleration", "force", "moment", "position"
 const char* axis_name(Axis axis);  // "x", "y", "z", "resultant"
 
 struct ChannelRole {

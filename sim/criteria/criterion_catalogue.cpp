@@ -40,6 +40,12 @@ const std::vector<CriterionInfo>& criterion_catalogue() {
       {"upper_torso_strap_total", "peak total tension of two or more upper torso straps", Body::UpperTorsoStrap,
        {Kind::Force}, "N", Q::Force},
       {"lap_belt", "peak lap belt tension (one lap belt)", Body::LapBelt, {Kind::Force}, "N", Q::Force},
+      {"upper_torso_strap_on_shoulder",
+       "least margin of the upper torso straps to the neck or the shoulder tip over the event (< 0: off the shoulder)",
+       Body::UpperTorsoStrap, {Kind::Position}, "m", Q::Length, false, false, true},
+      {"lap_belt_on_pelvis",
+       "least margin of the lap belt to the thighs or the iliac crests over the event (< 0: off the pelvis)",
+       Body::LapBelt, {Kind::Position}, "m", Q::Length, false, false, true},
       {"seat_leg", "peak resultant seat-leg reaction (one leg)", Body::SeatLeg, {Kind::Force}, "N", Q::Force, true, true},
   };
   return all;
@@ -55,6 +61,9 @@ std::string role_text(const CriterionInfo& info) {
   if (info.body == Body::UpperNeck)  // one cell, read for its force, its moment or both
     return info.kinds.size() > 1 ? "upper neck load cell (force and moment)"
            : info.kinds[0] == Kind::Moment ? "upper neck load cell moment" : "upper neck load cell force";
+  if (info.kinds[0] == Kind::Position)
+    return info.body == Body::LapBelt ? "lap belt position on the pelvis (the occupant file's belt_zones.pelvis)"
+                                      : "upper torso strap position on the shoulder (the occupant file's belt_zones.shoulder)";
   static const std::pair<Body, const char*> kNames[] = {
       {Body::Head, "head accelerometer"},        {Body::Chest, "chest accelerometer"},
       {Body::Pelvis, "pelvis accelerometer"},    {Body::SeatPan, "seat-pan accelerometer"},

@@ -40,6 +40,8 @@ class Evaluator {
       neck(occ);
       straps(occ);
       lap_belts(occ);
+      belt_position(occ, Body::UpperTorsoStrap, "upper_torso_strap_on_shoulder", "Upper torso strap on the shoulder (least margin)");
+      belt_position(occ, Body::LapBelt, "lap_belt_on_pelvis", "Lap belt on the pelvis (least margin)");
       seat_legs(occ);
     }
     return std::move(results_);
@@ -256,6 +258,41 @@ class Evaluator {
       add(occ, rs.size() == 1 ? "lap_belt" : "lap_belt" + suffix(*rs[k], k), "Lap belt tension (peak)",
           peak_max(time_, s.values), "N", s.channel);
     }
+  }
+
+  // 25.562(c)(3), (c)(4): the worst moment of the worst belt over the event, while the belt is taut.
+  // A slack belt's path is not where the webbing lies (the model draws it taut over the body), so
+  // its samples judge nothing; a belt never loaded is judged where it was worn at the start. The
+  // margins are geometric (restraint/belt_zone.h), read as they are.
+  void belt_position(const std::string& occ, Body body, const char* id, const char* label) {
+    std::optional<WindowResult> worst;
+    std::string channel;
+    for (const ChannelRole* r : roles(occ, body, Kind::Position)) {
+      const Signal s = prepared(*r);
+      const std::vector<double> tension = unfiltered_tension(occ, body, r->instance);
+      WindowResult w{s.values.empty() ? 0.0 : s.values.front(), time_.empty() ? 0.0 : time_.front(), 0.0};
+      bool loaded = false;
+      for (size_t i = 0; i < s.values.size(); ++i) {
+        if (!tension.empty() && !(tension[i] > 0.0)) continue;
+        if (!loaded || s.values[i] < w.value) w = {s.values[i], time_[i], time_[i]};
+        loaded = true;
+      }
+      w.t_end = w.t_start;
+      if (!worst || w.value < worst->value) worst = w, channel = s.channel;
+    }
+    // No limit here: the requirement judges it (judge_requirements.h: a slide past the zone's edge in
+    // the frictionless belt model does not show that the real belt left it).
+    if (worst) add(occ, id, label, *worst, "m", channel, false);
+  }
+
+  // The tension of the belt part `instance` as recorded (a slack belt reads exactly 0); empty when
+  // no force channel is mapped for it.
+  std::vector<double> unfiltered_tension(const std::string& occ, Body body, const std::string& instance) {
+    for (const ChannelRole* r : roles(occ, body, Kind::Force))
+      if (r->instance == instance)
+        for (const Channel& ch : channels_)
+          if (ch.name == r->channel && ch.values.size() == time_.size()) return ch.values;
+    return {};
   }
 
   void seat_legs(const std::string& occ) {

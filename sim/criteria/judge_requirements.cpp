@@ -71,8 +71,14 @@ Verdict criterion_verdict(const Requirement& r, const Recording& rec, const std:
   v.where = c->channel;
   if (v.reported) {
     v.note = "reported: the requirement sets no limit";
-  } else {
-    v.pass = r.higher_is_worse ? c->value <= *r.limit : c->value >= *r.limit;
+    return v;
+  }
+  v.pass = r.higher_is_worse ? c->value <= *r.limit : c->value >= *r.limit;
+  const CriterionInfo* info = find_criterion(r.check);
+  if (!*v.pass && info && info->pass_only) {
+    v.pass.reset();
+    v.note = "not assessed: past the limit in a model that bounds it on the safe side only (" + std::string(info->what) +
+             "; docs/belts.md \"Belt position\")";
   }
   return v;
 }

@@ -85,14 +85,18 @@ Requirement hic_row(const std::string& paragraph, const std::string& source) {
                        "hic", kFarAtd);
 }
 
+// The belts stay in place: the least margin over the event of the strap on the shoulder (neck to
+// shoulder tip) and of the lap belt on the pelvis (thighs to iliac crests), at least 0.
 void belt_position_rows(std::vector<Requirement>& out, const std::string& strap_paragraph,
                         const std::string& belt_paragraph, const std::string& source) {
-  out.push_back(open_row({strap_paragraph, strap_paragraph, "The upper torso straps stay on the shoulder",
-                          std::nullopt, source, Applies::UpperTorsoStraps},
-                         "the strap's position on the shoulder (issue 17 item 2)", kFarAtd));
-  out.push_back(open_row({belt_paragraph, belt_paragraph, "The lap belt stays on the pelvis", std::nullopt, source,
-                          Applies::LapBelt},
-                         "the lap belt's position on the pelvis (issue 17 item 2)", kFarAtd));
+  out.push_back(criterion_row({strap_paragraph, strap_paragraph, "The upper torso straps stay on the shoulder", 0.0,
+                               source + "; the zone between neck and shoulder tip is the occupant file's",
+                               Applies::UpperTorsoStraps},
+                              "upper_torso_strap_on_shoulder", kFarAtd));
+  out.push_back(criterion_row({belt_paragraph, belt_paragraph, "The lap belt stays on the pelvis", 0.0,
+                               source + "; the zone between thighs and iliac crests is the occupant file's",
+                               Applies::LapBelt},
+                              "lap_belt_on_pelvis", kFarAtd));
 }
 
 Regulation part_25() {

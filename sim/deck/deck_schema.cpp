@@ -284,6 +284,44 @@ const Schema& load_cell_schema() {
   return s;
 }
 
+const Schema& shoulder_zone_schema() {
+  static const Schema s = with_provenance({"shoulder_zone", "Where an upper torso strap must cross the left "
+      "shoulder (14 CFR 25.562(c)(3)): between the side of the neck and the shoulder tip, where it passes the "
+      "segment's coronal plane (x) through them; the right shoulder is its mirror in y.",
+      {
+          str("segment", "The segment the landmarks are fixed to (the upper torso).").req(),
+          vec3("neck", Q::Length, "The side of the neck on the shoulder line, left side, segment frame.").req(),
+          vec3("tip", Q::Length, "The left shoulder tip (acromion), segment frame.").req(),
+          vec3("fit", Q::Length, "Where the belt is worn at the start (its position on the zone, projected on the "
+               "landmark line); absent: midway between the landmarks."),
+      }});
+  return s;
+}
+
+const Schema& pelvis_zone_schema() {
+  static const Schema s = with_provenance({"pelvis_zone", "Where a lap belt must cross the body's midline "
+      "(14 CFR 25.562(c)(4)): above the thighs and below the iliac crests, where it passes the segment's "
+      "mid-sagittal plane (y) through them.",
+      {
+          str("segment", "The segment the landmarks are fixed to (the pelvis).").req(),
+          vec3("thigh", Q::Length, "The top of the thighs at the front of the pelvis, on the midline, segment frame.").req(),
+          vec3("iliac_crest", Q::Length, "The height of the iliac crests (anterior superior iliac spines) at the "
+               "front of the pelvis, on the midline, segment frame.").req(),
+          vec3("fit", Q::Length, "Where the belt is worn at the start (its position on the zone, projected on the "
+               "landmark line); absent: midway between the landmarks."),
+      }});
+  return s;
+}
+
+const Schema& belt_zones_schema() {
+  static const Schema s{"belt_zones", "The body zones the belts must stay on; absent: their position is not assessed.",
+      {
+          map("shoulder", shoulder_zone_schema(), "The upper torso strap's zone."),
+          map("pelvis", pelvis_zone_schema(), "The lap belt's zone."),
+      }};
+  return s;
+}
+
 const Schema& segment_schema() {
   static const Schema s = with_provenance({"segment", "One rigid segment of an occupant.",
       {
@@ -331,6 +369,7 @@ const Schema& occupant_definition_schema() {
           list("segments", segment_schema(), "Segments, parents before children.").req(),
           list("accelerometers", accelerometer_schema(), "Virtual accelerometers."),
           list("load_cells", load_cell_schema(), "Load cells across joints."),
+          map("belt_zones", belt_zones_schema(), "Where the belts must stay on the body."),
           map("reference_posture", posture_definition_schema(), "The posture the data are given in."),
           map("initial_posture", posture_definition_schema(), "A posture a source's simulation starts from."),
           dict("functions", function_schema(), "Named tables referenced by resistances and ellipsoids."),

@@ -217,6 +217,18 @@ PostureSpec read_posture(const Value& v, const OccupantModelSpec& m) {
   return p;
 }
 
+// A belt zone: a segment and its two landmarks, which must not coincide.
+BeltZoneSpec read_belt_zone(const Value& v, const OccupantModelSpec& m, const char* low, const char* high) {
+  BeltZoneSpec z;
+  z.segment = m.find_segment(v["segment"].text());
+  if (z.segment < 0) v["segment"].fail("no segment '" + v["segment"].text() + "'");
+  z.p_low = v[low].vec3();
+  z.p_high = v[high].vec3();
+  if (v["fit"].present()) z.p_fit = v["fit"].vec3();
+  if ((z.p_high - z.p_low).norm() < 1e-6) v[high].fail(std::string("must differ from ") + low + " (they bound the zone)");
+  return z;
+}
+
 }  // namespace
 
 OccupantModelSpec read_occupant_model(const Value& d, double gravity) {
@@ -272,6 +284,8 @@ OccupantModelSpec read_occupant_model(const Value& d, double gravity) {
     }
     m.load_cells.push_back(cell);
   }
+  if (d["belt_zones"]["shoulder"].present()) m.shoulder_zone = read_belt_zone(d["belt_zones"]["shoulder"], m, "neck", "tip");
+  if (d["belt_zones"]["pelvis"].present()) m.pelvis_zone = read_belt_zone(d["belt_zones"]["pelvis"], m, "thigh", "iliac_crest");
   if (d["reference_posture"].present()) m.reference_posture = read_posture(d["reference_posture"], m);
   if (d["initial_posture"].present()) m.initial_posture = read_posture(d["initial_posture"], m);
   for (const Value& c : d["corrections"].items()) m.corrections.push_back(c.text());

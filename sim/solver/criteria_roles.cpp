@@ -1,5 +1,7 @@
 #include "sim/solver/criteria_roles.h"
 
+#include "sim/solver/belt_position.h"
+
 #include "sim/solver/recorder.h"
 #include "sim/testdata/overlay.h"
 #include "sim/testdata/overlay_rating.h"
@@ -25,6 +27,13 @@ ChannelRole role(std::string channel, std::string occupant, Body body, Kind kind
   r.kind = kind;
   r.axis = axis;
   r.instance = std::move(instance);
+  return r;
+}
+
+// A belt's margin on its zone (belt_position.h): geometric, so read unfiltered.
+ChannelRole position_role(std::string channel, std::string occupant, Body body, std::string instance) {
+  ChannelRole r = role(std::move(channel), std::move(occupant), body, Kind::Position, Axis::Resultant, std::move(instance));
+  r.filtered = true;
   return r;
 }
 
@@ -59,12 +68,18 @@ CriteriaMapping criteria_mapping(const Model& m) {
         }
     }
   }
-  for (const BeltModel& b : m.belts) {
+  for (size_t k = 0; k < m.belts.size(); ++k) {
+    const BeltModel& b = m.belts[k];
     const std::string occupant = m.occupants[b.occupant].name;
     map.roles.push_back(role("belt." + b.name + ".lap.force", occupant, Body::LapBelt, Kind::Force, Axis::Resultant, b.name));
-    for (const std::string& strap : b.straps)
-      map.roles.push_back(role("belt." + b.name + "." + strap + ".force", occupant, Body::UpperTorsoStrap, Kind::Force,
-                           Axis::Resultant, b.name + "." + strap));
+    if (lap_zone(m, static_cast<int>(k)))
+      map.roles.push_back(position_role("belt." + b.name + ".lap.pelvis_margin", occupant, Body::LapBelt, b.name));
+    for (size_t j = 0; j < b.straps.size(); ++j) {
+      const std::string strap = b.name + "." + b.straps[j];
+      map.roles.push_back(role("belt." + strap + ".force", occupant, Body::UpperTorsoStrap, Kind::Force, Axis::Resultant, strap));
+      if (strap_zone(m, static_cast<int>(k), static_cast<int>(j)))
+        map.roles.push_back(position_role("belt." + strap + ".shoulder_margin", occupant, Body::UpperTorsoStrap, strap));
+    }
   }
   return map;
 }

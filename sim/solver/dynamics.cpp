@@ -15,6 +15,7 @@
 #include "sim/multibody/kinematics.h"
 #include "sim/multibody/point_kinematics.h"
 #include "sim/multibody/state_check.h"
+#include "sim/solver/belt_position.h"
 #include "sim/solver/multi_belt.h"
 #include "sim/solver/occupant_builder.h"
 
@@ -468,6 +469,7 @@ State initial_state(const Model& m) {
   for (const JointResistanceModel& r : m.resistances)
     s.resistance.push_back(initial_resistance_state(m.tree, s.data, r, s.mb.q));
   for (const BeltModel& b : m.belts) s.belt.push_back(b.restraint.initial_state(belt_pose(m, s, b)));
+  fit_belt_positions(m, s);
   fit_multi_belts(m, s);
   evaluate(m, s, 0.0, s.mb.q, s.mb.v);
   s.energy0 = mechanical_energy(m, s);
@@ -479,6 +481,7 @@ void fit_belts(const Model& m, State& s) {
   fwd_position(m, s, s.mb.t, s.mb.q, s.mb.v, SledMode::Pulse);
   s.belt.clear();
   for (const BeltModel& b : m.belts) s.belt.push_back(b.restraint.initial_state(belt_pose(m, s, b)));
+  fit_belt_positions(m, s);
   fit_multi_belts(m, s);
   s.belts_active = true;
   evaluate(m, s, s.mb.t, s.mb.q, s.mb.v);

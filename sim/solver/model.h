@@ -23,6 +23,7 @@
 #include "sim/criteria/regulation.h"
 #include "sim/multibody/tree.h"
 #include "sim/pulse/crash_pulse.h"
+#include "sim/restraint/belt_zone.h"
 #include "sim/restraint/segment_belt.h"
 #include "sim/restraint/somta_restraint.h"
 #include "sim/solver/joint_resistance_model.h"
@@ -57,6 +58,13 @@ struct SeatPanModel {
   Eigen::Vector3d p_S = Eigen::Vector3d::Zero();    // rigid pan: the point in S, m
 };
 
+// A zone of a segment a belt must stay on (restraint/belt_zone.h), in the segment's body frame.
+struct BeltZoneModel {
+  int body = 0;                 // tree body
+  restraint::BeltZone zone_B;   // landmarks, section-plane normal and preferred side, in B
+  double fit_along = 0.0;       // m from the low landmark: where the belt is worn at the start
+};
+
 struct OccupantModel {
   std::string name;             // "center"
   std::string model_name;       // "hybrid3-50th"
@@ -67,6 +75,8 @@ struct OccupantModel {
   std::vector<AccelerometerModel> accelerometers;
   std::vector<LoadCellModel> load_cells;
   std::optional<SeatPanModel> seat_pan;  // none: no seat-pan channels
+  std::optional<BeltZoneModel> shoulder_zone[2];  // left, right (the file's mirrored); none: not assessed
+  std::optional<BeltZoneModel> pelvis_zone;
   double mass = 0.0;            // kg
 };
 

@@ -160,6 +160,27 @@ void add_occupant(const OccupantSpec& spec, int index, const std::string& deck_f
     R_GL << x_G, z_G.cross(x_G), z_G;
     occ.load_cells.push_back({spec.name + "." + c.name, child, c.mount_is_child, occ.first_body + mount_segment, R_BG * R_GL});
   }
+  // The strap counts where it passes the coronal plane over the top of the shoulder, the lap belt
+  // where it passes the midline in front of the pelvis. The right shoulder is the left's mirror in
+  // the segment frame (the file's x–z plane is the body's plane of symmetry).
+  auto zone = [&](const std::optional<BeltZoneSpec>& z, restraint::BeltZone zone_G, bool mirror) -> std::optional<BeltZoneModel> {
+    if (!z) return std::nullopt;
+    zone_G.p_low = z->p_low;
+    zone_G.p_high = z->p_high;
+    if (mirror) zone_G = restraint::mirrored_in_y(zone_G);
+    const BodyFrame& f = frames[z->segment];
+    const Mat3 R_BG = f.R_GB.transpose();
+    const Vec3 span_G = zone_G.p_high - zone_G.p_low;
+    const Vec3 fit_G = z->p_fit ? (mirror ? Vec3(z->p_fit->cwiseProduct(Vec3(1, -1, 1))) : *z->p_fit) : zone_G.p_low + 0.5 * span_G;
+    return BeltZoneModel{occ.first_body + z->segment,
+                         {R_BG * (zone_G.p_low - f.p_GBo), R_BG * (zone_G.p_high - f.p_GBo), R_BG * zone_G.n, R_BG * zone_G.prefer},
+                         (fit_G - zone_G.p_low).dot(span_G.normalized())};
+  };
+  const restraint::BeltZone coronal{Vec3::Zero(), Vec3::Zero(), Vec3::UnitX(), Vec3::UnitZ()};
+  const restraint::BeltZone sagittal{Vec3::Zero(), Vec3::Zero(), Vec3::UnitY(), Vec3::UnitX()};
+  occ.shoulder_zone[0] = zone(om.shoulder_zone, coronal, false);
+  occ.shoulder_zone[1] = zone(om.shoulder_zone, coronal, true);
+  occ.pelvis_zone = zone(om.pelvis_zone, sagittal, false);
   m.occupants.push_back(std::move(occ));
 }
 

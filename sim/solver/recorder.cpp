@@ -8,6 +8,7 @@
 #include "sim/multibody/energy.h"
 #include "sim/multibody/point_kinematics.h"
 #include "sim/restraint/somta_restraint.h"
+#include "sim/solver/belt_position.h"
 #include "sim/solver/dynamics.h"
 #include "sim/solver/multi_belt.h"
 #include "sim/solver/seat_pan.h"
@@ -132,7 +133,15 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
       add(prefix + "." + straps[j] + ".strain", "1", "belts", "dimensionless", [k, j](const Model&, const State& s) {
         return j < s.belt_result[k].shoulders.size() ? s.belt_result[k].shoulders[j].strain : 0.0;
       });
+      if (strap_zone(m, static_cast<int>(k), static_cast<int>(j)))
+        add(prefix + "." + straps[j] + ".shoulder_margin", "m", "belts", "length",
+            [k, j](const Model& m, const State& s) { return strap_shoulder_margin(m, s, static_cast<int>(k), static_cast<int>(j)); });
     }
+    if (lap_zone(m, static_cast<int>(k)))
+      add(prefix + ".lap.pelvis_margin", "m", "belts", "length",
+          [k](const Model& m, const State& s) { return lap_pelvis_margin(m, s, static_cast<int>(k)); });
+    add(prefix + ".lap.pelvis_angle", "rad", "belts", "angle",
+        [k](const Model& m, const State& s) { return lap_pelvis_angle(m, s, static_cast<int>(k)); });
   }
   for (size_t k = 0; k < m.multi_belts.size(); ++k) {  // per segment (1-based) and junction; the retractor
     const MultiBeltModel& b = m.multi_belts[k];

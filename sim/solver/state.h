@@ -1,6 +1,8 @@
 #pragma once
 // The mutable side of a run (MuJoCo's mjData): positions, velocities, history variables, and a
 // workspace the stages fill. Fields are grouped by the stage that computes them.
+#include <array>
+#include <limits>
 #include <variant>
 #include <vector>
 
@@ -26,6 +28,13 @@ struct ContactResult {
   contact::BodyMotion a, b;
 };
 
+// Where a SOM-TA belt's path crossed its zones when the belt was fitted (m along each zone's
+// landmark line; NaN: the occupant has no such zone): the reference its later slide is taken from.
+struct BeltFit {
+  double lap = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 2> straps{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+};
+
 struct State {
   explicit State(const Model& m);
 
@@ -36,6 +45,7 @@ struct State {
   std::vector<JointResistanceState> resistance;     // (nresistance)
   std::vector<ContactStateVariant> contact;         // (ncontact)
   std::vector<restraint::SomtaRestraint::State> belt;  // (nbelt); also the belt paths' warm start
+  std::vector<BeltFit> belt_fit;                    // (nbelt) where each belt lay when fitted (belt_position.h)
   contact::ImpactTracker impacts;                   // (ncontact × 1)
   std::optional<fe::SeatState> seat;                // the FE seat's displacements and history
   double seat_stable_dt = 0.0;                      // s, a dynamic seat's stable step (0: not yet formed)

@@ -139,6 +139,16 @@ struct LoadCellSpec {
   std::optional<Eigen::Vector3d> axis;  // z in the mount segment frame (absent: toward its mass centre)
 };
 
+// A stretch of a segment's surface a belt must stay on (14 CFR 25.562(c)(3), (c)(4);
+// restraint/belt_zone.h): from the landmark at its lower edge to the one at its upper edge, in
+// the segment frame, m. The shoulder zone is the left shoulder's (the right is its mirror).
+struct BeltZoneSpec {
+  int segment = 0;                   // index into segments
+  Eigen::Vector3d p_low{0, 0, 0};    // neck side / top of the thighs
+  Eigen::Vector3d p_high{0, 0, 0};   // shoulder tip / iliac crest
+  std::optional<Eigen::Vector3d> p_fit;  // where the belt is worn at the start (absent: midway)
+};
+
 struct PostureSpec {
   std::string mode = "joint";        // joint | absolute
   Eigen::Vector3d root_position{0, 0, 0};           // m, in S
@@ -157,6 +167,7 @@ struct OccupantModelSpec {
   std::vector<SegmentSpec> segments;
   std::vector<AccelerometerSpec> accelerometers;
   std::vector<LoadCellSpec> load_cells;
+  std::optional<BeltZoneSpec> shoulder_zone, pelvis_zone;  // absent: the belt's position is not assessed
   std::optional<PostureSpec> reference_posture, initial_posture;
   std::vector<std::string> corrections;
   bool assumed = false;

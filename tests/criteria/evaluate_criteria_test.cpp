@@ -89,6 +89,39 @@ TEST(EvaluateCriteria, Fmvss208AndMissingChannel) {
   EXPECT_THROW(evaluate_criteria(rec, bad, find_regulation("none")), std::invalid_argument);
 }
 
+// 25.562(c)(3), (c)(4): the least margin while the belt is taut, at the time it happened. The
+// strap's margin dips to −5 mm at 60 ms, loaded; its deeper −20 mm at 120 ms comes when the strap
+// is slack (its modelled path is not where the webbing lies) and judges nothing. A lap belt that
+// is never loaded is judged where it was worn at the start.
+TEST(EvaluateCriteria, BeltPositionIsJudgedWhileTheBeltIsTaut) {
+  Recording rec;
+  for (int k = 0; k <= 200; ++k) rec.time.push_back(k * 1e-3);
+  auto add = [&](const std::string& name, auto f) {
+    const size_t i = rec.add_channel(name, "x", "test", "x");
+    for (double t : rec.time) rec.channels[i].values.push_back(f(t));
+  };
+  add("strap.force", [](double t) { return t < 0.1 ? 1000.0 : 0.0; });
+  add("strap.margin", [](double t) { return t < 0.1 ? 0.03 - 0.035 * std::exp(-std::pow((t - 0.06) / 0.01, 2)) : -0.02; });
+  add("lap.force", [](double) { return 0.0; });
+  add("lap.margin", [](double t) { return 0.04 - 0.1 * t; });
+  CriteriaMapping map;
+  auto position = [](std::string ch, Body b, std::string inst) {
+    return ChannelRole{std::move(ch), "c", b, Kind::Position, Axis::Resultant, std::move(inst), std::nullopt, true, 1.0};
+  };
+  map.roles = {{"strap.force", "c", Body::UpperTorsoStrap, Kind::Force, Axis::Resultant, "h.left", std::nullopt, false, 1.0},
+               position("strap.margin", Body::UpperTorsoStrap, "h.left"),
+               {"lap.force", "c", Body::LapBelt, Kind::Force, Axis::Resultant, "h", std::nullopt, false, 1.0},
+               position("lap.margin", Body::LapBelt, "h")};
+  evaluate_criteria(rec, map, find_regulation("14cfr25.562"));
+  const CriterionResult& strap = find(rec.criteria, "c", "upper_torso_strap_on_shoulder");
+  EXPECT_NEAR(strap.value, -0.005, 1e-12);
+  EXPECT_NEAR(strap.t_start, 0.06, 1e-12);
+  EXPECT_FALSE(strap.limit.has_value());  // the requirement judges it (judge_requirements_test.cpp)
+  const CriterionResult& lap = find(rec.criteria, "c", "lap_belt_on_pelvis");
+  EXPECT_NEAR(lap.value, 0.04, 1e-12);
+  EXPECT_EQ(lap.t_start, 0.0);
+}
+
 TEST(Regulation, NamesAndAliases) {
   EXPECT_EQ(find_regulation("FAR25").name, "14cfr25.562");
   EXPECT_EQ(find_regulation("29.562").name, "14cfr29.562");

@@ -75,8 +75,10 @@ TEST(JudgeRequirements, EveryParagraphOfTheRuleForEachOccupantItAppliesTo) {
   EXPECT_FALSE(femur.reported);
   EXPECT_EQ(femur.note, "not assessed: a has no left femur load cell channel to give femur_left");
   EXPECT_EQ(find(r, "b.25.562(c)(6)-right")->pass, std::optional<bool>(true));
-  // A paragraph seatsim does not model: not assessed, saying what is missing.
-  EXPECT_NE(find(r, "a.25.562(c)(3)")->note.find("strap's position on the shoulder"), std::string::npos);
+  // A belt-position paragraph without the occupant file's zone: not assessed, saying what is missing.
+  EXPECT_EQ(find(r, "a.25.562(c)(3)")->note,
+            "not assessed: a has no upper torso strap position on the shoulder (the occupant file's "
+            "belt_zones.shoulder) channel to give upper_torso_strap_on_shoulder");
   // The seat's attachment verdict sits at (c)(7), titled by the rule.
   EXPECT_EQ(find(r, "25.562(c)(7)")->title, "The seat stays attached at all points of attachment");
   EXPECT_EQ(overall_verdict(r), "fail");
@@ -87,6 +89,28 @@ TEST(JudgeRequirements, EveryParagraphOfTheRuleForEachOccupantItAppliesTo) {
   three.scene.occupants.push_back({"c", "hybrid3-50th", 77.0});
   three.criteria.push_back(criterion("c", "lap_belt", 1.0));
   EXPECT_EQ(not_applicable(rule, three), (std::vector<std::string>{"b, c: 25.562(c)(1), 25.562(c)(3) (no upper torso strap)"}));
+}
+
+// 25.562(c)(3), (c)(4) on the least margin of the belts on their zones: on the zone passes; off it,
+// in a frictionless belt model whose slide bounds the real one from above, is not assessed (the
+// note says why), never a fail the model cannot show.
+TEST(JudgeRequirements, BeltPositionPassesOnItsZoneAndIsNotAssessedOffIt) {
+  Recording r;
+  r.scene.occupants = {{"a", "hybrid3-50th", 77.0}};
+  r.criteria = {criterion("a", "upper_torso_strap", 5000.0), criterion("a", "lap_belt", 5000.0),
+                criterion("a", "upper_torso_strap_on_shoulder", 0.012), criterion("a", "lap_belt_on_pelvis", -0.03)};
+  judge_requirements(find_regulation("14cfr25.562"), r);
+  const Verdict& strap = *find(r, "a.25.562(c)(3)");
+  EXPECT_EQ(strap.pass, std::optional<bool>(true));
+  EXPECT_DOUBLE_EQ(*strap.value, 0.012);
+  EXPECT_EQ(*strap.limit, 0.0);
+  EXPECT_FALSE(strap.higher_is_worse);
+  EXPECT_EQ(strap.unit, "m");
+  EXPECT_DOUBLE_EQ(strap.time, 0.05);
+  const Verdict& lap = *find(r, "a.25.562(c)(4)");
+  EXPECT_FALSE(lap.pass.has_value());
+  EXPECT_DOUBLE_EQ(*lap.value, -0.03);
+  EXPECT_NE(lap.note.find("not assessed: past the limit in a model that bounds it on the safe side only"), std::string::npos);
 }
 
 // A requirement without a limit is reported: it is listed with its value, it is neither a pass

@@ -90,7 +90,9 @@ TEST(DisplayUnit, ConvertsOnlyForDisplay) {
   EXPECT_NEAR(6672.0 * kn.scale, 6.672, 1e-12);
   EXPECT_NEAR(display_unit("m", sim::UnitSystem::English).scale * 0.0254, 1.0, 1e-12);
   EXPECT_EQ(display_unit("1", sim::UnitSystem::SI).label, "");
-  EXPECT_EQ(display_unit("rad", sim::UnitSystem::SI).label, "rad");  // unknown: shown as is
+  EXPECT_EQ(display_unit("rad", sim::UnitSystem::SI).label, "deg");
+  EXPECT_NEAR(display_unit("rad", sim::UnitSystem::SI).scale * 3.14159265358979323846, 180.0, 1e-12);
+  EXPECT_EQ(display_unit("rad/s", sim::UnitSystem::SI).label, "rad/s");  // unknown: shown as is
 }
 
 }  // namespace

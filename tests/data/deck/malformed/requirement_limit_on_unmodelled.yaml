@@ -1,4 +1,4 @@
-# expect: requirement_limit_on_unmodelled.yaml:53:40: criteria.requirements[0].limit: expected no limit: 25.562(c)(3) is a paragraph seatsim does not model
+# expect: requirement_limit_on_unmodelled.yaml:53:32: criteria.requirements[0].limit: expected no limit: S6.1 is a paragraph seatsim does not model
 title: Deck loader base case
 description: A valid deck that the malformed corpus varies one fault at a time.
 units: SI
@@ -48,6 +48,6 @@ output:
   views:
     - {name: side, preset: left}
 criteria:
-  regulation: far25.562
+  regulation: fmvss208
   requirements:
-    - {paragraph: 25.562(c)(3), limit: 10, source: none}
+    - {paragraph: S6.1, limit: 10, source: none}

@@ -1,4 +1,4 @@
-# expect: requirement_unknown_criterion.yaml:53:19: criteria.requirements[0].criterion: expected one of hic, hic15, hic36, head_si, head_peak, chest_a3ms, chest_si, pelvis_accel_z, dri, seat_pan_accel_z, lumbar_load, lumbar_tension, femur_left, femur_right, neck_tension, neck_compression, neck_flexion, neck_extension, nij, nij_nte, nij_ntf, nij_nce, nij_ncf, upper_torso_strap, upper_torso_strap_total, lap_belt, seat_leg; found 'lumbar_laod'; did you mean 'lumbar_load'?
+# expect: requirement_unknown_criterion.yaml:53:19: criteria.requirements[0].criterion: expected one of hic, hic15, hic36, head_si, head_peak, chest_a3ms, chest_si, pelvis_accel_z, dri, seat_pan_accel_z, lumbar_load, lumbar_tension, femur_left, femur_right, neck_tension, neck_compression, neck_flexion, neck_extension, nij, nij_nte, nij_ntf, nij_nce, nij_ncf, upper_torso_strap, upper_torso_strap_total, lap_belt, upper_torso_strap_on_shoulder, lap_belt_on_pelvis, seat_leg; found 'lumbar_laod'; did you mean 'lumbar_load'?
 title: Deck loader base case
 description: A valid deck that the malformed corpus varies one fault at a time.
 units: SI
