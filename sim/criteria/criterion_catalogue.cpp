@@ -4,6 +4,12 @@
 
 namespace sim {
 
+namespace {
+constexpr std::string_view kFrictionlessSlide =
+    "the belt slides over a frictionless body, at least as far as a real belt would, so a margin below 0 "
+    "does not show that it left its zone (docs/belts.md \"Belt position\")";
+}  // namespace
+
 const std::vector<CriterionInfo>& criterion_catalogue() {
   using Q = Quantity;
   static const std::vector<CriterionInfo> all = {
@@ -42,10 +48,10 @@ const std::vector<CriterionInfo>& criterion_catalogue() {
       {"lap_belt", "peak lap belt tension (one lap belt)", Body::LapBelt, {Kind::Force}, "N", Q::Force},
       {"upper_torso_strap_on_shoulder",
        "least margin of the upper torso straps to the neck or the shoulder tip over the event (< 0: off the shoulder)",
-       Body::UpperTorsoStrap, {Kind::Position}, "m", Q::Length, false, false, true},
+       Body::UpperTorsoStrap, {Kind::Position}, "m", Q::Length, false, false, kFrictionlessSlide},
       {"lap_belt_on_pelvis",
        "least margin of the lap belt to the thighs or the iliac crests over the event (< 0: off the pelvis)",
-       Body::LapBelt, {Kind::Position}, "m", Q::Length, false, false, true},
+       Body::LapBelt, {Kind::Position}, "m", Q::Length, false, false, kFrictionlessSlide},
       {"seat_leg", "peak resultant seat-leg reaction (one leg)", Body::SeatLeg, {Kind::Force}, "N", Q::Force, true, true},
   };
   return all;

@@ -25,9 +25,9 @@ struct CriterionInfo {
   Quantity quantity;              // what a deck's limit is written as
   bool higher_is_worse = true;    // a limit on it is a maximum
   bool seat = false;              // a seat criterion (no occupant): seat legs
-  // The model's value bounds the real one on the safe side only: a pass is shown, a value past the
-  // limit is not (the belt slides over frictionless bodies, so a real belt slides less).
-  bool pass_only = false;
+  // Non-empty: the model's value bounds the real one on the safe side only, so a value past the
+  // limit is not assessed, for this reason (the belts slide over frictionless bodies).
+  std::string_view pass_only_why;
 };
 
 const std::vector<CriterionInfo>& criterion_catalogue();

@@ -75,10 +75,9 @@ Verdict criterion_verdict(const Requirement& r, const Recording& rec, const std:
   }
   v.pass = r.higher_is_worse ? c->value <= *r.limit : c->value >= *r.limit;
   const CriterionInfo* info = find_criterion(r.check);
-  if (!*v.pass && info && info->pass_only) {
+  if (!*v.pass && info && !info->pass_only_why.empty()) {
     v.pass.reset();
-    v.note = "not assessed: past the limit in a model that bounds it on the safe side only (" + std::string(info->what) +
-             "; docs/belts.md \"Belt position\")";
+    v.note = "not assessed: " + std::string(info->pass_only_why);
   }
   return v;
 }

@@ -10,7 +10,7 @@
 //                        limit; "reported" without one; "not assessed" when the occupant's
 //                        channels do not give the criterion (the note names the missing role),
 //                        or when a criterion the model bounds on the safe side only
-//                        (CriterionInfo::pass_only: the belts' slide) is past its limit
+//                        (CriterionInfo::pass_only_why: the belts' slide) is past its limit
 //   judges the seat      the seat check's verdict (already named "<key>" by judge_structure)
 //   not modelled         one "not assessed" verdict per occupant, saying what is missing
 //

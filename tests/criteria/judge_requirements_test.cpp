@@ -110,7 +110,7 @@ TEST(JudgeRequirements, BeltPositionPassesOnItsZoneAndIsNotAssessedOffIt) {
   const Verdict& lap = *find(r, "a.25.562(c)(4)");
   EXPECT_FALSE(lap.pass.has_value());
   EXPECT_DOUBLE_EQ(*lap.value, -0.03);
-  EXPECT_NE(lap.note.find("not assessed: past the limit in a model that bounds it on the safe side only"), std::string::npos);
+  EXPECT_EQ(lap.note.rfind("not assessed: the belt slides over a frictionless body", 0), 0u) << lap.note;
 }
 
 // A requirement without a limit is reported: it is listed with its value, it is neither a pass
