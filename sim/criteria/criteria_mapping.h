@@ -17,7 +17,7 @@
 namespace sim {
 
 enum class Body {
-  Head,             // head CG acceleration
+  Head,             // head CG acceleration; its Force roles: the head's contact forces
   Chest,            // chest (upper torso) CG acceleration
   Pelvis,           // pelvis acceleration
   SeatPan,          // seat-pan acceleration (DRI input, z along the spine)

@@ -1,6 +1,7 @@
 #include "sim/criteria/evaluate_criteria.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 
@@ -127,12 +128,40 @@ class Evaluator {
   void head(const std::string& occ) {
     const std::optional<Signal> a = accel_resultant(occ, Body::Head);
     if (!a) return;
-    add(occ, "hic", "HIC (unlimited window)", hic(time_, a->values, kUnlimitedWindow), "1", a->channel);
+    head_hic(occ, *a);
     add(occ, "hic15", "HIC (15 ms window)", hic(time_, a->values, kHic15Window), "1", a->channel);
     add(occ, "hic36", "HIC (36 ms window)", hic(time_, a->values, kHic36Window), "1", a->channel);
     add(occ, "head_si", "Head severity index (Gadd)", {severity_index(time_, a->values), time_.front(), time_.back()},
         "1", a->channel);
     add(occ, "head_peak", "Head resultant acceleration (peak)", peak_max(time_, a->values), "m/s^2", a->channel);
+  }
+
+  // HIC with an unlimited window. Where the head's contacts are mapped and the head touches
+  // something, over the interval it touches (first to last sample with a contact force): 14 CFR
+  // 25.562(c)(5) asks for HIC "where head contact ... can occur", computed over the contact (AC
+  // 25.562-1B). A head that touches nothing, or whose contacts are not mapped: the whole record.
+  void head_hic(const std::string& occ, const Signal& a) {
+    const std::vector<const ChannelRole*> contacts = roles(occ, Body::Head, Kind::Force);
+    std::optional<size_t> first, last;
+    for (const ChannelRole* r : contacts)
+      for (const Channel& ch : channels_)
+        if (ch.name == r->channel && ch.values.size() == time_.size())
+          for (size_t i = 0; i < ch.values.size(); ++i)
+            if (ch.values[i] > 0.0) {
+              if (!first || i < *first) first = i;
+              if (!last || i > *last) last = i;
+            }
+    if (!first) {
+      add(occ, "hic", contacts.empty() ? "HIC (unlimited window)" : "HIC (unlimited window; no head contact)",
+          hic(time_, a.values, kUnlimitedWindow), "1", a.channel);
+      return;
+    }
+    // The samples on each side bound the contact: it starts and ends between them.
+    const size_t i0 = *first > 0 ? *first - 1 : 0, i1 = std::min(*last + 1, time_.size() - 1);
+    const std::span<const double> t(time_.data() + i0, i1 - i0 + 1), v(a.values.data() + i0, i1 - i0 + 1);
+    char label[96];
+    std::snprintf(label, sizeof label, "HIC over the head contact, %.1f to %.1f ms", 1e3 * time_[i0], 1e3 * time_[i1]);
+    add(occ, "hic", label, hic(t, v, kUnlimitedWindow), "1", a.channel);
   }
 
   void chest(const std::string& occ) {

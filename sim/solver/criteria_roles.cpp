@@ -68,6 +68,12 @@ CriteriaMapping criteria_mapping(const Model& m) {
         }
     }
   }
+  // The head's contacts: HIC over the time the head touches something (14 CFR 25.562(c)(5)).
+  for (const ContactModel& c : m.contacts) {
+    const EllipsoidModel& e = m.ellipsoids[c.ellipsoid];
+    if (e.region == BodyRegion::Head)
+      map.roles.push_back(role(c.channel + ".force", m.occupants[e.occupant].name, Body::Head, Kind::Force, Axis::Resultant, c.name));
+  }
   for (size_t k = 0; k < m.belts.size(); ++k) {
     const BeltModel& b = m.belts[k];
     const std::string occupant = m.occupants[b.occupant].name;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "sim/core/units.h"
+#include "sim/criteria/hic.h"
 
 namespace sim {
 namespace {
@@ -120,6 +121,42 @@ TEST(EvaluateCriteria, BeltPositionIsJudgedWhileTheBeltIsTaut) {
   const CriterionResult& lap = find(rec.criteria, "c", "lap_belt_on_pelvis");
   EXPECT_NEAR(lap.value, 0.04, 1e-12);
   EXPECT_EQ(lap.t_start, 0.0);
+}
+
+// HIC where the head strikes structure (25.562(c)(5), AC 25.562-1B): over the contact only. The
+// head swings through 80 g for 20 ms in free flight (no contact), then strikes a seat back: 50 g
+// for 15 ms while the contact force is on. The HIC is the strike's, with its interval in the label;
+// without the contact channel it is the whole record's, the free-flight pulse's.
+TEST(EvaluateCriteria, HicOfAHeadStrikeUsesOnlyTheContactInterval) {
+  Recording rec;
+  for (int k = 0; k <= 2000; ++k) rec.time.push_back(k * 1e-4);
+  auto half_sine = [](double t, double t0, double d, double peak) {
+    return (t >= t0 && t <= t0 + d) ? peak * std::sin(kPi * (t - t0) / d) : 0.0;
+  };
+  auto add = [&](const std::string& name, auto f) {
+    const size_t i = rec.add_channel(name, "x", "test", "x");
+    for (double t : rec.time) rec.channels[i].values.push_back(f(t));
+  };
+  add("h.accel.res", [&](double t) { return half_sine(t, 0.02, 0.02, 80 * g) + half_sine(t, 0.1, 0.015, 50 * g); });
+  add("h.contact.force", [&](double t) { return t > 0.1 && t < 0.115 ? 3000.0 : 0.0; });
+  CriteriaMapping map;
+  map.roles = {{"h.accel.res", "c", Body::Head, Kind::Acceleration, Axis::Resultant, "", std::nullopt, true, 1.0},
+               {"h.contact.force", "c", Body::Head, Kind::Force, Axis::Resultant, "seat_back", std::nullopt, true, 1.0}};
+  evaluate_criteria(rec, map, find_regulation("14cfr25.562"));
+  const CriterionResult& strike = find(rec.criteria, "c", "hic");
+  std::vector<double> t_strike, a_strike;  // the strike alone
+  for (size_t k = 0; k < rec.time.size(); ++k)
+    if (rec.time[k] >= 0.1 - 1e-12 && rec.time[k] <= 0.115 + 1e-12)
+      t_strike.push_back(rec.time[k]), a_strike.push_back(rec.channels[0].values[k]);
+  EXPECT_NEAR(strike.value, hic(t_strike, a_strike).value, 1e-9 * strike.value);
+  EXPECT_GE(strike.t_start, 0.1 - 1e-12);
+  EXPECT_LE(strike.t_end, 0.115 + 1e-12);
+  EXPECT_EQ(strike.label, "HIC over the head contact, 100.0 to 115.0 ms");
+  map.roles.pop_back();
+  evaluate_criteria(rec, map, find_regulation("14cfr25.562"));
+  const CriterionResult& whole = find(rec.criteria, "c", "hic");
+  EXPECT_GT(whole.value, 2.0 * strike.value);  // the 80 g swing, which struck nothing
+  EXPECT_LT(whole.t_end, 0.05);
 }
 
 TEST(Regulation, NamesAndAliases) {
