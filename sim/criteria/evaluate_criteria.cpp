@@ -136,12 +136,13 @@ class Evaluator {
     add(occ, "head_peak", "Head resultant acceleration (peak)", peak_max(time_, a->values), "m/s^2", a->channel);
   }
 
-  // HIC with an unlimited window. Where the head's contacts are mapped and the head touches
-  // something, over the interval it touches (first to last sample with a contact force): 14 CFR
+  // HIC with an unlimited window. Under a rule that asks for it (Regulation::hic_over_head_contact),
+  // where the head's contacts are mapped and the head touches something, over the interval it touches (first to last sample with a contact force): 14 CFR
   // 25.562(c)(5) asks for HIC "where head contact ... can occur", computed over the contact (AC
   // 25.562-1B). A head that touches nothing, or whose contacts are not mapped: the whole record.
   void head_hic(const std::string& occ, const Signal& a) {
-    const std::vector<const ChannelRole*> contacts = roles(occ, Body::Head, Kind::Force);
+    const std::vector<const ChannelRole*> contacts =
+        regulation_.hic_over_head_contact ? roles(occ, Body::Head, Kind::Force) : std::vector<const ChannelRole*>{};
     std::optional<size_t> first, last;
     for (const ChannelRole* r : contacts)
       for (const Channel& ch : channels_)

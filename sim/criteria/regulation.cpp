@@ -102,6 +102,7 @@ void belt_position_rows(std::vector<Requirement>& out, const std::string& strap_
 Regulation part_25() {
   Regulation r{"14cfr25.562", "14 CFR 25.562(c)", {}, ClipDefinition::Cumulative, DummySize::Hybrid3Male50};
   const std::string s = far_source("25");
+  r.hic_over_head_contact = true;
   auto& q = r.requirements;
   strap_rows(q, "25.562(c)(1)", s);
   q.push_back(lumbar_row("25.562(c)(2)", s));
@@ -127,6 +128,7 @@ Regulation like_part_27(const std::string& part, const std::string& intact_title
                DummySize::Hybrid3Male50};
   const std::string s = far_source(part);
   const std::string p = part + ".562(c)";
+  r.hic_over_head_contact = true;
   auto& q = r.requirements;
   q.push_back(seat_row({p + "(1)", p + "(1)", intact_title, std::nullopt, s}, "seat.members.ultimate", "Pa"));
   q.push_back(seat_row({p + "(2)", p + "(2)", "The attachment of the seat to the airframe stays intact", std::nullopt, s},

@@ -68,6 +68,9 @@ struct Regulation {
   std::vector<Requirement> requirements;  // in the rule's order
   ClipDefinition chest_clip = ClipDefinition::Cumulative;  // how "3 ms" is read
   DummySize dummy = DummySize::Hybrid3Male50;              // Nij intercepts when the mapping names none
+  // HIC over the interval the head touches structure, where its contacts are mapped (14 CFR
+  // 2x.562(c), AC 25.562-1B); else over the whole record (FMVSS 208 S6.2).
+  bool hic_over_head_contact = false;
 
   // The first requirement that judges criterion `id` (nullptr: none does). Its limit, if any, is
   // the one evaluate_criteria attaches to the criterion.

@@ -143,7 +143,7 @@ TEST(EvaluateCriteria, HicOfAHeadStrikeUsesOnlyTheContactInterval) {
   map.roles = {{"h.accel.res", "c", Body::Head, Kind::Acceleration, Axis::Resultant, "", std::nullopt, true, 1.0},
                {"h.contact.force", "c", Body::Head, Kind::Force, Axis::Resultant, "seat_back", std::nullopt, true, 1.0}};
   evaluate_criteria(rec, map, find_regulation("14cfr25.562"));
-  const CriterionResult& strike = find(rec.criteria, "c", "hic");
+  const CriterionResult strike = find(rec.criteria, "c", "hic");  // a copy: rec.criteria is evaluated again below
   std::vector<double> t_strike, a_strike;  // the strike alone
   for (size_t k = 0; k < rec.time.size(); ++k)
     if (rec.time[k] >= 0.1 - 1e-12 && rec.time[k] <= 0.115 + 1e-12)
@@ -152,6 +152,9 @@ TEST(EvaluateCriteria, HicOfAHeadStrikeUsesOnlyTheContactInterval) {
   EXPECT_GE(strike.t_start, 0.1 - 1e-12);
   EXPECT_LE(strike.t_end, 0.115 + 1e-12);
   EXPECT_EQ(strike.label, "HIC over the head contact, 100.0 to 115.0 ms");
+  // FMVSS 208 takes the whole record, contact or none.
+  evaluate_criteria(rec, map, find_regulation("fmvss208"));
+  EXPECT_EQ(find(rec.criteria, "c", "hic").label, "HIC (unlimited window)");
   map.roles.pop_back();
   evaluate_criteria(rec, map, find_regulation("14cfr25.562"));
   const CriterionResult& whole = find(rec.criteria, "c", "hic");
