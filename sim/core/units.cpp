@@ -8,12 +8,12 @@
 namespace sim {
 
 Dimension Dimension::operator*(const Dimension& o) const {
-  return {length + o.length, mass + o.mass, time + o.time, angle + o.angle};
+  return {length + o.length, mass + o.mass, time + o.time, angle + o.angle, temperature + o.temperature};
 }
 Dimension Dimension::operator/(const Dimension& o) const {
-  return {length - o.length, mass - o.mass, time - o.time, angle - o.angle};
+  return {length - o.length, mass - o.mass, time - o.time, angle - o.angle, temperature - o.temperature};
 }
-Dimension Dimension::pow(int n) const { return {length * n, mass * n, time * n, angle * n}; }
+Dimension Dimension::pow(int n) const { return {length * n, mass * n, time * n, angle * n, temperature * n}; }
 
 std::string Dimension::str() const {
   std::string out;
@@ -27,6 +27,7 @@ std::string Dimension::str() const {
   add("M", mass);
   add("T", time);
   add("A", angle);
+  add("K", temperature);
   return out.empty() ? "1" : out;
 }
 
@@ -55,6 +56,8 @@ constexpr std::array kAtoms = {
     Atom{"kg", 1.0, kM},          Atom{"lbm", kPoundMass, kM},
     Atom{"slug", kPoundForce / kFoot, kM},
     Atom{"slinch", kPoundForce / kInch, kM},
+    Atom{"K", 1.0, {0, 0, 0, 0, 1}},
+    Atom{"W", 1.0, {2, 1, -3, 0}},
     Atom{"s", 1.0, kT},           Atom{"ms", 1e-3, kT},
     Atom{"us", 1e-6, kT},         Atom{"min", 60.0, kT},
     Atom{"Hz", 1.0, {0, 0, -1, 0}},
@@ -164,7 +167,7 @@ Unit parse_unit(std::string_view text, UnitSystem system) {
 }
 
 const QuantityInfo& quantity_info(Quantity q) {
-  static const std::array<QuantityInfo, 26> table = {{
+  static const std::array<QuantityInfo, 31> table = {{
       {"dimensionless", kOne, "1", "1"},
       {"length", kL, "m", "in"},
       {"inverse length", {-1, 0, 0, 0}, "1/m", "1/in"},
@@ -191,6 +194,11 @@ const QuantityInfo& quantity_info(Quantity q) {
       {"density", {-3, 1, 0, 0}, "kg/m^3", "lbf*s^2/in^4"},
       {"jerk", {1, 0, -3, 0}, "m/s^3", "in/s^3"},
       {"inverse angle", {0, 0, 0, -1}, "1/rad", "1/rad"},
+      {"mass flow", {0, 1, -1, 0}, "kg/s", "lbf*s/in"},
+      {"temperature", {0, 0, 0, 0, 1}, "K", "K"},
+      {"specific gas constant", {2, 0, -2, 0, -1}, "J/kg/K", "in^2/s^2/K"},
+      {"fabric permeability", {2, -1, 1, 0}, "m/s/Pa", "in/s/psi"},
+      {"heat transfer coefficient", {0, 1, -3, 0, -1}, "W/m^2/K", "lbf/in/s/K"},
   }};
   return table.at(static_cast<size_t>(q));
 }

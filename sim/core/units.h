@@ -36,13 +36,14 @@ inline constexpr double kDegree = kPi / 180.0;             // rad
 
 enum class UnitSystem { SI, English };
 
-// Exponents of length, mass, time and angle. Angle is tracked as its own dimension so that
+// Exponents of length, mass, time, angle and temperature. Angle is tracked as its own dimension so that
 // "deg" and "rad" convert and "N*m/rad" differs from "N*m".
 struct Dimension {
   int length = 0;
   int mass = 0;
   int time = 0;
   int angle = 0;
+  int temperature = 0;  // K: the gas of an airbag (sim/airbag)
   bool operator==(const Dimension&) const = default;
   Dimension operator*(const Dimension& o) const;
   Dimension operator/(const Dimension& o) const;
@@ -87,7 +88,15 @@ enum class Quantity {
   Density,
   Jerk,          // used by the DRI/pulse checks (m/s^3)
   InverseAngle,  // exponent of an exponential moment-angle law (1/rad)
+  MassFlow,      // airbag inflator and vents (kg/s)
+  Temperature,   // K in both systems (airbag gas)
+  SpecificGasConstant,  // R = cp − cv of a gas, J/(kg·K)
+  FabricPermeability,   // airbag fabric leakage: volume flux per unit area and pressure, m/(s·Pa)
+  HeatTransferCoefficient,  // W/(m²·K)
 };
+
+// The last enumerator, for loops over every quantity.
+inline constexpr Quantity kLastQuantity = Quantity::HeatTransferCoefficient;
 
 struct QuantityInfo {
   const char* name;          // "force"

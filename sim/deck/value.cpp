@@ -41,7 +41,7 @@ std::string with_article(const std::string& noun) {
 
 // The name of a dimension if a deck quantity has it ("force"), else its symbols.
 std::string describe_dimension(const Dimension& d) {
-  for (int q = 0; q <= static_cast<int>(sim::Quantity::InverseAngle); ++q) {
+  for (int q = 0; q <= static_cast<int>(sim::kLastQuantity); ++q) {
     const QuantityInfo& info = quantity_info(static_cast<sim::Quantity>(q));
     if (info.dim == d) return info.name;
   }

@@ -39,7 +39,7 @@ TEST(Units, DefaultUnitsOfEachSystem) {
   EXPECT_DOUBLE_EQ(default_factor(Quantity::Mass, UnitSystem::SI), 1.0);
   EXPECT_NEAR(default_factor(Quantity::Inertia, UnitSystem::English), 0.112984829, 1e-9);
   // Every quantity's two defaults have the quantity's dimension.
-  for (int q = 0; q <= static_cast<int>(Quantity::InverseAngle); ++q) {
+  for (int q = 0; q <= static_cast<int>(sim::kLastQuantity); ++q) {
     const QuantityInfo& info = quantity_info(static_cast<Quantity>(q));
     EXPECT_EQ(parse_unit(info.si_unit, UnitSystem::SI).dim, info.dim) << info.name;
     EXPECT_EQ(parse_unit(info.english_unit, UnitSystem::English).dim, info.dim) << info.name;
