@@ -77,6 +77,8 @@ struct GasBagFlows {
 // to the free volume V_free: max(p_ambient, K / V_free^k). The ambient pressure before the gas
 // arrives.
 double pressure_at(const GasBagParams& p, const GasBagState& s, double V_free);
+// The gas itself on that adiabat: what pressure_at's pressure is of.
+GasState gas_at(const GasBagParams& p, const GasBagState& s, double V_free);
 
 // The rates at time t with the gas in state `gas` (filling what it fills of V_free).
 GasBagFlows flows_at(const GasBagParams& p, const GasBagState& s, const GasState& gas, double t, double V_free);

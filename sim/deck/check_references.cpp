@@ -35,6 +35,7 @@ void check_references(const Value& deck, const DeckSpec& spec) {
   check_unique(deck["occupants"], spec.occupants, "occupant");
   check_unique(deck["surfaces"], spec.surfaces, "surface");
   check_unique(deck["belts"], spec.belts, "belt");
+  check_unique(deck["airbags"], spec.airbags, "airbag");
   if (!spec.pulse.standard && spec.pulse.acceleration.empty() && spec.pulse.v0_S.norm() == 0.0 &&
       spec.pulse.attitude_rate0.norm() == 0.0 && spec.occupants.empty() && spec.seat.type.empty())
     deck["pulse"].fail("nothing to simulate: no occupant, no seat and no motion");

@@ -721,6 +721,78 @@ const Schema& belt_schema() {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Airbags (sim/airbag, docs/airbag.md).
+
+const Schema& airbag_deploy_schema() {
+  static const Schema s{"airbag_deploy", "When the bag deploys: at a fixed time, or when a crash sensor "
+                        "reads the sled's acceleration (give one).",
+      {
+          qty("time", Q::Time, "Deploys at this time (before solver.t_end).").ge0(),
+          qty("acceleration", Q::Acceleration, "Deploys when the magnitude of the sled's acceleration first "
+              "reaches this at an accepted step.").gt0(),
+          qty("delay", Q::Time, "acceleration: from the sensor firing to the inflator's time zero.").def("0 s").ge0(),
+      }};
+  return s;
+}
+
+const Schema& airbag_inflator_schema() {
+  static const Schema s{"airbag_inflator", "The inflator, from a tank test: what it delivers against time "
+                        "since deployment.",
+      {
+          table("mass_flow", Q::Time, Q::MassFlow, "Mass flow into the bag (zero after the last point).").req(),
+          table("temperature", Q::Time, Q::Temperature, "Temperature of the gas it delivers (absent: the "
+                "ambient temperature)."),
+      }};
+  return s;
+}
+
+const Schema& airbag_gas_schema() {
+  static const Schema s{"airbag_gas", "The bag's gas (one ideal gas, calorically perfect) and the atmosphere.",
+      {
+          number("k", "Ratio of specific heats c_p/c_v (> 1).").def("1.4").range(1.0, 2.0),
+          qty("gas_constant", Q::SpecificGasConstant, "Specific gas constant R = c_p − c_v.").def("287.05 J/kg/K").gt0(),
+          qty("ambient_pressure", Q::Stress, "Absolute pressure of the atmosphere.").def("101325 Pa").gt0(),
+          qty("ambient_temperature", Q::Temperature, "Temperature of the atmosphere and the bag's walls.")
+              .def("293.15 K").gt0(),
+      }};
+  return s;
+}
+
+const Schema& airbag_vent_schema() {
+  static const Schema s{"airbag_vent", "A vent orifice: isentropic flow, subsonic or choked (docs/airbag.md).",
+      {
+          str("name", "Vent name.").def("vent"),
+          qty("area", Q::Area, "Orifice area.").req().gt0(),
+          number("discharge", "Discharge coefficient C_d.").def("0.6").range(0.0, 1.0),
+          qty("open_pressure", Q::Stress, "Gauge pressure at and above which it flows (HSRI's P_v).").def("0 Pa").ge0(),
+      }};
+  return s;
+}
+
+const Schema& airbag_schema() {
+  static const Schema s{"airbag", "A uniform-pressure gas bag (a control volume) fixed to the sled or the ground, "
+                        "pushing on occupant ellipsoids with (p − p_ambient) × contact area.",
+      {
+          str("name", "Bag name (channels airbag.<name>.*).").req().ident(),
+          enm("shape", {"sphere"}, "Shape of the unfolded bag.").def("sphere"),
+          qty("radius", Q::Length, "Radius of the fully unfolded sphere (its volume is the bag's).").req().gt0(),
+          vec3("center", Q::Length, "Centre of the unfolded bag, in S (or W when attached to the ground).").req(),
+          str("attached_to", "sled or ground.").def("sled"),
+          list_of("bodies", Kind::String, Q::Dimensionless, "Ellipsoids it can touch, as occupant.ellipsoid; "
+                  "occupant.* for all of an occupant's.").req(),
+          map("deploy", airbag_deploy_schema(), "When it deploys.").req(),
+          map("inflator", airbag_inflator_schema(), "Mass flow and gas temperature.").req(),
+          map("gas", airbag_gas_schema(), "Gas and atmosphere."),
+          list("vents", airbag_vent_schema(), "Vent orifices."),
+          qty("permeability", Q::FabricPermeability, "Fabric leakage: volume flux per unit area and unit pressure "
+              "difference over the whole bag surface (Darcy).").def("0 m/s/Pa").ge0(),
+          qty("heat_transfer", Q::HeatTransferCoefficient, "Heat-loss coefficient to the walls over the whole bag "
+              "surface (0: adiabatic).").def("0 W/m^2/K").ge0(),
+      }};
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
 // Pulse, solver, output, criteria, test data.
 
 const Schema& six_table_schema() {
@@ -919,6 +991,7 @@ const Schema& deck_schema() {
           list("surfaces", surface_schema(), "Contact surfaces: cushions, floor, seat in front, meshes."),
           list("contacts", contact_schema(), "Contact pairs and their force laws."),
           list("belts", belt_schema(), "Restraints."),
+          list("airbags", airbag_schema(), "Gas bags (docs/airbag.md)."),
           map("pulse", pulse_schema(), "Crash pulse.").req(),
           map("solver", solver_schema(), "Integration settings.").req(),
           map("output", output_schema(), "Outputs."),

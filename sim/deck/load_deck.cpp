@@ -109,7 +109,9 @@ DeckSpec load_deck(const std::filesystem::path& path, const LoadOptions& given) 
   for (const deck::Value& v : deck["surfaces"].items()) spec.surfaces.push_back(deck::read_surface(v));
   for (const deck::Value& v : deck["contacts"].items()) spec.contacts.push_back(deck::read_contact(v, spec.occupants));
   for (const deck::Value& v : deck["belts"].items()) spec.belts.push_back(deck::read_belt(v));
-  for (const char* key : {"pulse", "seat", "occupants", "surfaces", "contacts", "belts"}) {
+  for (const deck::Value& v : deck["airbags"].items())
+    spec.airbags.push_back(deck::read_airbag(v, spec.occupants, spec.solver.t_end));
+  for (const char* key : {"pulse", "seat", "occupants", "surfaces", "contacts", "belts", "airbags"}) {
     const deck::Value section = deck[key];
     if (!section.present()) continue;
     spec.places[key] = section.where();

@@ -4,9 +4,7 @@
 #include "sim/deck/readers.h"
 
 namespace sim::deck {
-namespace {
 
-// "center.*" -> every ellipsoid of occupant center; "center.head" -> itself, once checked.
 std::vector<std::string> expand_bodies(const Value& list, const std::vector<OccupantSpec>& occupants) {
   std::vector<std::string> out;
   for (const Value& item : list.items()) {
@@ -29,8 +27,6 @@ std::vector<std::string> expand_bodies(const Value& list, const std::vector<Occu
   }
   return out;
 }
-
-}  // namespace
 
 LawSpec read_law(const Value& v) {
   LawSpec law;

@@ -16,6 +16,10 @@ LoadAllowableSpec read_load_allowable(const Value& v);
 SurfaceSpec read_surface(const Value& v);
 ContactSpec read_contact(const Value& v, const std::vector<OccupantSpec>& occupants);
 BeltSpec read_belt(const Value& v);
+// An airbags[i] item; t_end: the run's end, which a fixed deployment must precede.
+AirbagSpec read_airbag(const Value& v, const std::vector<OccupantSpec>& occupants, double t_end);
+// "center.*" -> every ellipsoid of occupant center; "center.head" -> itself, once checked.
+std::vector<std::string> expand_bodies(const Value& list, const std::vector<OccupantSpec>& occupants);
 LawSpec read_law(const Value& v);
 PulseSpec read_pulse(const Value& v);
 SolverSpec read_solver(const Value& v);

@@ -316,6 +316,28 @@ void add_belt(const BeltSpec& b, const std::string& deck, Model& m) {
   m.belts.push_back(std::move(bm));
 }
 
+void add_airbag(const AirbagSpec& a, Model& m) {
+  AirbagModel out;
+  out.name = a.name;
+  out.attached.to = a.attached_to == "ground" ? Attachment::To::Ground : Attachment::To::Sled;
+  out.p_FO = a.p_FO;
+  out.shape.radius = a.radius;
+  airbag::GasBagParams& g = out.gas;
+  g.gas = {a.k, a.gas_constant, a.ambient_pressure, a.ambient_temperature};
+  g.inflator = {a.mass_flow, a.temperature};
+  for (const AirbagSpec::Vent& v : a.vents) g.vents.push_back({v.name, v.area, v.discharge, v.open_pressure});
+  g.full_volume = out.shape.volume();
+  g.surface_area = out.shape.surface_area();
+  g.permeability = a.permeability;
+  g.heat_transfer = a.heat_transfer;
+  g.validate();  // what the reader did not check is reported at the airbag
+  for (const std::string& body : a.bodies) out.ellipsoids.push_back(find_ellipsoid(m, body));
+  if (a.deploy_time) out.deploy_time = *a.deploy_time;
+  if (a.deploy_acceleration) out.deploy_acceleration = *a.deploy_acceleration;
+  out.deploy_delay = a.deploy_delay;
+  m.airbags.push_back(std::move(out));
+}
+
 pulse::PulseStandard standard_of(const std::string& name) {
   using S = pulse::PulseStandard;
   static const std::pair<const char*, S> table[] = {
@@ -456,6 +478,7 @@ Model build_model(const DeckSpec& deck) {
   for (size_t i = 0; i < deck.contacts.size(); ++i)
     building(deck, item("contacts", i), [&] { add_contacts(deck.contacts[i], m.deck_path, m); });
   for (size_t i = 0; i < deck.belts.size(); ++i) building(deck, item("belts", i), [&] { add_belt(deck.belts[i], m.deck_path, m); });
+  for (size_t i = 0; i < deck.airbags.size(); ++i) building(deck, item("airbags", i), [&] { add_airbag(deck.airbags[i], m); });
   building(deck, "seat", [&] {
     if (m.seat) m.seat->load_dofs = seat_load_dofs(m);
   });

@@ -145,6 +145,55 @@ void contact_force(const Model& m, State& s, size_t i) {
   r.force = visit_contact(m, s, i, [&](const auto& pair, const auto& h) { return pair.force(h, r.point, r.a, r.b); });
 }
 
+// Gas bag i against its ellipsoids: the caps they take, the free volume left, the gas on its
+// committed adiabat at that volume (gas_bag.h).
+void locate_airbag(const Model& m, State& s, size_t i) {
+  const AirbagModel& a = m.airbags[i];
+  AirbagResult& r = s.airbag_result[i];
+  r.p_WO = attachment_pose(s, a.attached).point_W(a.p_FO);
+  r.contact.resize(a.ellipsoids.size());
+  double taken = 0.0;
+  for (size_t k = 0; k < a.ellipsoids.size(); ++k) {
+    r.contact[k] = airbag::bag_contact(a.shape, r.p_WO, s.ellipsoid_W[a.ellipsoids[k]]);
+    taken += r.contact[k].cap_volume;
+  }
+  // A floor keeps V > 0 when occupants fill the bag; the adiabat's pressure is enormous there.
+  r.free_volume = std::max(a.gas.full_volume - taken, 1e-6 * a.gas.full_volume);
+  r.gas = airbag::gas_at(a.gas, s.airbag[i], r.free_volume);
+  r.pressure = airbag::pressure(a.gas.gas, r.gas);
+}
+
+// The bag's push on each ellipsoid it flattens: (p − p_ambient) × the flat face's area along the
+// normal from the bag into the ellipsoid, at the contact point.
+void airbag_force(const Model& m, State& s, size_t i) {
+  const AirbagModel& a = m.airbags[i];
+  AirbagResult& r = s.airbag_result[i];
+  const double gauge = r.pressure - a.gas.gas.p_ambient;
+  r.f_W.assign(a.ellipsoids.size(), Vector3d::Zero());
+  r.force = 0.0;
+  if (!(gauge > 0.0)) return;
+  for (size_t k = 0; k < a.ellipsoids.size(); ++k) {
+    const airbag::BagContact& c = r.contact[k];
+    if (!c.touching()) continue;
+    r.f_W[k] = gauge * c.area * c.point.n_W;
+    r.force += gauge * c.area;
+    const int body = m.ellipsoids[a.ellipsoids[k]].body;
+    const Vector3d p_WC = c.point.p_WC();
+    mb::add_point_force_W(m.tree, s.f_ext_W, body, p_WC, r.f_W[k]);
+    s.power += r.f_W[k].dot(body_motion(s, body).velocity_of(p_WC));
+  }
+}
+
+// The accepted step's end for bag i: deployment (fixed time, or the sled's acceleration sensed at
+// accepted steps like the retractors' sensor), then the gas committed (gas_bag.h).
+void commit_airbag(const Model& m, State& s, size_t i, double dt) {
+  const AirbagModel& a = m.airbags[i];
+  airbag::GasBagState& g = s.airbag[i];
+  if (!g.deployed && s.mb.t >= a.deploy_time) airbag::deploy(g, a.deploy_time);
+  if (!g.deployed && s.sled.a_WSo_S.norm() >= a.deploy_acceleration) airbag::deploy(g, s.mb.t + a.deploy_delay);
+  airbag::commit(a.gas, g, s.mb.t, dt, s.airbag_result[i].free_volume);
+}
+
 void belt_force(const Model& m, State& s, size_t i) {
   s.belt_result[i] = m.belts[i].restraint.evaluate(s.belt[i], belt_pose(m, s, m.belts[i]));
 }
@@ -160,6 +209,7 @@ void fwd_position(const Model& m, State& s, double t, const mb::VecX& q, const m
     s.ellipsoid_W[i] = {e.semi_axes, X_WB.R() * e.R_BE, X_WB.R() * e.p_BE + X_WB.p()};
   }
   for (size_t i = 0; i < m.contacts.size(); ++i) locate_contact(m, s, i);
+  for (size_t i = 0; i < m.airbags.size(); ++i) locate_airbag(m, s, i);
 }
 
 void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
@@ -209,6 +259,7 @@ void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
         s.power += f_W.dot(body_motion(s, body).velocity_of(p_W));
       }
   }
+  for (size_t i = 0; i < m.airbags.size(); ++i) airbag_force(m, s, i);  // gas bags
 }
 
 // Featherstone's ABA on the kinematics fwd_position left in s.data for the same (q, v).
@@ -437,6 +488,7 @@ State::State(const Model& m)
       plane_W(m.surfaces.size()),
       ellipsoid_W(m.ellipsoids.size()),
       contact_result(m.contacts.size()),
+      airbag_result(m.airbags.size()),
       belt_result(m.belts.size()),
       multi_belt_result(m.multi_belts.size()),
       f_ext_W(static_cast<size_t>(m.tree.nbody), mb::Force::Zero()),
@@ -464,6 +516,7 @@ State initial_state(const Model& m) {
   initial_configuration(m, s.mb.q, s.mb.v);
   s.mb.t = 0.0;
   for (const ContactModel& c : m.contacts) s.contact.push_back(initial_contact_state(c.pair));
+  s.airbag.assign(m.airbags.size(), airbag::GasBagState{});
   fwd_position(m, s, 0.0, s.mb.q, s.mb.v, SledMode::Pulse);
   for (const JointResistanceModel& r : m.resistances)
     s.resistance.push_back(initial_resistance_state(m.tree, s.data, r, s.mb.q));
@@ -519,6 +572,8 @@ void commit_step(const Model& m, State& s, double dt, SledMode mode, std::option
   for (size_t i = 0; i < m.belts.size() && s.belts_active; ++i) m.belts[i].restraint.commit(s.belt[i], s.belt_result[i]);
   for (size_t k = 0; k < m.multi_belts.size() && s.belts_active; ++k)
     m.multi_belts[k].belt.commit(s.multi_belt[k], s.multi_belt_result[k], s.mb.t);
+  if (mode == SledMode::Pulse)  // the sled held still for seating neither fires nor fills a bag
+    for (size_t i = 0; i < m.airbags.size(); ++i) commit_airbag(m, s, i, dt);
   if (m.seat && m.seat->dynamic && mode == SledMode::Pulse) advance_seat(m, s);
   else if (m.seat) solve_seat(m, s, mode);
   if (mode == SledMode::Pulse) update_envelope(m, s, s.mb.t, s.structure);

@@ -7,11 +7,14 @@
 //   B  a segment's body frame (= the child frame of its joint, origin at the joint centre)
 //   G  a segment's frame as the occupant file gives it (mass centre or joint, per file)
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "sim/airbag/bag_geometry.h"
+#include "sim/airbag/gas_bag.h"
 #include "sim/contact/contact_pair.h"
 #include "sim/contact/exponential_cushion.h"
 #include "sim/contact/finite_plane.h"
@@ -158,6 +161,21 @@ struct MultiBeltModel {
   double width = 0.05;               // m
 };
 
+// A uniform-pressure gas bag (sim/airbag) fixed in the sled or ground frame, pushing on the
+// occupant ellipsoids it may touch. Its reaction on the sled is not applied (the sled moves as the
+// pulse prescribes).
+struct AirbagModel {
+  std::string name;             // "driver"; channels airbag.<name>.*
+  Attachment attached;
+  Eigen::Vector3d p_FO = Eigen::Vector3d::Zero();  // centre of the unfolded bag in its frame, m
+  airbag::SphereBag shape;
+  airbag::GasBagParams gas;
+  std::vector<int> ellipsoids;  // the ellipsoids it may touch
+  double deploy_time = std::numeric_limits<double>::infinity();          // s
+  double deploy_acceleration = std::numeric_limits<double>::infinity();  // m/s², |a| of the sled
+  double deploy_delay = 0.0;    // s
+};
+
 // A belt anchor whose load the structure checks follow (structure_envelope.h).
 struct AnchorLoadPoint {
   std::string name;             // "<belt>.<anchor>"
@@ -180,6 +198,7 @@ struct Model {
   std::vector<ContactModel> contacts;
   std::vector<BeltModel> belts;
   std::vector<MultiBeltModel> multi_belts;
+  std::vector<AirbagModel> airbags;
   std::vector<AnchorLoadPoint> anchors;   // every belt anchor, belts in deck order
   std::optional<SeatCouplingModel> seat;  // the FE seat, when the deck has one
   bool rigid_seat = false;                // the deck's seat is rigid places (planes), not a structure

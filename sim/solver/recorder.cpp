@@ -48,6 +48,32 @@ double impact_gap_rate(const ContactResult& r) {
   return -contact::contact_velocity(r.point, r.a, r.b).penetration_rate;
 }
 
+// airbag.<name>.{pressure (gauge), volume, mass, temperature, inflow, outflow, force}: the gas as
+// the evaluation saw it (on its committed adiabat at the free volume) and the flows at that state.
+template <class Add>
+void add_airbag_channels(const Model& m, size_t k, const Add& add) {
+  const std::string c = "airbag." + m.airbags[k].name, group = "airbag_" + m.airbags[k].name;
+  const auto flows = [k](const Model& m, const State& s) {
+    const AirbagResult& r = s.airbag_result[k];
+    return airbag::flows_at(m.airbags[k].gas, s.airbag[k], r.gas, s.mb.t, r.free_volume);
+  };
+  add(c + ".pressure", "Pa", group, "stress",
+      [k](const Model& m, const State& s) { return s.airbag_result[k].pressure - m.airbags[k].gas.gas.p_ambient; });
+  add(c + ".volume", "m^3", group, "volume", [k](const Model&, const State& s) { return s.airbag_result[k].gas.volume; });
+  add(c + ".mass", "kg", group, "mass", [k](const Model&, const State& s) { return s.airbag_result[k].gas.mass; });
+  add(c + ".temperature", "K", group, "temperature",
+      [k](const Model& m, const State& s) { return airbag::temperature(m.airbags[k].gas.gas, s.airbag_result[k].gas); });
+  add(c + ".inflow", "kg/s", group, "mass flow", [flows](const Model& m, const State& s) { return flows(m, s).inflow; });
+  add(c + ".outflow", "kg/s", group, "mass flow", [flows](const Model& m, const State& s) { return flows(m, s).outflow(); });
+  add(c + ".force", "N", group, "force", [k](const Model&, const State& s) { return s.airbag_result[k].force; });
+  // The first law's terms (docs/airbag.md): internal energy, and what came in, went out and was lost
+  // since deployment, committed at the last accepted step.
+  add(c + ".energy", "J", group, "energy", [k](const Model&, const State& s) { return s.airbag_result[k].gas.energy; });
+  add(c + ".enthalpy_in", "J", group, "energy", [k](const Model&, const State& s) { return s.airbag[k].enthalpy_in; });
+  add(c + ".enthalpy_out", "J", group, "energy", [k](const Model&, const State& s) { return s.airbag[k].enthalpy_out; });
+  add(c + ".heat_lost", "J", group, "energy", [k](const Model&, const State& s) { return s.airbag[k].heat_lost; });
+}
+
 }  // namespace
 
 Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
@@ -105,6 +131,7 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
       }
     }
   }
+  for (size_t k = 0; k < m.airbags.size(); ++k) add_airbag_channels(m, k, add);
   for (size_t k = 0; k < m.contacts.size(); ++k) {
     const ContactModel& c = m.contacts[k];
     const std::string group = m.occupants[m.ellipsoids[c.ellipsoid].occupant].name + "_contacts";

@@ -19,6 +19,17 @@ using ContactStateVariant =
     std::variant<contact::ContactPair<contact::ExponentialCushion>::State, contact::ContactPair<contact::TabulatedContact>::State,
                  contact::ContactPair<contact::FoamSphereContact>::State, contact::ContactPair<contact::SpringDamperContact>::State>;
 
+// What one evaluation found for a gas bag: its contacts, free volume, gas and force.
+struct AirbagResult {
+  Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();  // centre of the unfolded bag, m
+  std::vector<airbag::BagContact> contact;         // (its ellipsoids)
+  std::vector<Eigen::Vector3d> f_W;                // (its ellipsoids) N, on each ellipsoid
+  double free_volume = 0.0;                        // m³, full volume less the occupants' caps
+  airbag::GasState gas;                            // on the committed state's adiabat
+  double pressure = 0.0;                           // Pa, absolute
+  double force = 0.0;                              // N, Σ |f| on the occupants
+};
+
 // What one evaluation of the forces found, per contact and belt (for channels and snapshots).
 struct ContactResult {
   contact::ContactPoint point;
@@ -37,6 +48,7 @@ struct State {
   std::vector<ContactStateVariant> contact;         // (ncontact)
   std::vector<restraint::SomtaRestraint::State> belt;  // (nbelt); also the belt paths' warm start
   contact::ImpactTracker impacts;                   // (ncontact × 1)
+  std::vector<airbag::GasBagState> airbag;          // (nairbag) gas and deployment
   std::optional<fe::SeatState> seat;                // the FE seat's displacements and history
   double seat_stable_dt = 0.0;                      // s, a dynamic seat's stable step (0: not yet formed)
   double seat_stable_dt_time = 0.0;                 // s, run time it was formed at
@@ -53,6 +65,7 @@ struct State {
   std::vector<contact::FinitePlane> plane_W;        // (nsurface) planes in W (unused for meshes)
   std::vector<contact::Ellipsoid> ellipsoid_W;      // (nellipsoid)
   std::vector<ContactResult> contact_result;        // (ncontact)
+  std::vector<AirbagResult> airbag_result;          // (nairbag)
   std::vector<restraint::SomtaRestraintOutput> belt_result;  // (nbelt)
   std::vector<restraint::SegmentBelt::State> multi_belt;           // (nmulti_belt)
   std::vector<restraint::SegmentBelt::Output> multi_belt_result;   // (nmulti_belt)

@@ -373,6 +373,32 @@ struct BeltSpec {
   std::optional<Retractor> retractor;
 };
 
+// A uniform-pressure gas bag (sim/airbag, docs/airbag.md), SI.
+struct AirbagSpec {
+  std::string name;
+  std::string shape = "sphere";
+  double radius = 0.0;                            // m, fully unfolded
+  Eigen::Vector3d p_FO{0, 0, 0};                  // m, centre in its frame (S or W)
+  std::string attached_to = "sled";               // sled | ground
+  std::vector<std::string> bodies;                // occupant.ellipsoid it can touch, expanded
+  std::optional<double> deploy_time;              // s
+  std::optional<double> deploy_acceleration;      // m/s², |sled acceleration| that fires it
+  double deploy_delay = 0.0;                      // s, from the sensor firing to the inflator
+  Table1D mass_flow;                              // kg/s against s since deployment
+  Table1D temperature;                            // K against s since deployment (empty: ambient)
+  double k = 1.4, gas_constant = 287.05;          // -, J/(kg·K)
+  double ambient_pressure = 101325.0, ambient_temperature = 293.15;  // Pa, K
+  struct Vent {
+    std::string name;
+    double area = 0.0;                            // m²
+    double discharge = 0.6;
+    double open_pressure = 0.0;                   // Pa gauge
+  };
+  std::vector<Vent> vents;
+  double permeability = 0.0;                      // m/(s·Pa)
+  double heat_transfer = 0.0;                     // W/(m²·K)
+};
+
 struct PulseSpec {
   double yaw = 0, pitch = 0, roll = 0;              // rad
   Eigen::Vector3d v0_S{0, 0, 0};                    // m/s
@@ -430,6 +456,7 @@ struct DeckSpec {
   std::vector<SurfaceSpec> surfaces;
   std::vector<ContactSpec> contacts;
   std::vector<BeltSpec> belts;
+  std::vector<AirbagSpec> airbags;
   PulseSpec pulse;
   SolverSpec solver;
   OutputSpec output;

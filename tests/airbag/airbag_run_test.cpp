@@ -1,0 +1,144 @@
+// A gas bag in a run: a ball flies into a bag fixed to the ground. The first law across the
+// occupant and the gas, deployment by the sled's acceleration, and bad airbag input (exit 2 at the
+// key).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+
+#include "../solver/solver_test_util.h"
+
+namespace {
+
+using namespace solver_test;
+
+// A 5 kg ball of radius 0.1 m at 6 m/s toward a bag of radius 0.3 m centred 0.6 m ahead; no
+// gravity. The inflator fills the bag (taut at about 17 ms) before the ball reaches it (33 ms).
+std::string deck(const std::string& airbag_extra = "", const std::string& deploy = "{time: 0.002}",
+                 const std::string& pulse = "{initial_velocity: [0, 0, 0]}", const std::string& attached = "ground") {
+  return R"(title: ball into a bag
+units: SI
+environment: {gravity: 0}
+occupants:
+  - name: occ
+    model:
+      name: ball
+      units: SI
+      segments:
+        - {name: pelvis, parent: ~, mass: 5, com: [0, 0, 0], inertia: [0.02, 0.02, 0.02],
+           ellipsoids: [{name: ball, semi_axes: [0.1, 0.1, 0.1]}]}
+      accelerometers:
+        - {name: ball, segment: pelvis, point: [0, 0, 0]}
+    position: {pelvis: [0, 0, 1.0], velocity: [6, 0, 0]}
+    seating: {method: none}
+airbags:
+  - name: bag
+    radius: 0.3
+    center: [0.6, 0, 1.0]
+    attached_to: )" + attached + R"(
+    bodies: [occ.ball]
+    deploy: )" + deploy + R"(
+    inflator:
+      mass_flow: [[0, 0], [0.002, 4.0], [0.022, 4.0], [0.025, 0]]
+      temperature: [[0, 600], [0.025, 600]]
+    vents: [{area: 1.5e-3, discharge: 0.65}]
+    permeability: 1e-7
+    heat_transfer: 20
+)" + airbag_extra + R"(pulse: )" + pulse + R"(
+solver: {t_end: 0.09, integrator: rk4, dt: 2e-5}
+output: {channel_interval: 0.0005, print_interval: 0.01, frames: false, animation: false, report: false}
+criteria: {regulation: none}
+)";
+}
+
+// The work the bag did on the ball is what the gas gave up: −W = ΔU − H_in + H_out + Q + p_a ΔV
+// (the bag starts empty: U0 = V0 = 0), at every sample.
+TEST(AirbagRun, WorkOnTheOccupantIsWhatTheGasGaveUp) {
+  const sim::Recording rec = run_deck_text("airbag_energy", deck());
+  ASSERT_FALSE(rec.facts.diverged) << rec.facts.divergence_message;
+  const auto& W = channel(rec, "energy.external_work").values;
+  const auto& U = channel(rec, "airbag.bag.energy").values;
+  const auto& H_in = channel(rec, "airbag.bag.enthalpy_in").values;
+  const auto& H_out = channel(rec, "airbag.bag.enthalpy_out").values;
+  const auto& Q = channel(rec, "airbag.bag.heat_lost").values;
+  const auto& V = channel(rec, "airbag.bag.volume").values;
+  const double scale = max_abs(channel(rec, "airbag.bag.enthalpy_in"));
+  const double p_a = 101325.0;
+  for (size_t k = 0; k < W.size(); ++k)
+    ASSERT_NEAR(-W[k], U[k] - H_in[k] + H_out[k] + Q[k] + p_a * V[k], 1e-6 * scale) << "t = " << rec.time[k];
+  // The bag threw the ball back (its force rose and fell to zero again) and kept some of its 90 J:
+  // the vent carried it out.
+  const auto& F = channel(rec, "airbag.bag.force").values;
+  EXPECT_GT(max_abs(channel(rec, "airbag.bag.force")), 1000.0);
+  EXPECT_EQ(F.back(), 0.0);
+  EXPECT_LT(W.back(), -5.0);
+  EXPECT_LT(rec.facts.energy_error, 1e-6);
+}
+
+// D-1 in a run: the gas in the bag is what came in less what went out.
+TEST(AirbagRun, MassInTheBagIsInflowLessOutflow) {
+  const sim::Recording rec = run_deck_text("airbag_mass", deck());
+  const auto& m = channel(rec, "airbag.bag.mass").values;
+  const auto& in = channel(rec, "airbag.bag.inflow").values;
+  const auto& out = channel(rec, "airbag.bag.outflow").values;
+  // Trapezoid over the samples against the integrated mass: the flows are smooth between the
+  // inflator table's points, so the quadrature error is O(Δt²); checked at 1e-3 of the mass.
+  double integral = 0.0;
+  for (size_t k = 1; k < m.size(); ++k) integral += 0.5 * (rec.time[k] - rec.time[k - 1]) * (in[k] + in[k - 1] - out[k] - out[k - 1]);
+  EXPECT_NEAR(m.back(), integral, 1e-3 * max_abs(channel(rec, "airbag.bag.mass")));
+  EXPECT_NEAR(max_abs(channel(rec, "airbag.bag.inflow")), 4.0, 1e-12);
+}
+
+// A crash sensor: the bag fires when |a_sled| reaches 5 g and fills after the delay.
+TEST(AirbagRun, DeploysWhenTheSledAccelerationReachesTheThreshold) {
+  const sim::Recording rec = run_deck_text(
+      "airbag_sensor", deck("", "{acceleration: 5 g, delay: 0.004}",
+                            "{initial_velocity: [0, 0, 0], acceleration: {x: [[0, 0], [0.02, -20 g], [0.09, -20 g]]}}", "sled"));
+  ASSERT_FALSE(rec.facts.diverged) << rec.facts.divergence_message;
+  const auto& in = channel(rec, "airbag.bag.inflow").values;
+  // 5 g is reached at t = 5 ms; the inflator's time zero is 4 ms later, its flow 4 kg/s from 2 ms on.
+  for (size_t k = 0; k < in.size(); ++k) {
+    const double t = rec.time[k];
+    if (t < 0.009 - 1e-9) ASSERT_EQ(in[k], 0.0) << t;
+    if (t > 0.0115 && t < 0.03) ASSERT_NEAR(in[k], 4.0, 1e-9) << t;
+  }
+}
+
+// Bad airbag input: exit 2, the message naming the key.
+struct BadBag {
+  const char* name;
+  std::string deck;
+  const char* key;  // what the message must name
+};
+
+TEST(AirbagRun, BadInputExitsTwoNamingTheKey) {
+  const std::string good = deck();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = good.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    std::string d = good;
+    return d.replace(at, from.size(), to);
+  };
+  const BadBag cases[] = {
+      {"no_volume", replace("    radius: 0.3\n", ""), "radius"},
+      {"no_inflow", replace("      mass_flow: [[0, 0], [0.002, 4.0], [0.022, 4.0], [0.025, 0]]", "      mass_flow: [[0, 0], [0.025, 0]]"),
+       "mass_flow"},
+      {"no_inflator", replace("    inflator:\n      mass_flow: [[0, 0], [0.002, 4.0], [0.022, 4.0], [0.025, 0]]\n      temperature: [[0, 600], [0.025, 600]]\n", ""),
+       "inflator"},
+      {"vent_larger", replace("{area: 1.5e-3, discharge: 0.65}", "{area: 1.2, discharge: 0.65}"), "area"},
+      {"vents_larger", replace("{area: 1.5e-3, discharge: 0.65}", "{area: 0.6}, {area: 0.6}"), "vents"},
+      {"deploy_late", replace("{time: 0.002}", "{time: 0.1}"), "deploy.time"},
+      {"deploy_none", replace("{time: 0.002}", "{delay: 0.001}"), "deploy"},
+      {"k_one", replace("    heat_transfer: 20\n", "    heat_transfer: 20\n    gas: {k: 1.0}\n"), "k"},
+  };
+  for (const BadBag& c : cases) {
+    const fs::path dir = fresh_dir(std::string("airbag_bad_") + c.name);
+    const fs::path file = write_text(dir / "deck.yaml", c.deck);
+    const ExeResult r = run_seatsim("check \"" + file.string() + "\"", dir / "log.txt");
+    EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.output;
+    EXPECT_NE(r.output.find(c.key), std::string::npos) << c.name << ": " << r.output;
+    EXPECT_NE(r.output.find("deck.yaml:"), std::string::npos) << c.name << ": " << r.output;  // file and line
+  }
+}
+
+}  // namespace
