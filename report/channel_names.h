@@ -30,7 +30,7 @@ struct Topic {
 };
 
 // The panels in report order. Component channels end in .x/.y/.z, a resultant in .res.
-inline constexpr std::array<Topic, 13> kTopics{{
+inline constexpr std::array<Topic, 16> kTopics{{
     {"head_accel", "Head acceleration, {occ}", true, "", "acceleration", "{occ}.head.accel.*", true},
     {"chest_accel", "Chest acceleration, {occ}", true, "", "acceleration", "{occ}.chest.accel.*", true},
     {"pelvis_accel", "Pelvis acceleration, {occ}", true, "", "acceleration", "{occ}.pelvis.accel.*", true},
@@ -45,6 +45,9 @@ inline constexpr std::array<Topic, 13> kTopics{{
     {"absorber", "Energy-absorber stroke", false, "", "length", "*absorber*", false},
     {"energy", "Energy terms", false, "energy", "energy", "*", false},
     {"neck", "Upper-neck loads, {occ}", true, "", "force", "{occ}.neck.*", false},
+    {"airbag_pressure", "Airbag pressure (gauge)", false, "", "stress", "airbag.*.pressure", false},
+    {"airbag_volume", "Airbag volume", false, "", "volume", "airbag.*.volume", false},
+    {"airbag_force", "Airbag force on the occupants", false, "", "force", "airbag.*.force", false},
 }};
 
 // At most this many curves on one panel; more are split over panels "(1 of 2)".

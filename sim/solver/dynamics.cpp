@@ -573,7 +573,10 @@ void commit_step(const Model& m, State& s, double dt, SledMode mode, std::option
   for (size_t k = 0; k < m.multi_belts.size() && s.belts_active; ++k)
     m.multi_belts[k].belt.commit(s.multi_belt[k], s.multi_belt_result[k], s.mb.t);
   if (mode == SledMode::Pulse)  // the sled held still for seating neither fires nor fills a bag
-    for (size_t i = 0; i < m.airbags.size(); ++i) commit_airbag(m, s, i, dt);
+    for (size_t i = 0; i < m.airbags.size(); ++i) {
+      commit_airbag(m, s, i, dt);
+      locate_airbag(m, s, i);  // the new gas at this state: the seat's solve below re-forms the forces from it
+    }
   if (m.seat && m.seat->dynamic && mode == SledMode::Pulse) advance_seat(m, s);
   else if (m.seat) solve_seat(m, s, mode);
   if (mode == SledMode::Pulse) update_envelope(m, s, s.mb.t, s.structure);

@@ -305,6 +305,13 @@ void Recorder::snapshot(const Model& m, const State& s) {
     const ContactResult& c = s.contact_result[k];
     if (c.force.normal > 0.0) snap.forces.push_back({m.contacts[k].channel, c.force.p_WC, c.force.f_A_W});
   }
+  for (size_t k = 0; k < m.airbags.size(); ++k) {  // the bags' pushes, for the force arrows
+    const AirbagResult& r = s.airbag_result[k];
+    for (size_t i = 0; i < r.f_W.size(); ++i)
+      if (!r.f_W[i].isZero())
+        snap.forces.push_back({"airbag." + m.airbags[k].name + "/" + m.ellipsoids[m.airbags[k].ellipsoids[i]].name,
+                               r.contact[i].point.p_WC(), r.f_W[i]});
+  }
   recording_.snapshots.push_back(std::move(snap));
 }
 

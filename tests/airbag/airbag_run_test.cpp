@@ -104,6 +104,79 @@ TEST(AirbagRun, DeploysWhenTheSledAccelerationReachesTheThreshold) {
   }
 }
 
+// The ball deck in english units, every number converted from the SI deck's (plain numbers take
+// the english defaults: in, lbf·s²/in, lbf·s/in per s, in², psi, in/s/psi, lbf/in/s/K; K and s
+// stay).
+std::string english_deck() {
+  const double in = 0.0254, lbf = 4.4482216152605, slinch = lbf / in, psi = lbf / (in * in);
+  auto L = [&](double m) { return num(m / in); };
+  return R"(title: ball into a bag
+units: english
+environment: {gravity: 0}
+occupants:
+  - name: occ
+    model:
+      name: ball
+      units: english
+      segments:
+        - {name: pelvis, parent: ~, mass: )" + num(5 / slinch) + R"(, com: [0, 0, 0], inertia: [)" +
+         num(0.02 / (lbf * in)) + ", " + num(0.02 / (lbf * in)) + ", " + num(0.02 / (lbf * in)) + R"(],
+           ellipsoids: [{name: ball, semi_axes: [)" + L(0.1) + ", " + L(0.1) + ", " + L(0.1) + R"(]}]}
+      accelerometers:
+        - {name: ball, segment: pelvis, point: [0, 0, 0]}
+    position: {pelvis: [0, 0, )" + L(1.0) + R"(], velocity: [)" + L(6) + R"(, 0, 0]}
+    seating: {method: none}
+airbags:
+  - name: bag
+    radius: )" + L(0.3) + R"(
+    center: [)" + L(0.6) + ", 0, " + L(1.0) + R"(]
+    attached_to: ground
+    bodies: [occ.ball]
+    deploy: {time: 0.002}
+    inflator:
+      mass_flow: [[0, 0], [0.002, )" + num(4.0 / slinch) + "], [0.022, " + num(4.0 / slinch) + R"(], [0.025, 0]]
+      temperature: [[0, 600], [0.025, 600]]
+    gas: {gas_constant: )" + num(287.05 / (in * in)) + ", ambient_pressure: " + num(101325.0 / psi) + R"(}
+    vents: [{area: )" + num(1.5e-3 / (in * in)) + R"(, discharge: 0.65}]
+    permeability: )" + num(1e-7 / (in / psi)) + R"(
+    heat_transfer: )" + num(20.0 / (lbf / in)) + R"(
+pulse: {initial_velocity: [0, 0, 0]}
+solver: {t_end: 0.09, integrator: rk4, dt: 2e-5}
+output: {channel_interval: 0.0005, print_interval: 0.01, frames: false, animation: false, report: false}
+criteria: {regulation: none}
+)";
+}
+
+// Units convert at the boundary: the english deck gives the SI deck's channels.
+TEST(AirbagRun, EnglishAndSiDecksGiveTheSameChannels) {
+  const sim::Recording si = run_deck_text("airbag_si", deck());
+  const sim::Recording en = run_deck_text("airbag_english", english_deck());
+  for (const char* name : {"airbag.bag.pressure", "airbag.bag.volume", "airbag.bag.mass", "airbag.bag.temperature",
+                           "airbag.bag.inflow", "airbag.bag.outflow", "airbag.bag.force", "airbag.bag.energy",
+                           "occ.ball.position.x"}) {
+    const auto &a = channel(si, name).values, &b = channel(en, name).values;
+    ASSERT_EQ(a.size(), b.size()) << name;
+    const double scale = max_abs(channel(si, name));
+    ASSERT_GT(scale, 0.0) << name;
+    for (size_t k = 0; k < a.size(); ++k) ASSERT_NEAR(a[k], b[k], 1e-9 * scale) << name << " t = " << si.time[k];
+  }
+}
+
+// The report plots the bag: pressure, volume and force panels; the channels are in channels/.
+TEST(AirbagRun, ReportHasTheAirbagPanels) {
+  const fs::path dir = fresh_dir("airbag_report");
+  std::string d = deck();
+  d.replace(d.find("report: false"), 13, "report: true");
+  const fs::path file = write_text(dir / "deck.yaml", d);
+  const ExeResult r = run_seatsim("run \"" + file.string() + "\" -o \"" + (dir / "out").string() + "\"", dir / "log.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string html = read_text(dir / "out" / "report.html");
+  for (const char* title : {"Airbag pressure (gauge)", "Airbag volume", "Airbag force on the occupants"})
+    EXPECT_NE(html.find(title), std::string::npos) << title;
+  const std::string csv = read_text(dir / "out" / "channels" / "airbag_bag.csv");
+  EXPECT_NE(csv.find("airbag.bag.pressure [Pa]"), std::string::npos);
+}
+
 // Bad airbag input: exit 2, the message naming the key.
 struct BadBag {
   const char* name;

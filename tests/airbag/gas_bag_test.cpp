@@ -79,6 +79,21 @@ TEST(GasBag, UnfoldingBagStaysAtAmbientPressureUntilFull) {
   EXPECT_GT(taut_steps, 10);
 }
 
+// Filling through the instant the bag becomes taut: the enthalpy that came in is the gas's
+// internal energy plus the work of pushing the atmosphere aside, H_in = U + p_a V, at every step
+// (a substep across the switch would otherwise put part of its energy on the wrong side).
+TEST(GasBag, EnergyIsConservedAcrossTheInstantTheBagBecomesTaut) {
+  const GasBagParams p = params();
+  GasBagState s;
+  deploy(s, 0.0);
+  bool crossed = false;
+  run(p, s, 1e-4, 0.03, [&](double) { return p.full_volume; }, [&](const GasBagState& st, double) {
+    crossed = crossed || st.gas.volume >= p.full_volume;
+    ASSERT_NEAR(st.enthalpy_in, st.gas.energy + p.gas.p_ambient * st.gas.volume, 1e-12 * st.enthalpy_in);
+  });
+  EXPECT_TRUE(crossed);
+}
+
 // Simpson's rule of the plate's work on the gas over one step, δ linear in t, the pressure on
 // the committed state's adiabat (what the stages of the integrator see).
 double plate_work(const GasBagParams& p, const GasBagState& s, double d0, double d1) {
