@@ -15,5 +15,5 @@ seatsim_module(seatsim_solver     solver     DEPS seatsim_core seatsim_spec seat
                                                   seatsim_restraint seatsim_pulse seatsim_occupant seatsim_criteria seatsim_airbag
                                                   seatsim_testdata)
 seatsim_module(seatsim_io         io         DEPS seatsim_core nlohmann_json::nlohmann_json)
-seatsim_module(seatsim_deck       deck       DEPS seatsim_spec seatsim_criteria yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto
+seatsim_module(seatsim_deck       deck       DEPS seatsim_spec seatsim_criteria seatsim_airbag yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto
                                              DEFINES SEATSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

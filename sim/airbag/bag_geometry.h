@@ -1,15 +1,21 @@
 #pragma once
 // The shape of an unfolded bag and what an occupant ellipsoid pressing into it takes away.
 //
-// A spherical bag of full radius R (centre p_WO). An ellipsoid E that overlaps it by δ along the
-// common normal n (contact::contact_ellipsoid_ellipsoid, n from the bag into E) flattens it: the
-// bag loses the spherical cap of height δ that E occupies, and the flat face it leaves is the
-// cap's base. ASSUMED (the sources model the contacted driver bag between parallel plates, HSRI
-// §2.3; a plane cut is the same picture for one body): E is rigid against the fabric and the bag
-// keeps its full radius elsewhere.
-//   V_cap(δ) = π δ² (3R − δ)/3,   A(δ) = π (2Rδ − δ²) = dV_cap/dδ     (0 ≤ δ ≤ 2R)
-// A(δ) = dV_cap/dδ makes the contact force (p − p_ambient)·A the derivative of the gas's work
-// with respect to δ: the pressure force is conservative for a sealed bag, as it must be.
+// An ellipsoidal bag B of semi-axes (a, b, c) — a sphere when they are equal — with its axes
+// R_WB and centre p_WO in W. An occupant ellipsoid E that overlaps it by δ along the common
+// normal n (contact::contact_ellipsoid_ellipsoid, n from the bag into E) flattens it by a plane:
+// the bag loses the cap of height δ that E occupies, and the flat face it leaves is the cap's base.
+// ASSUMED (the sources model the contacted driver bag between parallel plates, HSRI §2.3; a plane
+// cut is the same picture for one body): E is rigid against the fabric and the bag keeps its shape
+// elsewhere.
+//
+// The bag is the unit ball under x = p_WO + R_WB D y, D = diag(a, b, c). A plane with unit normal n
+// at depth δ below the bag's support plane h = h_B(n) maps to a plane at depth d = δ/h below the
+// unit ball's, so (the affine map scales volumes by abc)
+//   V_cap(δ) = abc · π d² (3 − d)/3,   A(δ) = dV_cap/dδ = (abc/h) · π (2d − d²)      (0 ≤ d ≤ 2);
+// for a sphere of radius R: π δ²(3R − δ)/3 and π(2Rδ − δ²). A(δ) = dV_cap/dδ makes the contact
+// force (p − p_ambient)·A the derivative of the gas's work with respect to δ: the pressure force
+// is conservative for a sealed bag, as it must be. A is the area of the cap's base.
 #include <Eigen/Core>
 
 #include "sim/contact/contact_point.h"
@@ -17,14 +23,16 @@
 
 namespace sim::airbag {
 
-struct SphereBag {
-  double radius = 0.0;  // m, fully unfolded
-  double volume() const;        // m³
-  double surface_area() const;  // m²
-  double cap_volume(double penetration) const;  // m³, δ clamped to [0, 2R]
-  double cap_area(double penetration) const;    // m², the flat face's area
-  // The radius of a sphere holding `volume` (for drawing a bag that is still unfolding).
-  static double radius_of(double volume);
+struct BagShape {
+  Eigen::Vector3d semi_axes = Eigen::Vector3d::Zero();  // m, fully unfolded (equal: a sphere)
+  double volume() const;  // m³
+  // m²: exact for a sphere; Thomsen's formula for an ellipsoid, 4π((aᵖbᵖ + aᵖcᵖ + bᵖcᵖ)/3)^(1/p),
+  // p = 1.6075, within 1.1 % (the exact one is an elliptic integral; the area only scales the
+  // fabric's leakage and heat loss).
+  double surface_area() const;
+  // m³ and m²: the cap cut at depth δ below the support plane of height h (d = δ/h clamped to [0, 2]).
+  double cap_volume(double penetration, double support) const;
+  double cap_area(double penetration, double support) const;
 };
 
 // One occupant ellipsoid against the bag.
@@ -35,7 +43,8 @@ struct BagContact {
   bool touching() const { return point.touching(); }
 };
 
-// The bag (centre p_WO) against ellipsoid e.
-BagContact bag_contact(const SphereBag& bag, const Eigen::Vector3d& p_WO, const contact::Ellipsoid& e);
+// The bag (axes R_WB, centre p_WO) against ellipsoid e.
+BagContact bag_contact(const BagShape& bag, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& p_WO,
+                       const contact::Ellipsoid& e);
 
 }  // namespace sim::airbag

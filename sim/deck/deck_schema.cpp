@@ -774,8 +774,10 @@ const Schema& airbag_schema() {
                         "pushing on occupant ellipsoids with (p − p_ambient) × contact area.",
       {
           str("name", "Bag name (channels airbag.<name>.*).").req().ident(),
-          enm("shape", {"sphere"}, "Shape of the unfolded bag.").def("sphere"),
-          qty("radius", Q::Length, "Radius of the fully unfolded sphere (its volume is the bag's).").req().gt0(),
+          enm("shape", {"sphere", "ellipsoid"}, "Shape of the unfolded bag.").def("sphere"),
+          qty("radius", Q::Length, "sphere: radius of the fully unfolded bag (its volume is the bag's).").gt0(),
+          vec3("semi_axes", Q::Length, "ellipsoid: semi-axes of the fully unfolded bag along the axes of S (of W "
+               "when attached to the ground)."),
           vec3("center", Q::Length, "Centre of the unfolded bag, in S (or W when attached to the ground).").req(),
           str("attached_to", "sled or ground.").def("sled"),
           list_of("bodies", Kind::String, Q::Dimensionless, "Ellipsoids it can touch, as occupant.ellipsoid; "

@@ -3,6 +3,7 @@
 // run never reaches.
 #include <algorithm>
 
+#include "sim/airbag/bag_geometry.h"
 #include "sim/core/number_text.h"
 #include "sim/core/units.h"
 #include "sim/deck/readers.h"
@@ -33,8 +34,19 @@ void read_inflator(const Value& f, AirbagSpec& a) {
   if (std::any_of(T.begin(), T.end(), [](double v) { return !(v > 0.0); })) f["temperature"].fail("a temperature must be > 0 K");
 }
 
+// The unfolded bag's size: what gives it its volume.
+void read_shape(const Value& v, AirbagSpec& a) {
+  const bool sphere = a.shape == "sphere";
+  const char* key = sphere ? "radius" : "semi_axes";
+  if (!v[key].present()) v.fail(std::string("a bag needs a volume: a ") + a.shape + " bag needs '" + key + "'");
+  if (v[sphere ? "semi_axes" : "radius"].present())
+    v[sphere ? "semi_axes" : "radius"].fail(std::string("a ") + a.shape + " bag takes '" + key + "', not this key");
+  a.semi_axes = sphere ? Eigen::Vector3d::Constant(v["radius"].quantity()) : v["semi_axes"].vec3();
+  if (!(a.semi_axes.minCoeff() > 0.0)) v["semi_axes"].fail("every semi-axis must be > 0");
+}
+
 void read_vents(const Value& list, AirbagSpec& a) {
-  const double surface = 4.0 * kPi * a.radius * a.radius;
+  const double surface = airbag::BagShape{a.semi_axes}.surface_area();
   double total = 0.0;
   for (const Value& v : list.items()) {
     AirbagSpec::Vent vent{v["name"].text(), v["area"].quantity(), v["discharge"].number(), v["open_pressure"].quantity()};
@@ -56,7 +68,7 @@ AirbagSpec read_airbag(const Value& v, const std::vector<OccupantSpec>& occupant
   AirbagSpec a;
   a.name = v["name"].text();
   a.shape = v["shape"].choice();
-  a.radius = v["radius"].quantity();
+  read_shape(v, a);
   a.p_FO = v["center"].vec3();
   a.attached_to = v["attached_to"].text();
   if (a.attached_to != "sled" && a.attached_to != "ground") v["attached_to"].fail("expected sled or ground, found '" + a.attached_to + "'");

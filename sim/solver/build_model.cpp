@@ -321,7 +321,7 @@ void add_airbag(const AirbagSpec& a, Model& m) {
   out.name = a.name;
   out.attached.to = a.attached_to == "ground" ? Attachment::To::Ground : Attachment::To::Sled;
   out.p_FO = a.p_FO;
-  out.shape.radius = a.radius;
+  out.shape.semi_axes = a.semi_axes;
   airbag::GasBagParams& g = out.gas;
   g.gas = {a.k, a.gas_constant, a.ambient_pressure, a.ambient_temperature};
   g.inflator = {a.mass_flow, a.temperature};

@@ -150,11 +150,12 @@ void contact_force(const Model& m, State& s, size_t i) {
 void locate_airbag(const Model& m, State& s, size_t i) {
   const AirbagModel& a = m.airbags[i];
   AirbagResult& r = s.airbag_result[i];
-  r.p_WO = attachment_pose(s, a.attached).point_W(a.p_FO);
+  const FramePose X = attachment_pose(s, a.attached);
+  r.p_WO = X.point_W(a.p_FO);
   r.contact.resize(a.ellipsoids.size());
   double taken = 0.0;
   for (size_t k = 0; k < a.ellipsoids.size(); ++k) {
-    r.contact[k] = airbag::bag_contact(a.shape, r.p_WO, s.ellipsoid_W[a.ellipsoids[k]]);
+    r.contact[k] = airbag::bag_contact(a.shape, X.R_WF, r.p_WO, s.ellipsoid_W[a.ellipsoids[k]]);
     taken += r.contact[k].cap_volume;
   }
   // A floor keeps V > 0 when occupants fill the bag; the adiabat's pressure is enormous there.

@@ -168,7 +168,7 @@ struct AirbagModel {
   std::string name;             // "driver"; channels airbag.<name>.*
   Attachment attached;
   Eigen::Vector3d p_FO = Eigen::Vector3d::Zero();  // centre of the unfolded bag in its frame, m
-  airbag::SphereBag shape;
+  airbag::BagShape shape;       // axes along its frame's
   airbag::GasBagParams gas;
   std::vector<int> ellipsoids;  // the ellipsoids it may touch
   double deploy_time = std::numeric_limits<double>::infinity();          // s

@@ -376,8 +376,8 @@ struct BeltSpec {
 // A uniform-pressure gas bag (sim/airbag, docs/airbag.md), SI.
 struct AirbagSpec {
   std::string name;
-  std::string shape = "sphere";
-  double radius = 0.0;                            // m, fully unfolded
+  std::string shape = "sphere";                   // sphere | ellipsoid
+  Eigen::Vector3d semi_axes{0, 0, 0};             // m, fully unfolded, along its frame's axes
   Eigen::Vector3d p_FO{0, 0, 0};                  // m, centre in its frame (S or W)
   std::string attached_to = "sled";               // sled | ground
   std::vector<std::string> bodies;                // occupant.ellipsoid it can touch, expanded

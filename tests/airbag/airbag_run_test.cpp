@@ -53,8 +53,7 @@ criteria: {regulation: none}
 
 // The work the bag did on the ball is what the gas gave up: −W = ΔU − H_in + H_out + Q + p_a ΔV
 // (the bag starts empty: U0 = V0 = 0), at every sample.
-TEST(AirbagRun, WorkOnTheOccupantIsWhatTheGasGaveUp) {
-  const sim::Recording rec = run_deck_text("airbag_energy", deck());
+void expect_first_law(const sim::Recording& rec) {
   ASSERT_FALSE(rec.facts.diverged) << rec.facts.divergence_message;
   const auto& W = channel(rec, "energy.external_work").values;
   const auto& U = channel(rec, "airbag.bag.energy").values;
@@ -73,6 +72,15 @@ TEST(AirbagRun, WorkOnTheOccupantIsWhatTheGasGaveUp) {
   EXPECT_EQ(F.back(), 0.0);
   EXPECT_LT(W.back(), -5.0);
   EXPECT_LT(rec.facts.energy_error, 1e-6);
+}
+
+TEST(AirbagRun, WorkOnTheOccupantIsWhatTheGasGaveUp) { expect_first_law(run_deck_text("airbag_energy", deck())); }
+
+// The same for an ellipsoidal bag (its cap and face from the affine map of the sphere's).
+TEST(AirbagRun, WorkOnTheOccupantIsWhatTheGasGaveUpInAnEllipsoidalBag) {
+  std::string d = deck();
+  d.replace(d.find("    radius: 0.3\n"), 16, "    shape: ellipsoid\n    semi_axes: [0.25, 0.35, 0.3]\n");
+  expect_first_law(run_deck_text("airbag_energy_ellipsoid", d));
 }
 
 // D-1 in a run: the gas in the bag is what came in less what went out.
@@ -194,6 +202,9 @@ TEST(AirbagRun, BadInputExitsTwoNamingTheKey) {
   };
   const BadBag cases[] = {
       {"no_volume", replace("    radius: 0.3\n", ""), "radius"},
+      {"ellipsoid_no_axes", replace("    radius: 0.3\n", "    shape: ellipsoid\n"), "semi_axes"},
+      {"ellipsoid_with_radius", replace("    radius: 0.3\n", "    shape: ellipsoid\n    semi_axes: [0.3, 0.3, 0.2]\n    radius: 0.3\n"),
+       "radius"},
       {"no_inflow", replace("      mass_flow: [[0, 0], [0.002, 4.0], [0.022, 4.0], [0.025, 0]]", "      mass_flow: [[0, 0], [0.025, 0]]"),
        "mass_flow"},
       {"no_inflator", replace("    inflator:\n      mass_flow: [[0, 0], [0.002, 4.0], [0.022, 4.0], [0.025, 0]]\n      temperature: [[0, 600], [0.025, 600]]\n", ""),

@@ -15,7 +15,7 @@
 namespace sim::airbag {
 namespace {
 
-const SphereBag kBag{0.25};
+const BagShape kBag{Eigen::Vector3d::Constant(0.25)};
 
 GasBagParams params() {
   GasBagParams p;
@@ -97,7 +97,7 @@ TEST(GasBag, EnergyIsConservedAcrossTheInstantTheBagBecomesTaut) {
 // Simpson's rule of the plate's work on the gas over one step, δ linear in t, the pressure on
 // the committed state's adiabat (what the stages of the integrator see).
 double plate_work(const GasBagParams& p, const GasBagState& s, double d0, double d1) {
-  auto f = [&](double d) { return (pressure_at(p, s, p.full_volume - kBag.cap_volume(d)) - p.gas.p_ambient) * kBag.cap_area(d); };
+  auto f = [&](double d) { return (pressure_at(p, s, p.full_volume - kBag.cap_volume(d, 0.25)) - p.gas.p_ambient) * kBag.cap_area(d, 0.25); };
   double w = 0.0;
   const int n = 64;
   for (int i = 0; i < n; ++i) {
@@ -118,10 +118,10 @@ TEST(GasBag, SealedBagUnderAPlateFollowsTheAdiabat) {
   double work = 0.0;
   for (int i = 1; i <= 300; ++i) {
     work += plate_work(p, s, delta((i - 1) * dt), delta(i * dt));
-    commit(p, s, i * dt, dt, p.full_volume - kBag.cap_volume(delta(i * dt)));
+    commit(p, s, i * dt, dt, p.full_volume - kBag.cap_volume(delta(i * dt), 0.25));
     EXPECT_NEAR(pressure(p.gas, s.gas) * std::pow(s.gas.volume, p.gas.k) / K, 1.0, 1e-12);
   }
-  EXPECT_NEAR(s.gas.volume, p.full_volume - kBag.cap_volume(0.15), 1e-15);
+  EXPECT_NEAR(s.gas.volume, p.full_volume - kBag.cap_volume(0.15, 0.25), 1e-15);
   EXPECT_NEAR(pressure(p.gas, s.gas) / (150e3 * std::pow(V0 / s.gas.volume, p.gas.k)), 1.0, 1e-12);
   EXPECT_NEAR(work / ((s.gas.energy - U0) + p.gas.p_ambient * (s.gas.volume - V0)), 1.0, 1e-10);
 }
@@ -177,8 +177,8 @@ TEST(GasBag, EnergyBalanceWithEveryFlow) {
   double work = 0.0;
   for (int i = 1; i <= 600; ++i) {
     work += plate_work(p, s, delta((i - 1) * dt), delta(i * dt));
-    commit(p, s, i * dt, dt, p.full_volume - kBag.cap_volume(delta(i * dt)));
-    ASSERT_GE(s.gas.volume, p.full_volume - kBag.cap_volume(delta(i * dt)) - 1e-15);  // stays taut
+    commit(p, s, i * dt, dt, p.full_volume - kBag.cap_volume(delta(i * dt), 0.25));
+    ASSERT_GE(s.gas.volume, p.full_volume - kBag.cap_volume(delta(i * dt), 0.25) - 1e-15);  // stays taut
   }
   const double balance = (s.gas.energy - U0) - s.enthalpy_in + s.enthalpy_out + s.heat_lost +
                          p.gas.p_ambient * (s.gas.volume - V0);
