@@ -27,7 +27,7 @@ struct CriterionInfo {
   bool seat = false;              // a seat criterion (no occupant): seat legs
   // Non-empty: the model's value bounds the real one on the safe side only, so a value past the
   // limit is not assessed, for this reason (the belts slide over frictionless bodies).
-  std::string_view pass_only_why;
+  std::string_view pass_only_why = {};
 };
 
 const std::vector<CriterionInfo>& criterion_catalogue();
