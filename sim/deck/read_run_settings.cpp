@@ -144,7 +144,8 @@ TestDataSpec read_test_data(const Value& v) {
   if (!std::filesystem::exists(t.file)) v["file"].fail("cannot find test data file '" + t.file.string() + "'");
   (void)v["file"].named_file(kMaxTestDataBytes);
   t.format = v["format"].present() ? v["format"].choice() : (t.file.extension() == ".mme" ? "iso-mme" : "csv");
-  for (const Value& c : v["channels"].items()) t.channels.emplace_back(c["test"].text(), c["sim"].text());
+  for (const Value& c : v["channels"].items())
+    t.channels.push_back({c["test"].text(), c["sim"].text(), c.path(), c["test"].where(), c["sim"].where()});
   return t;
 }
 

@@ -1,9 +1,11 @@
 #include "sim/solver/criteria_roles.h"
 
+#include "sim/core/stored_precision.h"
 #include "sim/solver/recorder.h"
 #include "sim/testdata/overlay.h"
 #include "sim/testdata/overlay_rating.h"
 #include "sim/testdata/test_data.h"
+#include "sim/testdata/test_mapping.h"
 
 namespace sim::solver {
 namespace {
@@ -69,42 +71,35 @@ CriteriaMapping criteria_mapping(const Model& m) {
   return map;
 }
 
+void check_test_data(const std::vector<TestDataSpec>& specs, const std::string&, const Model& m) {
+  if (specs.empty()) return;  // every build_model comes here: declare the channels only when needed
+  Recording declared;
+  const Recorder recorder(m, declared);  // declares every channel the run will have
+  for (const TestDataSpec& spec : specs) check_test_mapping(read_test_data(spec.file.string()), spec.channels, declared);
+}
+
 namespace {
 
-// Calls use(signal, sim channel, spec) for every channel a deck maps, after checking that the
-// test file has the test channel and `rec` the simulated one.
-template <class Use>
-void for_each_mapping(const std::vector<TestDataSpec>& specs, const std::string& deck_file, const Recording& rec,
-                      Use use) {
-  for (size_t i = 0; i < specs.size(); ++i) {
-    const TestDataSpec& spec = specs[i];
-    const TestData data = read_test_data(spec.file.string());
-    for (size_t k = 0; k < spec.channels.size(); ++k) {
-      const auto& [test, sim_channel] = spec.channels[k];
-      const std::string key = "test_data[" + std::to_string(i) + "].channels[" + std::to_string(k) + "]";
-      const TestSignal* signal = data.find(test);
-      if (!signal) throw InputError({deck_file}, key + ".test", "no channel '" + test + "' in " + spec.file.string());
-      if (!rec.find(sim_channel)) throw InputError({deck_file}, key + ".sim", "no simulated channel '" + sim_channel + "'");
-      use(*signal, sim_channel, spec);
-    }
-  }
+// rec's time and channels as channels/*.csv keep them (stored_precision.h): the test is compared
+// with what a later `seatsim report OUT --test` reads, so both give the same overlay and rating.
+Recording as_stored_channels(const Recording& rec) {
+  Recording stored;
+  stored.time = rec.time;
+  stored.channels = rec.channels;
+  for (double& t : stored.time) t = as_stored(t);
+  for (Channel& c : stored.channels)
+    for (double& v : c.values) v = as_stored(v);
+  return stored;
 }
 
 }  // namespace
 
-void check_test_data(const std::vector<TestDataSpec>& specs, const std::string& deck_file, const Model& m) {
-  if (specs.empty()) return;  // every build_model comes here: declare the channels only when needed
-  Recording declared;
-  const Recorder recorder(m, declared);  // declares every channel the run will have
-  for_each_mapping(specs, deck_file, declared, [](const TestSignal&, const std::string&, const TestDataSpec&) {});
-}
-
-void add_test_data(const std::vector<TestDataSpec>& specs, const std::string& deck_file, Recording& rec) {
-  for_each_mapping(specs, deck_file, rec, [&](const TestSignal& signal, const std::string& sim_channel, const TestDataSpec& spec) {
-    rec.test_data.push_back(make_overlay(signal, sim_channel, rec.time, std::nullopt));
-    rec.test_data.back().source = spec.file.filename().string();
-  });
-  rate_overlays(rec);
+void add_test_data(const std::vector<TestDataSpec>& specs, const std::string&, Recording& rec) {
+  if (specs.empty()) return;
+  Recording stored = as_stored_channels(rec);
+  for (const TestDataSpec& spec : specs) add_test_overlays(read_test_data(spec.file.string()), spec.channels, stored);
+  rate_overlays(stored);
+  rec.test_data = std::move(stored.test_data);
 }
 
 }  // namespace sim::solver

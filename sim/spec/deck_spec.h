@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/core/error.h"
+#include "sim/core/test_channel_map.h"
 #include "sim/core/table.h"
 #include "sim/core/units.h"
 #include "sim/core/view.h"
@@ -402,7 +403,7 @@ struct OutputSpec {
 struct TestDataSpec {
   std::filesystem::path file;
   std::string format;                // csv | iso-mme
-  std::vector<std::pair<std::string, std::string>> channels;  // test -> sim
+  std::vector<TestChannelMap> channels;
 };
 
 // A requirement the deck adds to its rule, or a paragraph whose limit it replaces

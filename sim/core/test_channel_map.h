@@ -1,0 +1,19 @@
+#pragma once
+// One measured channel mapped onto a simulated one, with where the mapping was written (a deck's
+// test_data[i].channels[k] or a --map file), so that a mapping that does not fit the test file or
+// the model is refused at its key.
+#include <string>
+
+#include "sim/core/error.h"
+
+namespace sim {
+
+struct TestChannelMap {
+  std::string test;       // ISO-MME channel code or CSV column name
+  std::string sim;        // simulated channel name
+  std::string key;        // "test_data[0].channels[1]"
+  SourceLocation test_at;  // where `test` was written
+  SourceLocation sim_at;   // where `sim` was written
+};
+
+}  // namespace sim
