@@ -1,4 +1,5 @@
-// seatsim report OUT: rebuild the report of a finished run without re-solving.
+// seatsim report OUT [--test FILE [--map MAPFILE]]: rebuild the report of a finished run without
+// re-solving, optionally with a new test overlay (kept in recording.json for later reports).
 #include <iostream>
 
 #include "app/command.h"
@@ -6,18 +7,30 @@
 #include "sim/core/error.h"
 #include "app/minimum_pulse.h"
 #include "report/report.h"
+#include "app/test_overlay.h"
 #include "sim/io/recording_io.h"
 
 namespace app {
 
 void add_report_command(CLI::App& root, const GlobalOptions& global, int& exit_code) {
-  auto out = std::make_shared<std::string>();
+  struct Args {
+    std::string out, test, map;
+  };
+  auto args = std::make_shared<Args>();
   CLI::App* cmd = root.add_subcommand("report", "Rebuild the report of a finished run (no re-solving)");
-  cmd->add_option("OUT", *out, "Output directory of `seatsim run`")->required();
-  cmd->callback([out, &global, &exit_code] {
+  cmd->add_option("OUT", args->out, "Output directory of `seatsim run`")->required();
+  cmd->add_option("--test", args->test, "Test file (CSV or ISO-MME) to overlay and rate, replacing the run's test overlays");
+  cmd->add_option("--map", args->map, "Test mapping file (YAML: channels: [{test: ..., sim: ...}]); "
+                                      "default: the run's own test mapping")->needs("--test");
+  cmd->callback([args, &global, &exit_code] {
     exit_code = guarded([&] {
+      const std::string* out = &args->out;
+      // Everything that can refuse the test is done before the folder is marked.
+      OutputFolder::require_finished(*out);
+      sim::Recording rec = sim::read_recording(*out);
+      if (!args->test.empty()) replace_test_overlays(rec, args->test, args->map);
       const OutputFolder folder = OutputFolder::reopen(*out);
-      const sim::Recording rec = sim::read_recording(folder.path());
+      if (!args->test.empty()) sim::write_recording(rec, folder.path());
       report::ReportOptions o;
       o.frames = report::frames_from_files(folder.path(), folder.written_files());
       o.minimum_pulse = minimum_pulse(rec);

@@ -160,6 +160,14 @@ OutputFolder OutputFolder::claim(const std::string& out, bool force) {
 }
 
 OutputFolder OutputFolder::reopen(const std::string& out) {
+  require_finished(out);
+  OutputFolder folder(existing_or_new_folder(out));
+  if (const std::optional<Record> r = read_record(folder.dir_)) folder.kept_ = r->kept;
+  folder.mark();
+  return folder;
+}
+
+void OutputFolder::require_finished(const std::string& out) {
   const fs::path dir = out;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) refuse(dir, "no such folder");
@@ -167,10 +175,6 @@ OutputFolder OutputFolder::reopen(const std::string& out) {
     refuse(dir, "the command that wrote it did not finish (it was killed or failed while writing; " +
                     (dir / kMarker).string() + " marks it): run it again");
   if (!fs::exists(dir / "recording.json", ec)) refuse(dir, "it holds no recording.json (is it the output of `seatsim run`?)");
-  OutputFolder folder(existing_or_new_folder(out));
-  if (const std::optional<Record> r = read_record(folder.dir_)) folder.kept_ = r->kept;
-  folder.mark();
-  return folder;
 }
 
 void OutputFolder::mark() const {

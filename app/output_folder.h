@@ -25,6 +25,9 @@ class OutputFolder {
   // For `render` and `report`: the folder of a finished run, to add to. Throws sim::InputError
   // when it is not one, or when the run that wrote it did not finish (.incomplete).
   static OutputFolder reopen(const std::string& out);
+  // What reopen checks, without marking the folder: for work that can still refuse its input
+  // (report --test) before the folder is touched.
+  static void require_finished(const std::string& out);
 
   const std::filesystem::path& path() const { return dir_; }
   // Files below OUT that seatsim wrote (relative, sorted): all but the kept ones and the marker.

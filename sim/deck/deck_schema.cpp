@@ -904,6 +904,12 @@ const Schema& occupant_file_schema() {
   return s;
 }
 
+const Schema& test_map_file_schema() {
+  static const Schema s{"test_map_file", "A test mapping file (seatsim report OUT --test FILE --map MAPFILE).",
+      {list("channels", channel_map_schema(), "Channel mapping, as in test_data[i].channels.").req()}};
+  return s;
+}
+
 const Schema& deck_schema() {
   static const Schema s{"deck", "A seatsim input deck.",
       {

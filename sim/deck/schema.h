@@ -64,6 +64,9 @@ struct Schema {
 const Schema& deck_schema();
 // An occupant data file (data/occupants/*.yaml): {occupant: <occupant_definition>}.
 const Schema& occupant_file_schema();
+// A test mapping file (`seatsim report OUT --test FILE --map MAPFILE`): {channels: [{test, sim}]},
+// the channels of one test_data entry.
+const Schema& test_map_file_schema();
 
 // Edit distance (Levenshtein), used for "did you mean" suggestions.
 size_t edit_distance(std::string_view a, std::string_view b);

@@ -8,17 +8,18 @@
 
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
+#include "sim/core/stored_precision.h"
 #include "sim/io/recording_json.h"
 
 namespace sim {
 namespace {
 
-// 10 significant digits: enough for every channel's resolution, and the same text on every run.
-// std::to_chars with a precision formats as printf's %.10g does, without the locale and varargs
+// kStoredDigits (10) significant digits: enough for every channel's resolution, and the same text
+// on every run. std::to_chars with a precision formats as printf's %.10g does, without the locale and varargs
 // machinery (snprintf was 6 % of a CAMI run).
 void append_number(std::string& out, double v) {
   char buffer[32];
-  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 10);
+  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, kStoredDigits);
   out.append(buffer, r.ptr);
 }
 

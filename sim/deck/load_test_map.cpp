@@ -1,0 +1,23 @@
+#include "sim/deck/load_test_map.h"
+
+#include "sim/deck/schema.h"
+#include "sim/deck/value.h"
+
+namespace sim {
+
+std::vector<TestChannelMap> load_test_map(const std::filesystem::path& path) {
+  deck::LoadContext context;
+  std::filesystem::path resolved;
+  const YAML::Node root = context.load(path, {}, {path.string(), 0, 0}, "", &resolved);
+  if (!root.IsMap())
+    throw InputError({resolved.string(), 1, 1}, "", "expected a test mapping (channels: [{test: ..., sim: ...}]), found " +
+                                                        std::string(root.IsNull() ? "an empty file" : "something else"));
+  const deck::Value map = deck::Value::root(root, resolved, deck::test_map_file_schema(), UnitSystem::SI, &context);
+  deck::validate(map);
+  std::vector<TestChannelMap> channels;
+  for (const deck::Value& c : map["channels"].items())
+    channels.push_back({c["test"].text(), c["sim"].text(), c.path(), c["test"].where(), c["sim"].where()});
+  return channels;
+}
+
+}  // namespace sim
