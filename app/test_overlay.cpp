@@ -9,13 +9,14 @@
 namespace app {
 namespace {
 
-// The mapping of the overlays a run has, located at the --test argument (they were checked when
+// The mapping and thresholds of the overlays a run has, located at the --test argument (they were checked when
 // the run was made; a new file must hold the same test channels).
 std::vector<sim::TestChannelMap> mapping_of(const sim::Recording& rec, const std::string& file) {
   std::vector<sim::TestChannelMap> map;
   for (size_t i = 0; i < rec.test_data.size(); ++i) {
     const sim::TestOverlay& o = rec.test_data[i];
-    map.push_back({o.test_channel, o.sim_channel, "--test (the run's test channel " + std::to_string(i) + ")", {file}, {file}});
+    map.push_back({o.test_channel, o.sim_channel, "--test (the run's test channel " + std::to_string(i) + ")", {file}, {file},
+                   o.thresholds});
   }
   if (map.empty())
     throw sim::InputError({file}, "--map", "expected a mapping file: the run has no test overlay whose mapping could be reused");

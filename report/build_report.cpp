@@ -15,6 +15,7 @@
 #include "report/channel_names.h"
 #include "report/requirements_table.h"
 #include "report/structure_section.h"
+#include "report/test_comparison_section.h"
 #include "sim/core/display_text.h"
 
 namespace report {
@@ -157,9 +158,7 @@ Section summary_section(const sim::Recording& rec, const ReportOptions& opt) {
   // The report opens with the verdict of every requirement of the rule (requirements_table.h).
   for (Block& b : requirements_blocks(rec, units)) s.blocks.push_back(std::move(b));
   if (opt.frames.empty()) s.blocks.push_back(Paragraph{"Frames skipped: " + opt.frames_skipped_reason + ".", Style::Note});
-  s.blocks.push_back(Paragraph{rec.test_data.empty() ? "No test data were given; there is no test comparison."
-                                                     : std::to_string(rec.test_data.size()) + " test channels are overlaid and rated (ISO/TS 18571).",
-                               Style::Normal});
+  s.blocks.push_back(Paragraph{test_comparison_summary(rec), Style::Normal});
   return s;
 }
 
@@ -480,38 +479,6 @@ Section seat_section(const sim::Recording& rec, const ReportOptions& opt) {
   return s;
 }
 
-Section correlation_section(const sim::Recording& rec) {
-  Section s{"correlation", "Correlation with the test (ISO/TS 18571)", {}, true};
-  Table t;
-  t.caption = "ISO/TS 18571 ratings: Z corridor, EP phase, EM magnitude, ES slope, R overall";
-  t.header = {"Simulation channel", "Test channel", "Z", "EP", "EM", "ES", "R", "Grade"};
-  t.widths = {2.0, 1.9, 0.55, 0.55, 0.55, 0.55, 0.6, 0.9};
-  t.numeric = {false, false, true, true, true, true, true, false};
-  for (const sim::TestOverlay& o : rec.test_data) {
-    if (!o.rating) {
-      t.rows.push_back({{o.sim_channel}, {o.test_channel}, {"—"}, {"—"}, {"—"}, {"—"}, {"—"}, {"not rated", Style::Note}});
-    } else {
-      const sim::CorrelationRating& r = *o.rating;
-      const Style grade = r.grade == "poor" ? Style::Fail : r.grade == "excellent" || r.grade == "good" ? Style::Pass : Style::Normal;
-      t.rows.push_back({{o.sim_channel}, {o.test_channel}, {format_fixed(r.corridor, 3)}, {format_fixed(r.phase, 3)},
-                        {format_fixed(r.magnitude, 3)}, {format_fixed(r.slope, 3)}, {format_fixed(r.overall, 3), Style::Strong},
-                        {r.grade, grade}});
-    }
-    t.row_fail.push_back(false);
-  }
-  s.blocks.push_back(t);
-  // Why a rating could not be formed (ISO/TS 18571 gives none, e.g. for a test curve that is
-  // zero everywhere): said once below the table, not as a number.
-  std::string reasons;
-  for (const sim::TestOverlay& o : rec.test_data)
-    if (!o.rating && !o.not_rated.empty())
-      reasons += (reasons.empty() ? "" : "; ") + o.sim_channel + " against " + o.test_channel + ": " + o.not_rated;
-  if (!reasons.empty()) s.blocks.push_back(Paragraph{"Not rated: " + reasons + ".", Style::Note});
-  s.blocks.push_back(Paragraph{"Grades: excellent R > 0.94, good R > 0.80, fair R > 0.58, poor otherwise (ISO/TS 18571:2014).",
-                               Style::Note});
-  return s;
-}
-
 }  // namespace
 
 CriteriaCounts count_criteria(const sim::Recording& rec) {
@@ -544,7 +511,7 @@ Document build_document(const sim::Recording& rec, const ReportOptions& opt) {
   d.sections.push_back(time_history_section(rec, opt));
   d.sections.push_back(seat_section(rec, opt));
   if (Section st = structure_section(rec, units_of(rec, opt)); !st.title.empty()) d.sections.push_back(std::move(st));
-  if (!rec.test_data.empty()) d.sections.push_back(correlation_section(rec));
+  if (!rec.test_data.empty()) d.sections.push_back(test_comparison_section(rec, units_of(rec, opt)));
   return d;
 }
 

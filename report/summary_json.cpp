@@ -5,6 +5,7 @@
 #include "report/build_common.h"
 #include "report/build_report.h"
 #include "report/plot_svg.h"
+#include "report/test_comparison_json.h"
 
 namespace report {
 namespace {
@@ -211,16 +212,10 @@ std::string summary_json(const sim::Recording& rec) {
   }
   j["occupants"] = occupants;
   ordered_json corr = ordered_json::array();
-  for (const sim::TestOverlay& t : rec.test_data) {
-    ordered_json c{{"sim_channel", t.sim_channel}, {"test_channel", t.test_channel}, {"source", t.source}};
-    if (t.rating)
-      c["rating"] = {{"Z", t.rating->corridor}, {"EP", t.rating->phase}, {"EM", t.rating->magnitude}, {"ES", t.rating->slope},
-                     {"R", t.rating->overall}, {"grade", t.rating->grade}};
-    else
-      c["rating"] = nullptr;
-    corr.push_back(c);
-  }
+  for (const sim::TestOverlay& t : rec.test_data) corr.push_back(overlay_json(t));
   j["correlation"] = corr;
+  // The test comparison's own verdict: a model's validity, apart from the run's requirements.
+  j["validation"] = {{"verdict", sim::validation_verdict(rec.test_data)}, {"channels", rec.test_data.size()}};
   return j.dump(2) + "\n";
 }
 
@@ -233,6 +228,13 @@ std::string junit_xml(const sim::Recording& rec) {
     tests += s.tests, failures += s.failures, skipped += s.skipped;
   };
   add_suite(requirements_suite(sim::all_verdicts(rec)), "requirements");
+  // The test comparison: a case per check of every channel (a check without its metric skipped).
+  Suite validation;
+  for (const sim::TestOverlay& o : rec.test_data)
+    for (const sim::ValidationCheck& c : o.checks)
+      validation.add("seatsim.validation." + o.sim_channel, c.metric, check_message(c) + " against " + o.test_channel,
+                     c.status == "not assessed" ? std::nullopt : std::optional<bool>(c.status == "pass"), "validation");
+  add_suite(validation, "validation");
   // The criteria no requirement limits, per occupant: reported, so skipped, never passed. A
   // criterion with a limit is a requirement's verdict above.
   for (const std::string& owner : criteria_owners(rec)) {

@@ -4,6 +4,7 @@
 // the model is refused at its key.
 #include <string>
 
+#include "sim/core/correlation.h"
 #include "sim/core/error.h"
 
 namespace sim {
@@ -14,6 +15,7 @@ struct TestChannelMap {
   std::string key;        // "test_data[0].channels[1]"
   SourceLocation test_at;  // where `test` was written
   SourceLocation sim_at;   // where `sim` was written
+  ValidationThresholds thresholds;  // what the channel must meet (the entry's `validation`)
 };
 
 }  // namespace sim

@@ -878,12 +878,34 @@ const Schema& channel_map_schema() {
   return s;
 }
 
+const Schema& validation_schema() {
+  static const Schema s{"validation", "What each mapped channel must meet to be called valid (docs/test-comparison.md; "
+                        "a threshold set to its bound, e.g. min_rating 0, never fails).",
+      {
+          number("min_rating", "ISO/TS 18571 overall rating R must exceed it (ISO/TS 18571 Table 2: 'good' above 0.8).")
+              .def("0.8").range(0.0, 1.0),
+          qty("max_sprague_geers_magnitude", Q::Dimensionless, "|Sprague–Geers M| at most (NCHRP Web-Only Document 179: 40 %).")
+              .def("0.4").ge0(),
+          qty("max_sprague_geers_phase", Q::Dimensionless, "Sprague–Geers P at most (NCHRP Web-Only Document 179: 40 %).")
+              .def("0.4").ge0(),
+          qty("max_sprague_geers_combined", Q::Dimensionless, "Sprague–Geers C at most; default: not judged.").ge0(),
+          qty("max_peak_difference", Q::Dimensionless, "|simulated peak − test peak| / |test peak| at most; default: not judged.")
+              .ge0(),
+          qty("max_peak_time_difference", Q::Time, "|time of the simulated peak − time of the test peak| at most; "
+              "default: not judged.").ge0(),
+          qty("corridor", Q::Dimensionless, "Every simulated sample within ± this fraction of |test peak| of the test; "
+              "default: not judged.").gt0(),
+      }};
+  return s;
+}
+
 const Schema& test_data_schema() {
   static const Schema s{"test_data", "Measured data to overlay and rate (ISO/TS 18571).",
       {
           str("file", "CSV file or ISO-MME .mme file, relative to the deck.").req(),
           enm("format", {"csv", "iso-mme"}, "File format (default from the extension)."),
           list("channels", channel_map_schema(), "Channel mapping.").req(),
+          map("validation", validation_schema(), "Thresholds every mapped channel is judged by."),
       }};
   return s;
 }
@@ -906,7 +928,8 @@ const Schema& occupant_file_schema() {
 
 const Schema& test_map_file_schema() {
   static const Schema s{"test_map_file", "A test mapping file (seatsim report OUT --test FILE --map MAPFILE).",
-      {list("channels", channel_map_schema(), "Channel mapping, as in test_data[i].channels.").req()}};
+      {list("channels", channel_map_schema(), "Channel mapping, as in test_data[i].channels.").req(),
+       map("validation", validation_schema(), "Thresholds, as in test_data[i].validation.")}};
   return s;
 }
 

@@ -1,10 +1,9 @@
 #include "sim/deck/load_deck.h"
 
-#include <openssl/evp.h>
-
 #include <algorithm>
 #include <cstdio>
 
+#include "sim/core/sha256.h"
 #include "sim/deck/readers.h"
 #include "sim/deck/schema.h"
 #include "sim/deck/value.h"
@@ -20,24 +19,12 @@ namespace {
 // SHA-256 over every file read, in reading order, each prefixed by its size so that moving text
 // between files changes the hash.
 std::string hash_files(const std::vector<deck::LoadContext::File>& files) {
-  EVP_MD_CTX* ctx = EVP_MD_CTX_new();
-  EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr);
+  Sha256 hash;
   for (const auto& f : files) {
-    const std::string size = std::to_string(f.content.size()) + ":";
-    EVP_DigestUpdate(ctx, size.data(), size.size());
-    EVP_DigestUpdate(ctx, f.content.data(), f.content.size());
+    hash.update(std::to_string(f.content.size()) + ":");
+    hash.update(f.content);
   }
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int length = 0;
-  EVP_DigestFinal_ex(ctx, digest, &length);
-  EVP_MD_CTX_free(ctx);
-  std::string hex;
-  char byte[3];
-  for (unsigned int i = 0; i < length; ++i) {
-    std::snprintf(byte, sizeof byte, "%02x", digest[i]);
-    hex += byte;
-  }
-  return hex;
+  return hash.hex();
 }
 
 // The deck's own unit system, needed before validation (which converts with it); an unknown

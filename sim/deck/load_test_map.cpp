@@ -1,5 +1,6 @@
 #include "sim/deck/load_test_map.h"
 
+#include "sim/deck/readers.h"
 #include "sim/deck/schema.h"
 #include "sim/deck/value.h"
 
@@ -14,10 +15,7 @@ std::vector<TestChannelMap> load_test_map(const std::filesystem::path& path) {
                                                         std::string(root.IsNull() ? "an empty file" : "something else"));
   const deck::Value map = deck::Value::root(root, resolved, deck::test_map_file_schema(), UnitSystem::SI, &context);
   deck::validate(map);
-  std::vector<TestChannelMap> channels;
-  for (const deck::Value& c : map["channels"].items())
-    channels.push_back({c["test"].text(), c["sim"].text(), c.path(), c["test"].where(), c["sim"].where()});
-  return channels;
+  return deck::read_test_channels(map);
 }
 
 }  // namespace sim

@@ -144,9 +144,38 @@ TestDataSpec read_test_data(const Value& v) {
   if (!std::filesystem::exists(t.file)) v["file"].fail("cannot find test data file '" + t.file.string() + "'");
   (void)v["file"].named_file(kMaxTestDataBytes);
   t.format = v["format"].present() ? v["format"].choice() : (t.file.extension() == ".mme" ? "iso-mme" : "csv");
-  for (const Value& c : v["channels"].items())
-    t.channels.push_back({c["test"].text(), c["sim"].text(), c.path(), c["test"].where(), c["sim"].where()});
+  t.channels = read_test_channels(v);
   return t;
+}
+
+namespace {
+
+// A threshold: the deck's value, else the schema's default, else not judged.
+std::optional<double> threshold(const Value& v, bool number = false) {
+  if (!v.available()) return std::nullopt;
+  return number ? v.number() : v.quantity();
+}
+
+ValidationThresholds read_validation(const Value& v) {
+  ValidationThresholds t;
+  t.min_rating = threshold(v["min_rating"], true);
+  t.max_sg_magnitude = threshold(v["max_sprague_geers_magnitude"]);
+  t.max_sg_phase = threshold(v["max_sprague_geers_phase"]);
+  t.max_sg_combined = threshold(v["max_sprague_geers_combined"]);
+  t.max_peak_difference = threshold(v["max_peak_difference"]);
+  t.max_peak_time_difference = threshold(v["max_peak_time_difference"]);
+  t.corridor = threshold(v["corridor"]);
+  return t;
+}
+
+}  // namespace
+
+std::vector<TestChannelMap> read_test_channels(const Value& v) {
+  const ValidationThresholds thresholds = read_validation(v["validation"]);
+  std::vector<TestChannelMap> channels;
+  for (const Value& c : v["channels"].items())
+    channels.push_back({c["test"].text(), c["sim"].text(), c.path(), c["test"].where(), c["sim"].where(), thresholds});
+  return channels;
 }
 
 }  // namespace sim::deck

@@ -22,6 +22,8 @@ SolverSpec read_solver(const Value& v);
 OutputSpec read_output(const Value& v, double t_end);
 ViewSpec read_view(const Value& v);
 TestDataSpec read_test_data(const Value& v);
+// The `channels` of a test_data entry or a test mapping file, each with the entry's `validation`.
+std::vector<TestChannelMap> read_test_channels(const Value& v);
 // criteria.requirements, each checked against the rule it names (regulation.h).
 std::vector<RequirementSpec> read_requirements(const Value& criteria);
 

@@ -386,13 +386,60 @@ StructureResult structure_from_json(const json& j) {
   return r;
 }
 
+namespace {
+
+json to_json(const ValidationThresholds& t) {
+  return {{"min_rating", optional_number(t.min_rating)},
+          {"max_sg_magnitude", optional_number(t.max_sg_magnitude)},
+          {"max_sg_phase", optional_number(t.max_sg_phase)},
+          {"max_sg_combined", optional_number(t.max_sg_combined)},
+          {"max_peak_difference", optional_number(t.max_peak_difference)},
+          {"max_peak_time_difference", optional_number(t.max_peak_time_difference)},
+          {"corridor", optional_number(t.corridor)}};
+}
+
+ValidationThresholds thresholds_from_json(const json& j) {
+  ValidationThresholds t;
+  t.min_rating = number_or_empty(j, "min_rating");
+  t.max_sg_magnitude = number_or_empty(j, "max_sg_magnitude");
+  t.max_sg_phase = number_or_empty(j, "max_sg_phase");
+  t.max_sg_combined = number_or_empty(j, "max_sg_combined");
+  t.max_peak_difference = number_or_empty(j, "max_peak_difference");
+  t.max_peak_time_difference = number_or_empty(j, "max_peak_time_difference");
+  t.corridor = number_or_empty(j, "corridor");
+  return t;
+}
+
+json to_json(const ValidationCheck& c) {
+  return {{"metric", c.metric}, {"value", optional_number(c.value)}, {"limit", c.limit}, {"at_least", c.at_least},
+          {"unit", c.unit}, {"status", c.status}};
+}
+
+ValidationCheck check_from_json(const json& j) {
+  return {j.at("metric"), number_or_empty(j, "value"), j.at("limit"), j.at("at_least"), j.at("unit"), j.at("status")};
+}
+
+}  // namespace
+
 json to_json(const TestOverlay& t) {
-  json j{{"sim_channel", t.sim_channel}, {"test_channel", t.test_channel}, {"source", t.source}, {"unit", t.unit},
-         {"time", t.time}, {"values", t.values}};
+  json j{{"sim_channel", t.sim_channel}, {"test_channel", t.test_channel}, {"source", t.source},
+         {"source_sha256", t.source_sha256}, {"unit", t.unit}, {"time", t.time}, {"values", t.values}};
   if (t.rating)
     j["rating"] = {{"corridor", t.rating->corridor}, {"phase", t.rating->phase}, {"magnitude", t.rating->magnitude},
-                   {"slope", t.rating->slope}, {"overall", t.rating->overall}, {"grade", t.rating->grade}};
+                   {"slope", t.rating->slope}, {"overall", t.rating->overall}, {"grade", t.rating->grade},
+                   {"t_start", t.rating->t_start}, {"t_end", t.rating->t_end}, {"step", t.rating->step},
+                   {"max_shift", t.rating->max_shift}};
   if (!t.not_rated.empty()) j["not_rated"] = t.not_rated;
+  if (t.sprague_geers)
+    j["sprague_geers"] = {{"M", t.sprague_geers->magnitude}, {"P", t.sprague_geers->phase}, {"C", t.sprague_geers->combined}};
+  if (!t.sg_not_rated.empty()) j["sg_not_rated"] = t.sg_not_rated;
+  if (t.peak)
+    j["peak"] = {{"test", t.peak->test}, {"test_time", t.peak->test_time}, {"sim", t.peak->sim}, {"sim_time", t.peak->sim_time}};
+  j["corridor_deviation"] = optional_number(t.corridor_deviation);
+  j["thresholds"] = to_json(t.thresholds);
+  j["checks"] = json::array();
+  for (const ValidationCheck& c : t.checks) j["checks"].push_back(to_json(c));
+  j["verdict"] = t.verdict;
   return j;
 }
 
@@ -401,14 +448,33 @@ TestOverlay overlay_from_json(const json& j) {
   t.sim_channel = j.at("sim_channel");
   t.test_channel = j.at("test_channel");
   t.source = j.at("source");
+  t.source_sha256 = j.value("source_sha256", std::string());
   t.unit = j.at("unit");
   t.time = j.at("time").get<std::vector<double>>();
   t.values = j.at("values").get<std::vector<double>>();
   if (j.contains("rating")) {
     const json& r = j.at("rating");
-    t.rating = CorrelationRating{r.at("corridor"), r.at("phase"), r.at("magnitude"), r.at("slope"), r.at("overall"), r.at("grade")};
+    t.rating = CorrelationRating{r.at("corridor"), r.at("phase"), r.at("magnitude"), r.at("slope"), r.at("overall"),
+                                 r.at("grade"), r.value("t_start", 0.0), r.value("t_end", 0.0), r.value("step", 0.0),
+                                 r.value("max_shift", 0.0)};
   }
   t.not_rated = j.value("not_rated", std::string());
+  if (j.contains("sprague_geers")) {
+    const json& s = j.at("sprague_geers");
+    t.sprague_geers = SpragueGeers{s.at("M"), s.at("P"), s.at("C")};
+  }
+  t.sg_not_rated = j.value("sg_not_rated", std::string());
+  if (j.contains("peak")) {
+    const json& p = j.at("peak");
+    t.peak = PeakComparison{p.at("test"), p.at("test_time"), p.at("sim"), p.at("sim_time")};
+  }
+  t.corridor_deviation = number_or_empty(j, "corridor_deviation");
+  // A recording written before the validation metrics keeps ISO/TS 18571's rating and no thresholds.
+  if (j.contains("thresholds")) t.thresholds = thresholds_from_json(j.at("thresholds"));
+  else t.thresholds = ValidationThresholds{std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt,
+                                           std::nullopt, std::nullopt};
+  for (const json& c : j.value("checks", json::array())) t.checks.push_back(check_from_json(c));
+  t.verdict = j.value("verdict", std::string("reported"));
   return t;
 }
 

@@ -232,6 +232,12 @@ CorrelationRating iso18571_rating_uniform(std::span<const double> reference, std
   for (const auto& [name, value] : parts)
     if (!std::isfinite(value)) throw Iso18571NotRated(std::string(name) + " is not a finite number");
   r.grade = iso18571_grade(r.overall);
+  // Provenance: the grid as given (from 0 here; iso18571_rating places it) and the shift bound
+  // the phase search used (the same floor as phase_shift's).
+  r.t_start = 0.0;
+  r.t_end = static_cast<double>(t.size() - 1) * dt;
+  r.step = dt;
+  r.max_shift = std::floor(static_cast<double>(t.size()) * o.max_shift) * dt;
   return r;
 }
 
@@ -263,7 +269,10 @@ CorrelationRating iso18571_rating(std::span<const double> reference_time, std::s
   const double scale = power_of_two_scale(reference, comparison);
   const std::vector<double> t = resample_linear(reference_time, scaled(reference, scale), grid);
   const std::vector<double> c = resample_linear(comparison_time, scaled(comparison, scale), grid);
-  return iso18571_rating_uniform(t, c, dt, o);
+  CorrelationRating r = iso18571_rating_uniform(t, c, dt, o);
+  r.t_start = grid.front();
+  r.t_end = grid.back();
+  return r;
 }
 
 }  // namespace sim

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "sim/core/sha256.h"
 #include "sim/core/units.h"
 #include "sim/testdata/overlay.h"
 
@@ -51,9 +52,12 @@ void check_test_mapping(const TestData& data, std::span<const TestChannelMap> ma
 void add_test_overlays(const TestData& data, std::span<const TestChannelMap> map, Recording& rec) {
   check_test_mapping(data, map, rec);
   const std::string file = std::filesystem::path(data.source).filename().string();
+  const std::string hash = sha256_of_file(data.source);
   for (const TestChannelMap& m : map) {
     rec.test_data.push_back(make_overlay(*data.find(m.test), m.sim, rec.time, std::nullopt));
     rec.test_data.back().source = file;
+    rec.test_data.back().thresholds = m.thresholds;
+    rec.test_data.back().source_sha256 = hash;
   }
 }
 

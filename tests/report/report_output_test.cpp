@@ -82,7 +82,7 @@ TEST_F(ReportOutput, WritesEveryFile) {
 TEST_F(ReportOutput, PdfHasTheSections) {
   const std::string& t = with_test_->pdf_text;
   for (const char* s : {"Summary", "Run manifest", "Crash pulse", "Frames", "Injury and load criteria", "Time histories",
-                        "Seat results", "Correlation with the test (ISO/TS 18571)", "Deck hash (SHA-256)",
+                        "Seat results", "Comparison with the test", "Deck hash (SHA-256)",
                         "Energy balance error", "Occupant center", "Lumbar compressive load", "FAIL",
                         "Support reactions", "Time [ms]",
                         "Acceleration [g]", "Force [kN]", "14 CFR 25.562(b)(2) minimum", "R = 0.894, good", "Page 1 of"})
@@ -217,7 +217,7 @@ TEST_F(ReportOutput, TestDataBringTheIsoTable) {
   EXPECT_NE(with_test_->html.find("excellent"), std::string::npos);
   EXPECT_EQ(without_test_->html.find("<section id=\"correlation\">"), std::string::npos);
   EXPECT_EQ(without_test_->html.find("18571 ratings"), std::string::npos);
-  EXPECT_EQ(without_test_->pdf_text.find("Correlation with the test"), std::string::npos);
+  EXPECT_EQ(without_test_->pdf_text.find("Comparison with the test"), std::string::npos);
   // The rating is in the legend of the overlaid plot.
   const std::string head = read_file(with_test_->dir / "report_assets" / "head_accel_center.svg");
   EXPECT_NE(head.find("test 11HEAD0000H3ACXA (R = 0.894, good)"), std::string::npos);

@@ -257,3 +257,24 @@ TEST(RateOverlays, AnUnratableOverlayIsNotRatedWithItsReason) {
 
 }  // namespace
 }  // namespace sim
+
+namespace sim {
+namespace {
+
+// Provenance: the rating says over which interval, at which step and with which largest shift it
+// was formed. The pulse's 1,000 samples at 0.1 ms rated against a comparison from 5 ms on: the
+// shared interval is [5, 99.9] ms, 950 points at the reference's step; ε_P·N = 190 samples.
+TEST(Iso18571, TheRatingSaysHowItWasFormed) {
+  const Curves ref = pulse();
+  Curves cmp = pulse(0.001);
+  cmp.t.erase(cmp.t.begin(), cmp.t.begin() + 50);
+  cmp.a.erase(cmp.a.begin(), cmp.a.begin() + 50);
+  const CorrelationRating r = iso18571_rating(ref.t, ref.a, cmp.t, cmp.a);
+  EXPECT_DOUBLE_EQ(r.t_start, 0.005);
+  EXPECT_NEAR(r.t_end, 0.0999, 1e-12);
+  EXPECT_DOUBLE_EQ(r.step, 1e-4);
+  EXPECT_NEAR(r.max_shift, 190 * 1e-4, 1e-15);
+}
+
+}  // namespace
+}  // namespace sim
