@@ -1,6 +1,6 @@
 # The solver side. Nothing here includes a render/ or report/ header; only sim/deck includes YAML.
 # deck (YAML parser) -> spec (plain structs, SI) -> solver (model, state, step) -> core::Recording.
-seatsim_module(seatsim_core       core       DEPS Eigen3::Eigen)
+seatsim_module(seatsim_core       core       DEPS Eigen3::Eigen OpenSSL::Crypto)
 seatsim_module(seatsim_spec       spec       DEPS seatsim_core)
 seatsim_module(seatsim_multibody  multibody  DEPS seatsim_core)
 seatsim_module(seatsim_fe         fe         DEPS seatsim_core)

@@ -6,6 +6,7 @@
 
 #include <regex>
 
+#include "sim/core/sha256.h"
 #include "tests/app/cli_runner.h"
 
 namespace {
@@ -122,6 +123,39 @@ TEST(ReportTest, AMappingThatDoesNotFitIsRefusedAndTheRunIsLeftAsItWas) {
                                             "--map", (dir / "typo.yaml").string()}, 60.0);
   EXPECT_EQ(t.exit_code, 2);
   EXPECT_TRUE(std::regex_search(t.err, std::regex(R"(typo\.yaml:1:\d+: .*channel)"))) << t.err;
+}
+
+// The validation metrics, thresholds from the deck, provenance (the test file's SHA-256, how
+// each rating was formed) in summary.json, junit.xml and the report (issue 18 items 4 and 5).
+TEST(ReportTest, TheComparisonCarriesItsMetricsVerdictsAndProvenance) {
+  const fs::path dir = make_case("metrics", false);
+  write_text(dir / "deck.yaml", read_text(dir / "deck.yaml") +
+                                    "test_data:\n  - file: test.csv\n    validation: {min_rating: 0, max_peak_time_difference: 1 s, "
+                                    "corridor: 1000 %}\n    channels:\n" + kMapping);
+  const cli_test::Result r = run_case(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = summary(dir);
+  const std::string hash = sim::sha256_of_file(dir / "test.csv");
+  ASSERT_EQ(s["correlation"].size(), 2u);
+  for (const nlohmann::json& c : s["correlation"]) {
+    EXPECT_EQ(c["source_sha256"], hash);
+    for (const char* k : {"Z", "EP", "EM", "ES", "R", "grade", "t_start_s", "t_end_s", "step_s", "max_shift_s"})
+      EXPECT_TRUE(c["rating"].contains(k)) << k;
+    EXPECT_DOUBLE_EQ(c["rating"]["step_s"].get<double>(), 1e-4);  // the overlay's step: the run's channel interval
+    for (const char* k : {"M", "P", "C"}) EXPECT_TRUE(c["sprague_geers"][k].is_number()) << k;
+    EXPECT_EQ(c["thresholds"]["min_rating"], 0.0);
+    EXPECT_EQ(c["thresholds"]["max_sg_phase"], 0.4);  // the default stays
+    EXPECT_DOUBLE_EQ(c["thresholds"]["corridor"].get<double>(), 10.0);
+    ASSERT_EQ(c["checks"].size(), 5u);  // R, SG M, SG P, peak time, corridor
+    EXPECT_EQ(c["checks"][0]["status"], "pass");  // R > 0
+  }
+  EXPECT_TRUE(s["validation"]["verdict"] == "pass" || s["validation"]["verdict"] == "fail");
+  const std::string junit = read_text(dir / "out" / "junit.xml");
+  EXPECT_NE(junit.find("<testsuite name=\"validation\" tests=\"10\""), std::string::npos) << junit;
+  EXPECT_NE(junit.find("classname=\"seatsim.validation.belt.lap.lap.force\" name=\"SG P\""), std::string::npos);
+  const std::string html = read_text(dir / "out" / "report.html");
+  EXPECT_NE(html.find(hash), std::string::npos);
+  EXPECT_NE(html.find("Validation metrics and verdict per channel"), std::string::npos);
 }
 
 }  // namespace
