@@ -66,7 +66,7 @@ Table validation_table(const sim::Recording& rec, sim::UnitSystem units) {
   Table t;
   t.caption = "Validation metrics and verdict per channel";
   t.header = {"Simulation channel", "SG M", "SG P", "SG C", "Peak test / sim", "Peak diff.", "Peak time diff.", "Corridor dev.", "Verdict"};
-  t.widths = {1.9, 0.55, 0.55, 0.55, 1.5, 0.7, 0.8, 0.75, 0.85};
+  t.widths = {1.7, 0.65, 0.6, 0.6, 1.5, 0.7, 0.8, 0.75, 0.85};
   t.numeric = {false, true, true, true, true, true, true, true, false};
   for (const sim::TestOverlay& o : rec.test_data) {
     const std::optional<sim::SpragueGeers>& sg = o.sprague_geers;
