@@ -69,11 +69,24 @@ class Evaluator {
     return *dt_;
   }
 
-  // role -> values × sign, filtered at `cfc` (default: the role's class) unless already filtered.
-  Signal prepared(const ChannelRole& r, std::optional<Cfc> cfc = std::nullopt) {
+  // The recorded channel of that name (the last, as recorded), or nullptr.
+  const Channel* recorded(const std::string& name) const {
     const Channel* c = nullptr;
     for (const Channel& ch : channels_)
-      if (ch.name == r.channel) c = &ch;
+      if (ch.name == name) c = &ch;
+    return c;
+  }
+
+  // The raw samples of a mapped channel recorded with the time base; empty otherwise (a contact
+  // or tension channel that only says when something happened, read as recorded).
+  std::vector<double> raw(const ChannelRole& r) const {
+    const Channel* c = recorded(r.channel);
+    return c && c->values.size() == time_.size() ? c->values : std::vector<double>{};
+  }
+
+  // role -> values × sign, filtered at `cfc` (default: the role's class) unless already filtered.
+  Signal prepared(const ChannelRole& r, std::optional<Cfc> cfc = std::nullopt) {
+    const Channel* c = recorded(r.channel);
     if (!c) throw std::invalid_argument("criteria: mapped channel '" + r.channel + "' is not recorded");
     if (c->values.size() != time_.size())
       throw std::invalid_argument("criteria: channel '" + r.channel + "' has " + std::to_string(c->values.size()) +
@@ -137,21 +150,22 @@ class Evaluator {
   }
 
   // HIC with an unlimited window. Under a rule that asks for it (Regulation::hic_over_head_contact),
-  // where the head's contacts are mapped and the head touches something, over the interval it touches (first to last sample with a contact force): 14 CFR
-  // 25.562(c)(5) asks for HIC "where head contact ... can occur", computed over the contact (AC
-  // 25.562-1B). A head that touches nothing, or whose contacts are not mapped: the whole record.
+  // where the head's contacts are mapped and the head touches something, over the interval it
+  // touches (first to last sample with a contact force): 14 CFR 25.562(c)(5) asks for HIC "where
+  // head contact ... can occur", computed over the contact (AC 25.562-1B). A head that touches
+  // nothing, or whose contacts are not mapped: the whole record.
   void head_hic(const std::string& occ, const Signal& a) {
     const std::vector<const ChannelRole*> contacts =
         regulation_.hic_over_head_contact ? roles(occ, Body::Head, Kind::Force) : std::vector<const ChannelRole*>{};
     std::optional<size_t> first, last;
-    for (const ChannelRole* r : contacts)
-      for (const Channel& ch : channels_)
-        if (ch.name == r->channel && ch.values.size() == time_.size())
-          for (size_t i = 0; i < ch.values.size(); ++i)
-            if (ch.values[i] > 0.0) {
-              if (!first || i < *first) first = i;
-              if (!last || i > *last) last = i;
-            }
+    for (const ChannelRole* r : contacts) {
+      const std::vector<double> force = raw(*r);
+      for (size_t i = 0; i < force.size(); ++i)
+        if (force[i] > 0.0) {
+          first = std::min(first.value_or(i), i);
+          last = std::max(last.value_or(i), i);
+        }
+    }
     if (!first) {
       add(occ, "hic", contacts.empty() ? "HIC (unlimited window)" : "HIC (unlimited window; no head contact)",
           hic(time_, a.values, kUnlimitedWindow), "1", a.channel);
@@ -300,14 +314,14 @@ class Evaluator {
     for (const ChannelRole* r : roles(occ, body, Kind::Position)) {
       const Signal s = prepared(*r);
       const std::vector<double> tension = unfiltered_tension(occ, body, r->instance);
-      WindowResult w{s.values.empty() ? 0.0 : s.values.front(), time_.empty() ? 0.0 : time_.front(), 0.0};
+      const double t0 = time_.empty() ? 0.0 : time_.front();
+      WindowResult w{s.values.empty() ? 0.0 : s.values.front(), t0, t0};
       bool loaded = false;
       for (size_t i = 0; i < s.values.size(); ++i) {
         if (!tension.empty() && !(tension[i] > 0.0)) continue;
         if (!loaded || s.values[i] < w.value) w = {s.values[i], time_[i], time_[i]};
         loaded = true;
       }
-      w.t_end = w.t_start;
       if (!worst || w.value < worst->value) worst = w, channel = s.channel;
     }
     // No limit here: the requirement judges it (judge_requirements.h: a slide past the zone's edge in
@@ -319,9 +333,7 @@ class Evaluator {
   // no force channel is mapped for it.
   std::vector<double> unfiltered_tension(const std::string& occ, Body body, const std::string& instance) {
     for (const ChannelRole* r : roles(occ, body, Kind::Force))
-      if (r->instance == instance)
-        for (const Channel& ch : channels_)
-          if (ch.name == r->channel && ch.values.size() == time_.size()) return ch.values;
+      if (r->instance == instance) return raw(*r);
     return {};
   }
 
