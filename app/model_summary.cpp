@@ -19,14 +19,41 @@ std::string shown(double si, sim::Quantity q, sim::UnitSystem units, int precisi
   return s.str();
 }
 
+// A vector in the deck's default unit of q, e.g. "[1, 0, 0] rad/s".
+std::string shown(const Eigen::Vector3d& si, sim::Quantity q, sim::UnitSystem units) {
+  const sim::QuantityInfo& info = sim::quantity_info(q);
+  std::ostringstream s;
+  s.precision(4);
+  const double f = sim::default_factor(q, units);
+  s << "[" << si.x() / f << ", " << si.y() / f << ", " << si.z() / f << "] "
+    << (units == sim::UnitSystem::SI ? info.si_unit : info.english_unit);
+  return s.str();
+}
+
+// The occupant's initial motion relative to the sled, where the deck gives one.
+void summarise_initial_motion(std::ostringstream& out, const sim::OccupantSpec& o, sim::UnitSystem units) {
+  if (o.v_SP.norm() > 0.0) out << "    initial velocity " << shown(o.v_SP, sim::Quantity::Velocity, units) << " in S\n";
+  if (o.w_SP.norm() > 0.0)
+    out << "    initial angular velocity " << shown(o.w_SP, sim::Quantity::AngularVelocity, units) << " in S\n";
+  for (const sim::SegmentSpec& s : o.model.segments) {
+    const auto it = s.joint ? o.joint_rates.find(s.joint->name) : o.joint_rates.end();
+    if (it == o.joint_rates.end()) continue;
+    const bool one = s.joint->type == "hinge" || s.joint->type == "arc_beam";
+    out << "    initial rate of " << it->first << " "
+        << (one ? shown(it->second.x(), sim::Quantity::AngularVelocity, units)
+                : shown(it->second, sim::Quantity::AngularVelocity, units) + " in " + s.name + "'s axes")
+        << "\n";
+  }
+}
+
 void summarise_pulse(std::ostringstream& out, const sim::DeckSpec& d) {
   const sim::PulseSpec& p = d.pulse;
   out << "pulse:\n";
   out << "  attitude      yaw " << p.yaw / sim::kDegree << " deg, pitch " << p.pitch / sim::kDegree << " deg, roll "
       << p.roll / sim::kDegree << " deg\n";
-  out << "  initial velocity  [" << shown(p.v0_S.x(), sim::Quantity::Velocity, d.units) << ", "
-      << shown(p.v0_S.y(), sim::Quantity::Velocity, d.units) << ", " << shown(p.v0_S.z(), sim::Quantity::Velocity, d.units)
-      << "]\n";
+  out << "  initial velocity  " << shown(p.v0_S, sim::Quantity::Velocity, d.units) << "\n";
+  out << "  attitude rate     " << shown(p.attitude_rate0, sim::Quantity::AngularVelocity, d.units)
+      << " (yaw, pitch, roll rates; everything on the sled turns with it)\n";
   if (p.standard) out << "  standard      " << *p.standard << "\n";
   for (const auto& [axis, table] : p.acceleration) {
     double peak = 0.0, t_peak = 0.0;
@@ -69,6 +96,7 @@ std::string model_summary(const sim::DeckSpec& d) {
         << shown(o.model.total_mass(), sim::Quantity::Mass, sim::UnitSystem::SI) << " (weight "
         << shown(o.model.total_mass() * d.gravity, sim::Quantity::Force, d.units) << ")" << (assumed ? ", some data assumed" : "")
         << "\n";
+    summarise_initial_motion(out, o, d.units);
   }
   if (d.seat.type == "rigid") {
     out << "seat:    rigid, " << d.seat.places.size() << " place(s)\n";

@@ -391,7 +391,13 @@ const Schema& posture_schema() {
           vec3("orientation", Q::Angle, "Yaw, pitch, roll of the root segment in S.").def("[0, 0, 0]"),
           dict_of("joints", Kind::Any, Q::Angle, "Joint angles by joint name, relative to the stored posture: an "
                   "angle for a hinge, [φ, θ, ψ] (intrinsic x-y′-z″) for 3-DOF joints."),
-          vec3("velocity", Q::Velocity, "Initial velocity relative to the sled, in S.").def("[0, 0, 0]"),
+          vec3("velocity", Q::Velocity, "Initial velocity of the root segment's origin relative to the sled, in S "
+               "(the sled's own motion, its rotation included, is added).").def("[0, 0, 0]"),
+          vec3("angular_velocity", Q::AngularVelocity, "Initial angular velocity of the root segment relative to "
+               "the sled, in S (the sled's attitude rate is added).").def("[0, 0, 0]"),
+          dict_of("joint_rates", Kind::Any, Q::AngularVelocity, "Initial joint rates by joint name: a rate for a "
+                  "hinge or an arc beam's bending; for 3-DOF joints [ωx, ωy, ωz], the child segment's angular "
+                  "velocity relative to its parent in the child's segment axes. Given at t = 0 after any seating."),
       }};
   return s;
 }

@@ -170,21 +170,26 @@ SegmentSpec read_segment(const Value& v, const std::vector<SegmentSpec>& earlier
   return s;
 }
 
-// A stored posture's joint angles: a hinge and an arc beam (its bending) take one angle, 3-DOF
-// joints [φ, θ, ψ].
-Eigen::Vector3d joint_angles(const Value& v, const JointSpec& joint) {
+// A joint's angles or rates (quantity q): a hinge and an arc beam (its bending) take one value,
+// 3-DOF joints three (`three`, e.g. "[φ, θ, ψ]"); a fixed joint takes none.
+Eigen::Vector3d joint_values(const Value& v, const JointSpec& joint, sim::Quantity q, const std::string& what,
+                             const std::string& three) {
   const YAML::Node& n = v.node();
   const bool one = joint.type == "hinge" || joint.type == "arc_beam";
-  const bool three = joint.type == "ball" || joint.type == "cardan" || joint.type == "flexion_torsion";
-  if (!one && !three) v.fail("joint '" + joint.name + "' (" + joint.type + ") takes no angles");
+  const bool three_dof = joint.type == "ball" || joint.type == "cardan" || joint.type == "flexion_torsion";
+  if (!one && !three_dof) v.fail("joint '" + joint.name + "' (" + joint.type + ") takes no " + what + "s");
   if (one) {
     if (!n.IsScalar())
-      v.fail(joint.type + " '" + joint.name + "' takes one angle, found " + (n.IsSequence() ? "a list" : "a mapping"));
-    return {v.child_quantity(n, sim::Quantity::Angle), 0.0, 0.0};
+      v.fail(joint.type + " '" + joint.name + "' takes one " + what + ", found " + (n.IsSequence() ? "a list" : "a mapping"));
+    return {v.child_quantity(n, q), 0.0, 0.0};
   }
-  if (!n.IsSequence() || n.size() != 3) v.fail("joint '" + joint.name + "' takes [φ, θ, ψ]");
-  return {v.child_quantity(n[0], sim::Quantity::Angle), v.child_quantity(n[1], sim::Quantity::Angle),
-          v.child_quantity(n[2], sim::Quantity::Angle)};
+  if (!n.IsSequence() || n.size() != 3) v.fail("joint '" + joint.name + "' takes " + three);
+  return {v.child_quantity(n[0], q), v.child_quantity(n[1], q), v.child_quantity(n[2], q)};
+}
+
+// A stored posture's or the deck's joint angles: one angle, or [φ, θ, ψ] for 3-DOF joints.
+Eigen::Vector3d joint_angles(const Value& v, const JointSpec& joint) {
+  return joint_values(v, joint, sim::Quantity::Angle, "angle", "[φ, θ, ψ]");
 }
 
 const JointSpec* find_joint(const OccupantModelSpec& m, const std::string& name) {
@@ -335,6 +340,13 @@ OccupantSpec read_occupant(const Value& v, const LoadOptions& options, LoadConte
     const JointSpec* j = find_joint(o.model, joint);
     if (!j) angles.fail("occupant model '" + o.model.name + "' has no joint '" + joint + "' (joints: " + joint_names(o.model) + ")");
     o.joint_angles[joint] = joint_angles(angles, *j);
+  }
+  o.w_SP = pos["angular_velocity"].vec3();
+  for (const auto& [joint, rates] : pos["joint_rates"].entries()) {
+    const JointSpec* j = find_joint(o.model, joint);
+    if (!j) rates.fail("occupant model '" + o.model.name + "' has no joint '" + joint + "' (joints: " + joint_names(o.model) + ")");
+    if (j->resistance.model == "locked") rates.fail("joint '" + joint + "' is locked: it takes no rate");
+    o.joint_rates[joint] = joint_values(rates, *j, sim::Quantity::AngularVelocity, "rate", "[ωx, ωy, ωz]");
   }
   const Value seating = v["seating"];
   o.seating = seating["method"].choice();

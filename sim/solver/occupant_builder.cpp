@@ -8,6 +8,7 @@
 #include "sim/multibody/configuration.h"
 #include "sim/multibody/kinematics.h"
 #include "sim/pulse/attitude.h"
+#include "sim/solver/initial_velocity.h"
 
 namespace sim::solver {
 namespace {
@@ -269,7 +270,6 @@ void initial_configuration(const Model& m, mb::VecX& q, mb::VecX& v) {
     const Mat3 R_WB = sled.R_WS * R_SB;
     const Vec3 p_WB = sled.p_WSo_W + sled.R_WS * p_SB;
     double* q_root = q.data() + tree.body_q_adr[root];
-    const Vec3 v_W = sled.v_WSo_W + sled.R_WS * spec.v_SP;
     try {
       if (std::holds_alternative<mb::JointPlanar>(tree.body_joint[root])) {
         const mb::Transform& X_WP = tree.body_X_tree[root];
@@ -277,21 +277,10 @@ void initial_configuration(const Model& m, mb::VecX& q, mb::VecX& v) {
       } else {
         mb::free_joint_set_pose(q_root, R_WB, p_WB);
       }
-      set_root_velocity(m, static_cast<int>(o), R_WB, v_W, v);
+      set_initial_velocity(m, static_cast<int>(o), R_WB, p_WB, q, v);
     } catch (const std::invalid_argument& e) {
       throw InputError({m.deck_path}, "occupants[" + std::to_string(o) + "]", e.what());
     }
-  }
-}
-
-void set_root_velocity(const Model& m, int occupant, const Mat3& R_WB, const Vec3& v_W, mb::VecX& v) {
-  const int root = m.occupants[static_cast<size_t>(occupant)].first_body;
-  double* v_root = v.data() + m.tree.body_v_adr[root];
-  if (std::holds_alternative<mb::JointPlanar>(m.tree.body_joint[root])) {
-    const Mat3& R_WP = m.tree.body_X_tree[root].R();
-    mb::planar_joint_set_velocity(v_root, R_WP.transpose() * R_WB, Vec3::Zero(), R_WP.transpose() * v_W);
-  } else {
-    mb::free_joint_set_velocity(v_root, R_WB, Vec3::Zero(), v_W);
   }
 }
 

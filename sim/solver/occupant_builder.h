@@ -16,13 +16,8 @@ namespace sim::solver {
 void add_occupant(const OccupantSpec& spec, int index, const std::string& deck_file, Model& m);
 
 // The initial (q, v) of every occupant: posture, deck joint angles and position in the sled at
-// t = 0, moving with the sled.
+// t = 0, moving with the sled (initial_velocity.h).
 void initial_configuration(const Model& m, mb::VecX& q, mb::VecX& v);
-
-// Sets the root joint's velocity in v (nv) for the root's orientation R_WB and its origin's
-// velocity v_W [m/s], not turning: a free root, or a planar one (throws std::invalid_argument if
-// v_W leaves its plane).
-void set_root_velocity(const Model& m, int occupant, const mb::Mat3& R_WB, const mb::Vec3& v_W, mb::VecX& v);
 
 // Joint resistances of every occupant; the SOM-TA hold torques are sized at configuration q.
 void add_joint_resistances(const mb::VecX& q, Model& m);

@@ -9,8 +9,8 @@
 #include "sim/multibody/integrator.h"
 #include "sim/multibody/kinematics.h"
 #include "sim/solver/dynamics.h"
+#include "sim/solver/initial_velocity.h"
 #include "sim/solver/last_evaluation.h"
-#include "sim/solver/occupant_builder.h"
 
 namespace sim::solver {
 namespace {
@@ -51,19 +51,12 @@ double residual_speed(const Model& m, const State& s) {
   return v;
 }
 
-// Every root moves with the sled (and its deck velocity relative to it) at t = 0.
+// Every occupant rides on the sled at t = 0, with the deck's relative velocities on top: the
+// settled posture, the deck's motion.
 void give_sled_velocity(const Model& m, State& s) {
-  const pulse::SledKinematics sled = m.pulse.at(0.0);
   for (size_t o = 0; o < m.occupants.size(); ++o) {
     const int root = m.occupants[o].first_body;
-    set_root_velocity(m, static_cast<int>(o), s.data.X_WB[root].R(), sled.v_WSo_W + sled.R_WS * m.occupant_specs[o].v_SP,
-                      s.mb.v);
-  }
-  // Relative joint motion is zero once settled.
-  for (size_t o = 0; o < m.occupants.size(); ++o) {
-    const OccupantModel& occ = m.occupants[o];
-    for (int b = occ.first_body + 1; b < occ.first_body + occ.nbody; ++b)
-      s.mb.v.segment(m.tree.body_v_adr[b], m.tree.body_nv[b]).setZero();
+    set_initial_velocity(m, static_cast<int>(o), s.data.X_WB[root].R(), s.data.X_WB[root].p(), s.mb.q, s.mb.v);
   }
 }
 

@@ -187,7 +187,11 @@ struct OccupantSpec {
   Eigen::Vector3d orientation{0, 0, 0};  // root yaw, pitch, roll in S, rad
   std::string posture;               // reference | initial
   std::map<std::string, Eigen::Vector3d> joint_angles;  // rad; a hinge's angle in x
-  Eigen::Vector3d v_SP{0, 0, 0};     // initial velocity relative to the sled, m/s
+  Eigen::Vector3d v_SP{0, 0, 0};     // initial velocity of the root origin relative to the sled, in S, m/s
+  Eigen::Vector3d w_SP{0, 0, 0};     // initial angular velocity of the root relative to the sled, in S, rad/s
+  // Initial joint rates by joint name, rad/s: a hinge's or arc beam's angle rate in x; for 3-DOF
+  // joints the child segment's angular velocity relative to its parent, in the child's segment axes.
+  std::map<std::string, Eigen::Vector3d> joint_rates;
   std::string seating = "settle";
   double seating_duration = 1.0;     // s
   double seating_residual_speed = 0.002;  // m/s
