@@ -1,4 +1,4 @@
-// seatsim criteria FILE [--regulation NAME] [--json] [--fail-on-criteria]
+// seatsim criteria FILE [--regulation NAME] [--units SI|English] [--json] [--fail-on-criteria]
 // Injury and load criteria straight from a CSV or ISO-MME test file, without a simulation.
 #include <algorithm>
 #include <iostream>
@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "app/criteria_table.h"
 #include "sim/core/error.h"
-#include "sim/criteria/criteria_table.h"
 #include "sim/criteria/regulation.h"
 #include "sim/testdata/test_criteria.h"
 
@@ -21,6 +21,7 @@ struct CriteriaOptions {
   std::string regulation = "none";
   bool json = false;
   bool fail_on_criteria = false;
+  std::string units = "SI";
 };
 
 nlohmann::json to_json(const std::vector<sim::CriterionResult>& results, const sim::TestData& data,
@@ -43,6 +44,27 @@ nlohmann::json to_json(const std::vector<sim::CriterionResult>& results, const s
   return out;
 }
 
+// What was read and what each channel was taken for, so a file that yields no criterion shows
+// why: "24NECKUP00P2MOZP  Neck Upper Moment Z  N*m, 6000 samples  → upper_neck moment z of 24 (...)".
+std::string channels_read(const sim::TestData& data) {
+  const sim::CriteriaMapping mapping = sim::infer_mapping(data);
+  std::ostringstream out;
+  out << "read " << data.signals.size() << " channel(s):\n";
+  for (const sim::TestSignal& s : data.signals) {
+    out << "  " << s.name << (s.description.empty() ? "" : "  " + s.description) << "  " << s.unit << ", "
+        << s.values.size() << " samples";
+    const auto role = std::find_if(mapping.roles.begin(), mapping.roles.end(),
+                                   [&](const sim::ChannelRole& r) { return r.channel == s.name; });
+    if (role == mapping.roles.end())
+      out << "  (not a criteria input)";
+    else
+      out << "  -> " << sim::body_name(role->body) << " " << sim::kind_name(role->kind) << " " << sim::axis_name(role->axis)
+          << " of " << occupant_label(role->occupant);
+    out << "\n";
+  }
+  return out.str();
+}
+
 int run_criteria(const CriteriaOptions& o) {
   const sim::Regulation& regulation = sim::find_regulation(o.regulation);
   const sim::TestData data = sim::read_test_data(o.file);
@@ -56,9 +78,11 @@ int run_criteria(const CriteriaOptions& o) {
     text << data.source << " — " << regulation.title << "\n";
     for (const std::string& note : data.notes) text << "note: " << note << "\n";
     if (results.empty())
-      text << "no criterion can be computed from the recognised channels\n";
+      text << channels_read(data)
+           << "no criterion can be computed from them: each needs its whole set of inputs (HIC the head's x, y and z "
+              "accelerations, Nij the upper neck's Fz and My, the lumbar load its Fz, ...; docs/criteria.md)\n";
     else
-      text << sim::format_criteria_table(results);
+      text << format_criteria_table(results, o.units == "english" ? sim::UnitSystem::English : sim::UnitSystem::SI);
   }
   std::cout << text.str();
   const bool failed = std::any_of(results.begin(), results.end(), [](const auto& r) { return !r.pass(); });
@@ -76,7 +100,10 @@ void add_criteria_command(CLI::App& root, const GlobalOptions& /*global*/, int& 
                   "limits to apply: 14cfr25.562, 14cfr23.562, 14cfr27.562, 14cfr29.562, mil-s-58095a, mil-s-85510, "
                   "fmvss208, fmvss208-5th, faa-oblique-seat, somta, none")
       ->capture_default_str();
-  cmd->add_flag("--json", options->json, "print JSON instead of a table");
+  cmd->add_flag("--json", options->json, "print JSON instead of a table (SI units, times in s)");
+  cmd->add_option("--units", options->units, "display units of the table, as a deck names them: SI (g, kN, mm, ms) or english (g, lbf, in, ms)")
+      ->check(CLI::IsMember({"SI", "english"}))
+      ->capture_default_str();
   cmd->add_flag("--fail-on-criteria", options->fail_on_criteria, "exit 1 when a criterion exceeds its limit");
   cmd->callback([options, &exit_code] {
     exit_code = guarded([&] { return run_criteria(*options); });

@@ -168,12 +168,6 @@ std::string axis_label(std::string_view quantity, std::string_view si_unit, sim:
 
 std::string ms(double t) { return format_number(t * 1e3, 3) + " ms"; }
 
-std::string display_value(double value_si, std::string_view si_unit, sim::UnitSystem units, int significant) {
-  const DisplayUnit du = display_unit(si_unit, units);
-  const std::string v = format_number(value_si * du.scale, significant);
-  return du.label.empty() ? v : v + " " + du.label;
-}
-
 Cell verdict_cell(const sim::CriterionResult& c) {
   if (!c.limit) return {"reported", Style::Note};
   return c.pass() ? Cell{"pass", Style::Pass} : Cell{"FAIL", Style::Fail};

@@ -44,8 +44,6 @@ Series to_series(const Curve& c, sim::UnitSystem units, Rgb color, Dash dash, st
 // "Acceleration [g]" for a quantity ("acceleration") and SI unit.
 std::string axis_label(std::string_view quantity, std::string_view si_unit, sim::UnitSystem units);
 
-// Value with unit in display units: "41.2 g".
-std::string display_value(double value_si, std::string_view si_unit, sim::UnitSystem units, int significant = 4);
 
 // A time in s as "12.3 ms" (three significant digits), how every table shows a time.
 std::string ms(double t);

@@ -59,4 +59,10 @@ std::string format_fixed(double value, int decimals) {
   return tidy_minus(buf);
 }
 
+std::string display_value(double value_si, std::string_view si_unit, sim::UnitSystem units, int significant) {
+  const DisplayUnit du = display_unit(si_unit, units);
+  const std::string v = format_number(value_si * du.scale, significant);
+  return du.label.empty() ? v : v + " " + du.label;
+}
+
 }  // namespace report

@@ -26,4 +26,7 @@ std::string format_number(double value, int significant = 4);
 // Fixed decimals.
 std::string format_fixed(double value, int decimals);
 
+// Value with unit in display units: "41.2 g", "4.817 kN", "1007" (dimensionless).
+std::string display_value(double value_si, std::string_view si_unit, sim::UnitSystem units, int significant = 4);
+
 }  // namespace report

@@ -86,20 +86,21 @@ ordered_json structure_json(const sim::StructureResult& r) {
           {"breakable_elements", r.breakable_elements}, {"ruptures", ruptures}};
 }
 
-// "value 1.38e+09 Pa, limit 4.41e+08 Pa at t = 0.12 s; element 12, end i ...; note"
-std::string verdict_message(const sim::Verdict& v) {
+// "value 1380.0 MPa, limit 441.00 MPa at t = 120.0 ms; element 12, end i ...; note", in the
+// report's display units (g, kN or lbf, ms).
+std::string verdict_message(const sim::Verdict& v, sim::UnitSystem units) {
   std::string m = (v.requirement.empty() ? "" : v.requirement + ": ") + v.title + ": " + sim::verdict_word(v);
-  if (v.value) m += "; value " + format_number(*v.value, 5) + " " + v.unit;
-  if (v.limit) m += ", limit " + format_number(*v.limit, 5) + " " + v.unit;
-  if (v.value) m += " at t = " + format_number(v.time, 4) + " s";
+  if (v.value) m += "; value " + display_value(*v.value, v.unit, units, 5);
+  if (v.limit) m += ", limit " + display_value(*v.limit, v.unit, units, 5);
+  if (v.value) m += " at t = " + display_value(v.time, "s", units);
   if (!v.where.empty()) m += "; " + v.where;
   if (!v.note.empty()) m += "; " + v.note;
   return m;
 }
 
-// "Lap belt tension (peak) = 4817.2 N: reported (no limit)"
-std::string reported_message(const sim::CriterionResult& c) {
-  return c.label + " = " + format_number(c.value, 5) + " " + c.unit + ": reported (no limit)";
+// "Lap belt tension (peak) = 4.8172 kN: reported (no limit)", "HIC (unlimited window) = 1007.0: ..."
+std::string reported_message(const sim::CriterionResult& c, sim::UnitSystem units) {
+  return c.label + " = " + display_value(c.value, c.unit, units, 5) + ": reported (no limit)";
 }
 
 struct Suite {
@@ -126,9 +127,9 @@ struct Suite {
 
 // Every verdict as suite "requirements": a failure for a requirement not met, skipped for one
 // not assessed or reported, value, limit and unit in every message.
-Suite requirements_suite(const std::vector<sim::Verdict>& verdicts) {
+Suite requirements_suite(const std::vector<sim::Verdict>& verdicts, sim::UnitSystem units) {
   Suite s;
-  for (const sim::Verdict& v : verdicts) s.add("seatsim.requirements", v.id, verdict_message(v), v.pass);
+  for (const sim::Verdict& v : verdicts) s.add("seatsim.requirements", v.id, verdict_message(v, units), v.pass);
   return s;
 }
 
@@ -227,7 +228,8 @@ std::string junit_xml(const sim::Recording& rec) {
     suites += s.wrapped(name);
     tests += s.tests, failures += s.failures, skipped += s.skipped;
   };
-  add_suite(requirements_suite(sim::all_verdicts(rec)), "requirements");
+  const sim::UnitSystem units = rec.scene.deck_units;
+  add_suite(requirements_suite(sim::all_verdicts(rec), units), "requirements");
   // The test comparison: a case per check of every channel (a check without its metric skipped).
   Suite validation;
   for (const sim::TestOverlay& o : rec.test_data)
@@ -241,13 +243,13 @@ std::string junit_xml(const sim::Recording& rec) {
     const std::string name = owner.empty() ? "seat" : owner;
     Suite s;
     for (const sim::CriterionResult& c : rec.criteria)
-      if (c.occupant == owner && !c.limit) s.add("seatsim.criteria." + name, c.id, reported_message(c), std::nullopt);
+      if (c.occupant == owner && !c.limit) s.add("seatsim.criteria." + name, c.id, reported_message(c, units), std::nullopt);
     add_suite(s, "reported." + name);
   }
   const sim::RunFacts& f = rec.facts;
   Suite run;
   const std::string why = f.diverged ? "diverged: " + f.divergence_message : "interrupted: " + f.interruption;
-  run.add("seatsim.run", "solution_completed", f.completed() ? "completed to t = " + format_number(f.t_end, 4) + " s" : why,
+  run.add("seatsim.run", "solution_completed", f.completed() ? "completed to t = " + display_value(f.t_end, "s", units) : why,
           f.completed(), f.diverged ? "divergence" : "interrupted");
   add_suite(run, "run");
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"seatsim\" tests=\"" + std::to_string(tests) +

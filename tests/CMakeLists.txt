@@ -9,7 +9,7 @@ seatsim_test_suite(airbag     DEPS seatsim_airbag seatsim_solver seatsim_deck se
 seatsim_test_suite(pulse      DEPS seatsim_pulse)
 seatsim_test_suite(occupant   DEPS seatsim_occupant seatsim_deck)
 seatsim_test_suite(criteria   DEPS seatsim_criteria)
-seatsim_test_suite(testdata   DEPS seatsim_testdata)
+seatsim_test_suite(testdata   DEPS seatsim_testdata seatsim_report)
 seatsim_test_suite(io         DEPS seatsim_io)
 seatsim_test_suite(solver     DEPS seatsim_solver seatsim_deck seatsim_io)
 seatsim_test_suite(render     DEPS seatsim_render)

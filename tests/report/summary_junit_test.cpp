@@ -85,8 +85,9 @@ TEST(SummaryJson, OnlyWallTimeDiffersBetweenRunsOfOneDeck) {
   EXPECT_EQ(a, summary_json(report_test::make_recording({.wall_time = 10.0})));
 }
 
-// One test case per verdict, with value, limit and unit in its message; a criterion without a
-// limit is a skipped ("reported") case, never a passed one.
+// One test case per verdict, with value, limit and unit in its message, in the report's display
+// units (kN, mm, ms: issue 18 item 7); a criterion without a limit is a skipped ("reported")
+// case, never a passed one.
 TEST(JunitXml, EachVerdictATestCaseAndReportedCriteriaSkipped) {
   const sim::Recording rec = report_test::make_recording();
   const std::string xml = junit_xml(rec);
@@ -97,11 +98,11 @@ TEST(JunitXml, EachVerdictATestCaseAndReportedCriteriaSkipped) {
             std::string::npos) << xml.substr(0, 200);
   EXPECT_NE(xml.find("<testsuite name=\"requirements\" tests=\"16\" failures=\"1\""), std::string::npos);
   EXPECT_NE(xml.find("name=\"center.lumbar_load\">\n      <failure message=\"14 CFR 25.562(c)(7): Lumbar compressive "
-                     "load: fail; value 7100.0 N, limit 6672.0 N"),
+                     "load: fail; value 7.1000 kN, limit 6.6720 kN"),
             std::string::npos) << xml;
   EXPECT_NE(xml.find("<testsuite name=\"reported.center\" tests=\"1\" failures=\"0\" errors=\"0\" skipped=\"1\">"),
             std::string::npos);
-  EXPECT_NE(xml.find("name=\"head_excursion\">\n      <skipped message=\"Head excursion, forward = 0.61200 m: reported (no limit)\""),
+  EXPECT_NE(xml.find("name=\"head_excursion\">\n      <skipped message=\"Head excursion, forward = 612.00 mm: reported (no limit)\""),
             std::string::npos) << xml;
   // Well-formed XML (xmllint, from libxml2-utils).
   const auto dir = report_test::fresh_dir("junit");

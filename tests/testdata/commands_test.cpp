@@ -1,14 +1,16 @@
-// Tests app/cmd_criteria.cpp and app/cmd_correlate.cpp through CLI11 before app/main.cpp wires
+// Tests app/cmd_criteria.cpp (with its criteria_table.cpp) and app/cmd_correlate.cpp through CLI11 before app/main.cpp wires
 // them: the two command files are compiled into this test (a local stand-in for main).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <unistd.h>
 
 #include "app/cmd_correlate.cpp"  // NOLINT: compiled here on purpose
 #include "app/cmd_criteria.cpp"   // NOLINT
+#include "app/criteria_table.cpp"  // NOLINT
 #include "app/guarded.cpp"        // NOLINT
 
 namespace {
@@ -176,6 +178,38 @@ TEST(CriteriaCommand, PrintsTableWithVerdicts) {
   EXPECT_NE(r.out.find("hic15"), std::string::npos);
   const CommandRun f = run({"criteria", kDir + "sled/sled.mme", "--regulation", "25.562", "--fail-on-criteria"});
   EXPECT_EQ(f.exit_code, 1);
+}
+
+// The table prints what the report prints (issue 18 item 7): g, kN or lbf, times in ms, and the
+// occupant of an ISO-MME code named as one.
+TEST(CriteriaCommand, PrintsTheReportsDisplayUnitsAndNamesTheOccupant) {
+  const CommandRun si = run({"criteria", kDir + "sled/sled.mme", "--regulation", "14cfr25.562"});
+  ASSERT_EQ(si.exit_code, 0) << si.err;
+  EXPECT_NE(si.out.find("at [ms]"), std::string::npos) << si.out;
+  EXPECT_NE(si.out.find("11 (test object 1, position 1)"), std::string::npos) << si.out;
+  const auto row = [](const std::string& out, const std::string& id) {
+    const size_t at = out.find("  " + id + " ");
+    return at == std::string::npos ? std::string() : out.substr(at, out.find('\n', at) - at);
+  };
+  // A 7.5 kN lumbar peak at 30 ms against 1,500 lbf; the head's 50 g peak at 20 ms.
+  const auto has = [](const std::string& text, const char* pattern) { return std::regex_search(text, std::regex(pattern)); };
+  EXPECT_TRUE(has(row(si.out, "lumbar_load"), R"(7\.500\s+kN\s+6\.672 .* 30\.00 )")) << row(si.out, "lumbar_load");
+  EXPECT_TRUE(has(row(si.out, "head_peak"), R"(50\.00\s+g .* 20\.00 )")) << row(si.out, "head_peak");
+  EXPECT_EQ(row(si.out, "hic").find(" 1 "), std::string::npos) << "a dimensionless unit shows as '-': " << row(si.out, "hic");
+  const CommandRun english = run({"criteria", kDir + "sled/sled.mme", "--regulation", "14cfr25.562", "--units", "english"});
+  ASSERT_EQ(english.exit_code, 0) << english.err;
+  EXPECT_TRUE(has(row(english.out, "lumbar_load"), R"(1686\s+lbf\s+1500 )")) << row(english.out, "lumbar_load");
+}
+
+// The real ISO-MME channel of the reference data (an upper-neck Mz alone): no criterion, but the
+// table says what it read and what it took each channel for.
+TEST(CriteriaCommand, AFileThatYieldsNoCriterionListsWhatItRead) {
+  const CommandRun r = run({"criteria", kDir + "test.001"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("read 1 channel(s):"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("24NECKUP00P2MOZP  Neck Upper Moment Z, IDN P1.5  N*m, 6000 samples  -> upper_neck moment z of 24"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no criterion can be computed from them"), std::string::npos) << r.out;
 }
 
 TEST(CriteriaCommand, JsonOutput) {
