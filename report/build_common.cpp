@@ -82,6 +82,18 @@ void add_resultants(std::vector<Curve>& curves) {
   curves.insert(curves.begin(), out.begin(), out.end());
 }
 
+// A curve that is 0 at every sample says nothing on a plot (a belt part never loaded, a lateral
+// component of a symmetric run): it goes to the "other channels" table, where its 0 peaks show,
+// unless a test curve is overlaid on it.
+void drop_identically_zero(std::vector<Curve>& curves, const sim::Recording& rec) {
+  const auto overlaid = [&](const std::string& name) {
+    return std::any_of(rec.test_data.begin(), rec.test_data.end(), [&](const sim::TestOverlay& o) { return o.sim_channel == name; });
+  };
+  std::erase_if(curves, [&](const Curve& c) {
+    return std::all_of(c.values.begin(), c.values.end(), [](double v) { return v == 0.0; }) && !overlaid(c.name);
+  });
+}
+
 // Resultants first, then components in name order (x, y, z), then the rest by name.
 int curve_rank(const Curve& c) {
   if (ends_with(c.name, ".res")) return 0;
@@ -109,8 +121,9 @@ std::vector<Panel> collect_panels(const sim::Recording& rec) {
         if (!glob_match(name_pattern, ch.name)) continue;
         panel.curves.push_back({ch.name, ch.unit, rec.time, ch.values});
       }
-      if (panel.curves.empty()) continue;
       if (topic.add_resultant) add_resultants(panel.curves);
+      drop_identically_zero(panel.curves, rec);
+      if (panel.curves.empty()) continue;
       std::stable_sort(panel.curves.begin(), panel.curves.end(), [](const Curve& a, const Curve& b) {
         return curve_rank(a) != curve_rank(b) ? curve_rank(a) < curve_rank(b) : a.name < b.name;
       });
@@ -140,6 +153,9 @@ std::vector<const sim::Channel*> unplotted_channels(const sim::Recording& rec, c
   std::vector<const sim::Channel*> out;
   for (const sim::Channel& ch : rec.channels)
     if (!shown.count(ch.name)) out.push_back(&ch);
+  // Grouped as the channel files are: a recording read back from them lists its channels file by
+  // file, a fresh run in the order they were added; within a group the two orders agree.
+  std::stable_sort(out.begin(), out.end(), [](const sim::Channel* a, const sim::Channel* b) { return a->group < b->group; });
   return out;
 }
 

@@ -35,7 +35,7 @@ struct Panel {
 // kMaxSeriesPerPanel curves. Curves are references by value (copies); fine at report sizes.
 std::vector<Panel> collect_panels(const sim::Recording& rec);
 
-// Channels that no panel shows (listed in a table so nothing is silently dropped).
+// Channels that no panel shows (listed in a table so nothing is silently dropped), by group.
 std::vector<const sim::Channel*> unplotted_channels(const sim::Recording& rec, const std::vector<Panel>& panels);
 
 // Series of a curve in display units (time in ms).

@@ -372,7 +372,7 @@ Section time_history_section(const sim::Recording& rec, const ReportOptions& opt
   const auto rest = unplotted_channels(rec, panels);
   if (!rest.empty()) {
     Table t;
-    t.caption = "Other channels (not plotted): peaks";
+    t.caption = "Other channels (not plotted, or 0 throughout): peaks";
     t.header = {"Channel", "Group", "Minimum", "Maximum"};
     t.widths = {2.8, 1.1, 0.9, 0.9};
     t.numeric = {false, false, true, true};

@@ -46,4 +46,20 @@ Ticks nice_ticks(double data_min, double data_max, int target) {
   return t;
 }
 
+Ticks nice_ticks_holding(double data_min, double data_max, const std::vector<double>& levels, int target) {
+  for (double v : levels) data_min = std::min(data_min, v), data_max = std::max(data_max, v);
+  Ticks t = nice_ticks(data_min, data_max, target);
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const double eps = 1e-9 * t.step;
+    bool widened = false;
+    for (double v : levels) {
+      if (std::abs(v - t.hi) <= eps) data_max = v + 0.5 * t.step, widened = true;
+      if (std::abs(v - t.lo) <= eps) data_min = v - 0.5 * t.step, widened = true;
+    }
+    if (!widened) break;
+    t = nice_ticks(data_min, data_max, target);
+  }
+  return t;
+}
+
 }  // namespace report

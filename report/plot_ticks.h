@@ -17,6 +17,12 @@ struct Ticks {
 // An empty or degenerate range is widened around its value.
 Ticks nice_ticks(double data_min, double data_max, int target = 6);
 
+// nice_ticks whose range holds every one of `levels` (horizontal lines: limits, reference levels)
+// strictly inside, never on the frame: a 60 g limit above a 56 g curve would otherwise fall on the
+// top edge and vanish into it. A level on an edge widens the range by half a step on that side
+// (at most three times, since a wider range can change the step).
+Ticks nice_ticks_holding(double data_min, double data_max, const std::vector<double>& levels, int target = 6);
+
 // The smallest "nice" number >= x: 1, 2, 2.5, 5 times 10^k.
 double nice_step_at_least(double x);
 

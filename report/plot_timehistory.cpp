@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "report/plot_draw.h"
@@ -129,6 +130,15 @@ std::vector<std::pair<double, double>> thin_series(const Series& s, double x_lo,
   return out;
 }
 
+// The value of a horizontal line (a limit, a reference level): a series constant over at least
+// two points.
+std::optional<double> level_of(const Series& s) {
+  if (s.y.size() < 2 || !std::isfinite(s.y.front())) return std::nullopt;
+  for (double v : s.y)
+    if (v != s.y.front()) return std::nullopt;
+  return s.y.front();
+}
+
 void draw_plot(Canvas& canvas, double x, double y, double width, double height, const PlotSpec& plot) {
   cairo_t* cr = canvas.cr();
   Range xr, yr;
@@ -140,7 +150,10 @@ void draw_plot(Canvas& canvas, double x, double y, double width, double height, 
   if (yr.empty()) yr.lo = 0.0, yr.hi = 1.0;
   if (plot.include_zero) yr.add(0.0);
   const Ticks xt = nice_ticks(xr.lo, xr.hi, 8);
-  const Ticks yt = nice_ticks(yr.lo, yr.hi, 6);
+  std::vector<double> levels;
+  for (const Series& s : plot.series)
+    if (const std::optional<double> v = level_of(s)) levels.push_back(*v);
+  const Ticks yt = nice_ticks_holding(yr.lo, yr.hi, levels, 6);
 
   double tick_w = 0.0;
   for (const std::string& label : yt.labels) tick_w = std::max(tick_w, canvas.text_width(label, kTickSize));

@@ -14,7 +14,7 @@ seatsim_test_suite(io         DEPS seatsim_io)
 seatsim_test_suite(solver     DEPS seatsim_solver seatsim_deck seatsim_io)
 seatsim_test_suite(render     DEPS seatsim_render)
 seatsim_test_suite(report     DEPS seatsim_report)
-seatsim_test_suite(samples    DEPS seatsim_solver seatsim_deck seatsim_io)
+seatsim_test_suite(samples    DEPS seatsim_solver seatsim_deck seatsim_io seatsim_report)
 seatsim_test_suite(app        DEPS seatsim_deck)
 seatsim_test_suite(validation DEPS seatsim_validation)
 # The committed tables of docs/validation.md against fresh runs (label validation_figures): about

@@ -295,13 +295,28 @@ class Evaluator {
     add(occ, "upper_torso_strap_total", "Upper torso straps, total tension", peak_max(time_, total), "N", names);
   }
 
+  // Each lap belt once, named when there are several. A lap part that never carries load beside
+  // one that does (a three-point belt's unused lap stub next to the deck's lap belt) is left out:
+  // its 0 kN would read as a second lap belt.
   void lap_belts(const std::string& occ) {
-    const std::vector<const ChannelRole*> rs = roles(occ, Body::LapBelt, Kind::Force);
+    const std::vector<const ChannelRole*> rs = loaded_parts(roles(occ, Body::LapBelt, Kind::Force));
     for (size_t k = 0; k < rs.size(); ++k) {
       const Signal s = prepared(*rs[k]);
-      add(occ, rs.size() == 1 ? "lap_belt" : "lap_belt" + suffix(*rs[k], k), "Lap belt tension (peak)",
+      const std::string which = rs[k]->instance.empty() ? std::to_string(k + 1) : rs[k]->instance;
+      add(occ, rs.size() == 1 ? "lap_belt" : "lap_belt" + suffix(*rs[k], k),
+          rs.size() == 1 ? "Lap belt tension (peak)" : "Lap belt tension (peak), belt " + which,
           peak_max(time_, s.values), "N", s.channel);
     }
+  }
+
+  // The belt parts whose recorded tension is ever above 0; all of them when none is.
+  std::vector<const ChannelRole*> loaded_parts(const std::vector<const ChannelRole*>& parts) const {
+    std::vector<const ChannelRole*> loaded;
+    for (const ChannelRole* r : parts) {
+      const std::vector<double> tension = raw(*r);
+      if (std::any_of(tension.begin(), tension.end(), [](double f) { return f > 0.0; })) loaded.push_back(r);
+    }
+    return loaded.empty() ? parts : loaded;
   }
 
   // 25.562(c)(3), (c)(4): the worst moment of the worst belt over the event, while the belt is taut.
@@ -311,7 +326,12 @@ class Evaluator {
   void belt_position(const std::string& occ, Body body, const char* id, const char* label) {
     std::optional<WindowResult> worst;
     std::string channel;
+    const std::vector<const ChannelRole*> loaded = loaded_parts(roles(occ, body, Kind::Force));
     for (const ChannelRole* r : roles(occ, body, Kind::Position)) {
+      // A part never loaded beside a loaded one is not the belt that holds the occupant.
+      if (!loaded.empty() &&
+          std::none_of(loaded.begin(), loaded.end(), [&](const ChannelRole* f) { return f->instance == r->instance; }))
+        continue;
       const Signal s = prepared(*r);
       const std::vector<double> tension = unfiltered_tension(occ, body, r->instance);
       const double t0 = time_.empty() ? 0.0 : time_.front();

@@ -123,6 +123,42 @@ TEST(EvaluateCriteria, BeltPositionIsJudgedWhileTheBeltIsTaut) {
   EXPECT_EQ(lap.t_start, 0.0);
 }
 
+// Issue 18: a lap belt beside a three-point belt whose lap stub never carries load listed "Lap
+// belt tension (peak)" twice, once at 0 kN. The never-loaded part is left out of the tension and
+// of the position check (its margin, −0.5 m, is not the belt that holds the occupant); two
+// loaded lap belts are both kept, each named.
+TEST(EvaluateCriteria, EachLoadedLapBeltOnceAndNamed) {
+  Recording rec;
+  for (int k = 0; k <= 100; ++k) rec.time.push_back(k * 1e-3);
+  auto add = [&](const std::string& name, auto f) {
+    const size_t i = rec.add_channel(name, "x", "test", "x");
+    for (double t : rec.time) rec.channels[i].values.push_back(f(t));
+  };
+  add("lap.force", [](double t) { return 20000.0 * std::sin(kPi * t / 0.1); });
+  add("lap.margin", [](double) { return 0.01; });
+  add("stub.force", [](double) { return 0.0; });
+  add("stub.margin", [](double) { return -0.5; });
+  auto role = [](std::string ch, Kind kind, std::string inst) {
+    return ChannelRole{std::move(ch), "c", Body::LapBelt, kind, Axis::Resultant, std::move(inst), std::nullopt, true, 1.0};
+  };
+  CriteriaMapping map;
+  map.roles = {role("lap.force", Kind::Force, "lap"), role("lap.margin", Kind::Position, "lap"),
+               role("stub.force", Kind::Force, "shoulder"), role("stub.margin", Kind::Position, "shoulder")};
+  evaluate_criteria(rec, map, find_regulation("14cfr25.562"));
+  int lap_rows = 0;
+  for (const CriterionResult& c : rec.criteria) lap_rows += c.id.rfind("lap_belt", 0) == 0 && c.id != "lap_belt_on_pelvis";
+  EXPECT_EQ(lap_rows, 1);
+  EXPECT_NEAR(find(rec.criteria, "c", "lap_belt").value, 20000.0, 1e-6);
+  EXPECT_EQ(find(rec.criteria, "c", "lap_belt").label, "Lap belt tension (peak)");
+  EXPECT_NEAR(find(rec.criteria, "c", "lap_belt_on_pelvis").value, 0.01, 1e-12);
+  // Both loaded: both kept, named by their belts.
+  rec.channels[2].values.assign(rec.time.size(), 100.0);
+  evaluate_criteria(rec, map, find_regulation("14cfr25.562"));
+  EXPECT_EQ(find(rec.criteria, "c", "lap_belt_lap").label, "Lap belt tension (peak), belt lap");
+  EXPECT_NEAR(find(rec.criteria, "c", "lap_belt_shoulder").value, 100.0, 1e-9);
+  EXPECT_NEAR(find(rec.criteria, "c", "lap_belt_on_pelvis").value, -0.5, 1e-12);
+}
+
 // HIC where the head strikes structure (25.562(c)(5), AC 25.562-1B): over the contact only. The
 // head swings through 80 g for 20 ms in free flight (no contact), then strikes a seat back: 50 g
 // for 15 ms while the contact force is on. The HIC is the strike's, with its interval in the label;

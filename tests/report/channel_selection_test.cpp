@@ -71,6 +71,29 @@ TEST(CollectPanels, EveryChannelIsPlottedOrListed) {
   EXPECT_EQ(rest[0]->name, "center.head.angle.y");
 }
 
+// Issue 18: a three-point belt's never-loaded lap stub plotted as a flat 0 kN line. A channel 0
+// throughout leaves its panel for the table of other channels, where its 0 peaks show, unless a
+// test curve is overlaid on it.
+TEST(CollectPanels, AChannelZeroThroughoutIsListedNotPlotted) {
+  sim::Recording rec = report_test::make_recording();
+  const size_t stub = rec.add_channel("belt.shoulder.lap.force", "N", "belts", "force");
+  rec.channels[stub].values.assign(rec.time.size(), 0.0);
+  const auto plotted = [](const std::vector<Panel>& panels, const std::string& name) {
+    for (const Panel& p : panels)
+      for (const Curve& c : p.curves)
+        if (c.name == name) return true;
+    return false;
+  };
+  std::vector<Panel> panels = collect_panels(rec);
+  EXPECT_FALSE(plotted(panels, "belt.shoulder.lap.force"));
+  const auto rest = unplotted_channels(rec, panels);
+  EXPECT_TRUE(std::any_of(rest.begin(), rest.end(), [](const sim::Channel* c) { return c->name == "belt.shoulder.lap.force"; }));
+  sim::TestOverlay overlay;
+  overlay.sim_channel = "belt.shoulder.lap.force";
+  rec.test_data.push_back(overlay);
+  EXPECT_TRUE(plotted(collect_panels(rec), "belt.shoulder.lap.force"));
+}
+
 TEST(AxisLabel, QuantityAndDisplayUnit) {
   EXPECT_EQ(axis_label("acceleration", "m/s^2", sim::UnitSystem::SI), "Acceleration [g]");
   EXPECT_EQ(axis_label("force", "N", sim::UnitSystem::English), "Force [lbf]");

@@ -77,6 +77,25 @@ TEST(FormatNumber, SignificantDigitsAndMinus) {
   EXPECT_EQ(format_fixed(-0.0001, 2), "0.00");
 }
 
+// Issue 18: the chest's 60 g limit over a 56 g curve sat on the plot's top edge (ticks 0..60),
+// invisible though the legend listed it. Levels stay strictly inside; one inside already changes
+// nothing.
+TEST(NiceTicks, LimitLinesStayInsideTheFrame) {
+  const Ticks plain = nice_ticks(0.0, 56.0, 6);
+  ASSERT_DOUBLE_EQ(plain.hi, 60.0);  // the case: the limit on the edge
+  const Ticks t = nice_ticks_holding(0.0, 56.0, {60.0}, 6);
+  EXPECT_GT(t.hi, 60.0 + 0.25 * t.step);
+  EXPECT_DOUBLE_EQ(t.lo, 0.0);
+  const Ticks both = nice_ticks_holding(-40.0, 40.0, {-40.0, 40.0}, 6);
+  EXPECT_LT(both.lo, -40.0);
+  EXPECT_GT(both.hi, 40.0);
+  const Ticks inside = nice_ticks_holding(0.0, 56.0, {30.0}, 6);
+  EXPECT_EQ(inside.values, plain.values);
+  // A level beyond the data is brought in, and kept off the edge.
+  const Ticks above = nice_ticks_holding(0.0, 10.0, {20.0}, 6);
+  EXPECT_GT(above.hi, 20.0);
+}
+
 TEST(DisplayUnit, ConvertsOnlyForDisplay) {
   // 1 g is 9.80665 m/s^2 (units.h); 1000 lbf is 4448.2216 N; 1 kN is 1000 N.
   const DisplayUnit g = display_unit("m/s^2", sim::UnitSystem::SI);

@@ -109,7 +109,7 @@ TEST(StructureMargins, TheFailedRequirementIsAFailedJUnitCaseAndExitsOneWhenAske
   EXPECT_NE(junit.find("name=\"seat.attachments\">\n      <failure message=\"14 CFR 25.785(f)(3): Every seat attachment holds"),
             std::string::npos)
       << junit;
-  EXPECT_NE(junit.find("value 2660.0 N, limit 1500.0 N"), std::string::npos) << junit;  // the value is in the message
+  EXPECT_NE(junit.find("value 2.6600 kN, limit 1.5000 kN"), std::string::npos) << junit;  // the value is in the message
   fs::remove_all(out);
 }
 

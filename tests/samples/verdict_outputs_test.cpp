@@ -9,6 +9,7 @@
 #include <regex>
 
 #include "fe_run_util.h"
+#include "report/display_units.h"
 
 namespace {
 
@@ -63,6 +64,7 @@ std::string xml_escaped(std::string s) {
 }
 
 void expect_same_verdicts(const nlohmann::json& summary, const std::string& junit) {
+  const sim::UnitSystem units = summary["deck"]["units"] == "english" ? sim::UnitSystem::English : sim::UnitSystem::SI;
   size_t requirements = 0;
   for (const nlohmann::json& v : summary["verdicts"]) {
     const std::string id = v["id"];
@@ -73,12 +75,13 @@ void expect_same_verdicts(const nlohmann::json& summary, const std::string& juni
     const std::string status = v["status"];
     EXPECT_EQ(kind, status == "pass" ? "system-out" : status == "fail" ? "failure" : "skipped");
     EXPECT_NE(message.find(": " + status), std::string::npos) << message;
-    // format_number(x, 5): five significant digits.
-    if (!v["value"].is_null()) EXPECT_NEAR(number_after(message, "value "), v["value"].get<double>(),
-                                           1e-4 * std::abs(v["value"].get<double>()) + 1e-300) << message;
-    if (!v["limit"].is_null()) EXPECT_NEAR(number_after(message, "limit "), v["limit"].get<double>(),
-                                           1e-4 * std::abs(v["limit"].get<double>())) << message;
-    if (!v["value"].is_null()) EXPECT_NE(message.find(" " + v["unit"].get<std::string>()), std::string::npos) << message;
+    // format_number(x, 5): five significant digits, in the report's display unit (g, kN or lbf, mm).
+    const report::DisplayUnit du = report::display_unit(v["unit"].get<std::string>(), units);
+    if (!v["value"].is_null()) EXPECT_NEAR(number_after(message, "value "), v["value"].get<double>() * du.scale,
+                                           1e-4 * std::abs(v["value"].get<double>() * du.scale) + 1e-300) << message;
+    if (!v["limit"].is_null()) EXPECT_NEAR(number_after(message, "limit "), v["limit"].get<double>() * du.scale,
+                                           1e-4 * std::abs(v["limit"].get<double>() * du.scale)) << message;
+    if (!v["value"].is_null() && !du.label.empty()) EXPECT_NE(message.find(" " + du.label), std::string::npos) << message;
     EXPECT_EQ(v["pass"].is_null(), status == "not assessed" || status == "reported");
   }
   const std::regex cases(R"(classname="seatsim\.requirements")");
