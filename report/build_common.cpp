@@ -184,6 +184,8 @@ std::string axis_label(std::string_view quantity, std::string_view si_unit, sim:
 
 std::string ms(double t) { return format_number(t * 1e3, 3) + " ms"; }
 
+std::string filter_text(const std::optional<int>& cfc) { return cfc ? "CFC " + std::to_string(*cfc) : "none"; }
+
 Cell verdict_cell(const sim::CriterionResult& c) {
   if (!c.limit) return {"reported", Style::Note};
   return c.pass() ? Cell{"pass", Style::Pass} : Cell{"FAIL", Style::Fail};

@@ -51,6 +51,9 @@ std::string ms(double t);
 // "pass" / "FAIL" / "reported" cells of a criterion.
 Cell verdict_cell(const sim::CriterionResult& c);
 
+// "CFC 1000", or "none" for a curve used as recorded.
+std::string filter_text(const std::optional<int>& cfc);
+
 // The crash pulse figures (acceleration with the minimum pulse behind, velocity).
 std::vector<Figure> pulse_figures(const std::vector<const sim::Recording*>& runs, const std::vector<std::string>& labels,
                                   sim::UnitSystem units, const std::optional<MinimumPulse>& minimum);

@@ -291,9 +291,9 @@ Section criteria_section(const sim::Recording& rec, const ReportOptions& opt) {
   for (const std::string& owner : criteria_owners(rec)) {
     Table t;
     t.caption = owner_title(owner);
-    t.header = {"Criterion", "Regulation", "Value", "Limit", "Margin", "At", "Result"};
-    t.widths = {1.7, 1.5, 0.9, 0.9, 0.75, 0.9, 0.7};
-    t.numeric = {false, false, true, true, true, true, false};
+    t.header = {"Criterion", "Regulation", "Value", "Limit", "Margin", "At", "Filter", "Result"};
+    t.widths = {1.6, 1.35, 0.85, 0.85, 0.7, 0.9, 0.65, 0.65};
+    t.numeric = {false, false, true, true, true, true, false, false};
     for (const sim::CriterionResult& c : rec.criteria) {
       if (c.occupant != owner) continue;
       const std::string at = c.t_end > c.t_start ? format_number(c.t_start * 1e3, 3) + "–" + format_number(c.t_end * 1e3, 3) + " ms"
@@ -305,13 +305,16 @@ Section criteria_section(const sim::Recording& rec, const ReportOptions& opt) {
                         {c.limit ? display_value(*c.limit, c.unit, units) : "—"},
                         {c.limit ? percent(c.margin()) : "—", fail ? Style::Fail : Style::Normal},
                         {at},
+                        {filter_text(c.cfc)},
                         verdict_cell(c)});
       t.row_fail.push_back(fail);
     }
     if (!t.rows.empty()) s.blocks.push_back(t);
   }
   s.blocks.push_back(Paragraph{"Margin = (limit − value) / limit for a maximum, (value − limit) / limit for a minimum; "
-                                   "negative means the limit is exceeded.", Style::Note});
+                                   "negative means the limit is exceeded. Filter: the SAE J211 channel frequency class "
+                                   "the criterion's input was filtered at (none: used as recorded, e.g. a geometric "
+                                   "margin).", Style::Note});
   return s;
 }
 

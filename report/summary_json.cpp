@@ -27,6 +27,7 @@ ordered_json criterion_json(const sim::CriterionResult& c) {
   j["status"] = !c.limit ? "reported" : c.pass() ? "pass" : "fail";
   j["regulation"] = c.regulation;
   j["channel"] = c.channel;
+  j["cfc"] = c.cfc ? ordered_json(*c.cfc) : ordered_json("unfiltered");
   j["t_start_s"] = c.t_start;
   j["t_end_s"] = c.t_end;
   return j;

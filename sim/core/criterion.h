@@ -19,6 +19,7 @@ struct CriterionResult {
   std::string channel;           // source channel name
   double t_start = 0.0;          // window start or time of the peak, s
   double t_end = 0.0;            // window end (= t_start for a peak), s
+  std::optional<int> cfc;        // SAE J211 class its input was filtered at (or recorded at); unset: unfiltered
 
   // (limit - value) / limit for a maximum, (value - limit) / limit for a minimum; 0 without a limit.
   double margin() const;

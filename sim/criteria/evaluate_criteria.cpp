@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -93,7 +94,14 @@ class Evaluator {
                                   " samples, time has " + std::to_string(time_.size()));
     std::vector<double> v(c->values);
     for (double& x : v) x *= r.sign;
-    if (!r.filtered) v = cfc_filter(v, dt(), cfc.value_or(r.cfc.value_or(default_cfc(r.body, r.kind, r.axis))));
+    if (!r.filtered) {
+      const Cfc used = cfc.value_or(r.cfc.value_or(default_cfc(r.body, r.kind, r.axis)));
+      v = cfc_filter(v, dt(), used);
+      filter_of_[r.channel] = static_cast<int>(used);
+    } else {
+      // Already filtered (a test channel recorded at its class) or geometric (never filtered).
+      filter_of_[r.channel] = r.cfc ? std::optional<int>(static_cast<int>(*r.cfc)) : std::nullopt;
+    }
     return {std::move(v), r.channel};
   }
 
@@ -130,6 +138,8 @@ class Evaluator {
     c.channel = channel;
     c.t_start = w.t_start;
     c.t_end = w.t_end;
+    const auto filter = filter_of_.find(channel.substr(0, channel.find(',')));
+    if (filter != filter_of_.end()) c.cfc = filter->second;
     if (const Requirement* r = limited ? regulation_.find(c.id) : nullptr) {
       c.limit = r->limit;
       c.higher_is_worse = r->higher_is_worse;
@@ -383,6 +393,9 @@ class Evaluator {
 
   std::span<const double> time_;
   const std::vector<Channel>& channels_;
+  // The class each channel was last prepared at (unset: as recorded, unfiltered), for the criterion
+  // formed from it.
+  std::map<std::string, std::optional<int>> filter_of_;
   const CriteriaMapping& mapping_;
   const Regulation& regulation_;
   std::optional<double> dt_;

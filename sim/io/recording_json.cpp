@@ -227,6 +227,7 @@ json to_json(const CriterionResult& c) {
          {"higher_is_worse", c.higher_is_worse}, {"regulation", c.regulation}, {"channel", c.channel},
          {"t_start", c.t_start}, {"t_end", c.t_end}};
   if (c.limit) j["limit"] = *c.limit;
+  if (c.cfc) j["cfc"] = *c.cfc;
   return j;
 }
 
@@ -243,6 +244,7 @@ CriterionResult criterion_from_json(const json& j) {
   c.channel = j.at("channel");
   c.t_start = j.at("t_start");
   c.t_end = j.at("t_end");
+  if (j.contains("cfc")) c.cfc = j.at("cfc").get<int>();
   return c;
 }
 

@@ -71,6 +71,9 @@ TEST(EvaluateCriteria, Part25LimitsAndVerdicts) {
   EXPECT_NEAR(*femur.limit, 2250.0 * kPoundForce, 1e-9);
   const CriterionResult& h = find(rs, "c", "hic");
   EXPECT_TRUE(h.limit.has_value());
+  // Each criterion names the class its input was filtered at (SAE J211: head 1000, lumbar 600).
+  EXPECT_EQ(h.cfc, std::optional<int>(1000));
+  EXPECT_EQ(lumbar.cfc, std::optional<int>(600));
   EXPECT_GT(h.value, 0.0);
   EXPECT_FALSE(find(rs, "c", "hic15").limit.has_value());  // Part 25 limits the unlimited HIC only
   // Dual straps: the total is limited (2,000 lb), not each strap.
@@ -120,6 +123,7 @@ TEST(EvaluateCriteria, BeltPositionIsJudgedWhileTheBeltIsTaut) {
   EXPECT_FALSE(strap.limit.has_value());  // the requirement judges it (judge_requirements_test.cpp)
   const CriterionResult& lap = find(rec.criteria, "c", "lap_belt_on_pelvis");
   EXPECT_NEAR(lap.value, 0.04, 1e-12);
+  EXPECT_FALSE(lap.cfc.has_value());  // geometric: used as recorded
   EXPECT_EQ(lap.t_start, 0.0);
 }
 
