@@ -52,6 +52,7 @@ struct SceneInfo {
   std::vector<SceneMesh> meshes;
   std::vector<ViewSpec> views;
   std::vector<double> strip_times;  // times for the contact sheets, s
+  double animation_time_scale = 1.0;  // s of animation.glb per s of crash (output.animation_time_scale)
 };
 
 // Facts of the run, for summary.json and the report manifest.

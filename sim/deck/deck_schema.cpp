@@ -937,6 +937,8 @@ const Schema& output_schema() {
                   "(default: 6 evenly spaced)."),
           boolean("frames", "Render frames.").def("true"),
           boolean("animation", "Write animation.glb.").def("true"),
+          qty("animation_time_scale", Q::Dimensionless, "Seconds of animation.glb per second of crash (10: slow "
+              "motion, 1 s of animation for 0.1 s of crash).").def("1").gt0(),
           boolean("report", "Write report.html and report.pdf.").def("true"),
       }};
   return s;

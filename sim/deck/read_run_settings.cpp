@@ -134,6 +134,7 @@ OutputSpec read_output(const Value& v, double t_end) {
   }
   o.frames = v["frames"].flag();
   o.animation = v["animation"].flag();
+  o.animation_time_scale = v["animation_time_scale"].quantity();
   o.report = v["report"].flag();
   return o;
 }

@@ -242,6 +242,7 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
   scene.meshes = m.scene_meshes;
   scene.views = m.output.views;
   scene.strip_times = m.output.strip_times;
+  scene.animation_time_scale = m.output.animation_time_scale;
 }
 
 void Recorder::sample(const Model& m, const State& s) {

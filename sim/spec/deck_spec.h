@@ -435,6 +435,7 @@ struct OutputSpec {
   std::vector<ViewSpec> views;
   std::vector<double> strip_times;   // s
   bool frames = true, animation = true, report = true;
+  double animation_time_scale = 1.0;  // s of animation.glb per s of crash
 };
 
 struct TestDataSpec {
