@@ -7,6 +7,7 @@ find_package(CLI11 REQUIRED)                         # CLI11::CLI11
 find_package(PNG REQUIRED)                           # PNG::PNG
 find_package(assimp 5.2 REQUIRED)                    # assimp::assimp (asking for 5.2.5 fails: its config says 5.2.4)
 find_package(ZLIB REQUIRED)                          # assimp needs it and does not pull it in
+find_package(TinyGLTF 2.7 REQUIRED)                  # TinyGLTF::TinyGLTF, writes animation.glb (and reads it in the tests)
 find_package(OpenSSL REQUIRED)                       # OpenSSL::Crypto, SHA-256 of the deck for the manifest
 find_package(mstch REQUIRED)                         # mstch::mstch, mustache templates for the HTML report
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png cairo-svg)   # PkgConfig::CAIRO

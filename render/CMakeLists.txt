@@ -1,5 +1,5 @@
 # Snapshots -> PNG frames, contact sheets and a glTF animation. Reads only sim/core types.
-set(render_deps seatsim_core PNG::PNG assimp::assimp ZLIB::ZLIB PkgConfig::CAIRO)  # Cairo: frame text and legends
+set(render_deps seatsim_core PNG::PNG TinyGLTF::TinyGLTF PkgConfig::CAIRO)  # Cairo: frame text and legends; tinygltf: animation.glb
 set(render_defines "")
 if(OSMESA_FOUND)
   # Never link libGL before libOSMesa (TOOLCHAIN.md): OSMesa exports every gl* entry point itself.

@@ -1,8 +1,11 @@
 #pragma once
-// The whole motion as one binary glTF 2 file (assimp's "glb2" exporter): a node per contact
-// ellipsoid (a unit sphere scaled by its semi-axes, coloured by body region) under a node per
-// occupant, animated by translation/rotation/scale channels keyed at every snapshot, plus the
-// surfaces of the first snapshot as one static translucent mesh. Needs no GL.
+// The whole motion as one binary glTF 2 file, written directly (tinygltf), Y-up: a root node
+// turns the recording's Z-up frame W to glTF's axes, and under it every part of the first
+// snapshot is keyed at every snapshot: the contact ellipsoids (a unit sphere scaled by its
+// semi-axes, a node each under its occupant), the contact surfaces (a quad node each, moving
+// rigidly with the sled or seat part that carries it), the placed meshes, and the seat beams'
+// deformed centre lines and the belts' paths as lines whose vertices move (morph targets).
+// docs/rendering.md, "animation.glb". Needs no GL.
 #include <filesystem>
 
 #include "sim/core/recording.h"
@@ -10,16 +13,16 @@
 namespace render {
 
 struct GltfSummary {
-  size_t nodes = 0;             // including the root
-  size_t animated_nodes = 0;    // one channel set per ellipsoid
+  size_t nodes = 0;             // including the root and the group nodes
+  size_t animated_nodes = 0;    // nodes with channels
   size_t keys = 0;              // per channel
-  double duration = 0.0;        // time of the last key, s (glTF keys are absolute times from 0)
+  double duration = 0.0;        // time of the last key in the file, s (crash time × time scale)
 };
 
-// Writes `path` through a temporary file. An ellipsoid is identified by (occupant, body, name)
-// across snapshots; where a later snapshot lacks it, it holds its last pose. Snapshot times
-// that do not increase are skipped (glTF requires increasing key times).
-// Throws std::runtime_error when there are no snapshots or assimp fails.
+// Writes `path` through a temporary file. Key times are the snapshot times multiplied by
+// SceneInfo::animation_time_scale. Snapshot times that do not increase are skipped (glTF
+// requires increasing key times). Throws std::runtime_error when there are no snapshots or the
+// first has nothing to draw.
 GltfSummary write_gltf_animation(const sim::Recording& rec, const std::filesystem::path& path);
 
 }  // namespace render

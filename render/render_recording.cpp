@@ -159,10 +159,12 @@ FramePixels render_frame(GlRenderer& gl, const ViewPlan& plan, const sim::Record
 RenderResult render_recording(const sim::Recording& rec, const std::filesystem::path& out_dir,
                               const RenderOptions& options, RenderContexts* ready) {
   RenderResult result;
-  // The animation holds the occupants' ellipsoids and the surfaces (not yet the seat beams): a
-  // seat-only run has nothing for it.
-  const bool animated = !rec.snapshots.empty() &&
-                        (!rec.snapshots.front().ellipsoids.empty() || !rec.snapshots.front().surfaces.empty());
+  // The animation holds the occupants, surfaces, meshes, seat beams and belts: a seat-only run
+  // has its beams in it.
+  const auto has_parts = [](const sim::Snapshot& s) {
+    return !s.ellipsoids.empty() || !s.surfaces.empty() || !s.meshes.empty() || !s.beams.empty() || !s.belts.empty();
+  };
+  const bool animated = !rec.snapshots.empty() && has_parts(rec.snapshots.front());
   if (options.gltf && animated) {
     result.gltf = out_dir / "animation.glb";
     write_gltf_animation(rec, result.gltf);

@@ -11,7 +11,8 @@ packages=(
   libcli11-dev              # command line
   libssl-dev                # SHA-256 of the deck (libcrypto)
   libosmesa6-dev            # headless OpenGL (frames)
-  libassimp-dev zlib1g-dev  # meshes in, glTF animation out
+  libassimp-dev zlib1g-dev  # meshes in
+  libtinygltf-dev           # animation.glb out (glTF 2 written as built: unit rotations, static pose = first key)
   libpng-dev                # PNG frames
   libcairo2-dev             # PDF/SVG report, frame annotations
   libmstch-dev              # mustache templates for the HTML report
@@ -31,6 +32,10 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# npm (and Node.js with it): the build runs `npm ci` in tools/js for the tests' glTF validator.
+# Debian's package only when no npm is on the PATH: a NodeSource nodejs bundles its own, and
+# Debian's npm would conflict with it.
+command -v npm >/dev/null || missing+=(npm)
 if ((${#missing[@]})); then
   if [[ $(id -u) -ne 0 ]]; then
     echo "seatsim: missing packages: ${missing[*]}; run this script as root" >&2

@@ -5,3 +5,27 @@ add_executable(validation_tables validation_tables.cpp)
 target_link_libraries(validation_tables PRIVATE seatsim_validation CLI11::CLI11)
 target_compile_options(validation_tables PRIVATE -Wall -Wextra)
 target_compile_definitions(validation_tables PRIVATE SEATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# JavaScript tools of the tests (tools/js: gltf-validator), installed into the build tree by
+# `npm ci` from the committed lock file when package.json or the lock changes: the tests never
+# fetch anything.
+if(SEATSIM_BUILD_TESTS)
+  find_program(NPM_EXECUTABLE npm REQUIRED)
+  find_program(NODE_EXECUTABLE node REQUIRED)
+  set(js_dir ${CMAKE_BINARY_DIR}/tools/js)
+  file(MAKE_DIRECTORY ${js_dir})
+  add_custom_command(
+    OUTPUT ${js_dir}/node_modules/.package-lock.json
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/js/package.json
+            ${CMAKE_CURRENT_SOURCE_DIR}/js/package-lock.json ${js_dir}
+    COMMAND ${NPM_EXECUTABLE} ci --prefer-offline --no-audit --no-fund --ignore-scripts --loglevel=error
+    WORKING_DIRECTORY ${js_dir}
+    DEPENDS js/package.json js/package-lock.json
+    COMMENT "npm ci: the tests' JavaScript tools (tools/js)")
+  add_custom_command(
+    OUTPUT ${js_dir}/validate_gltf.mjs
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/js/validate_gltf.mjs ${js_dir}
+    DEPENDS js/validate_gltf.mjs)
+  add_custom_target(js_tools ALL DEPENDS ${js_dir}/node_modules/.package-lock.json ${js_dir}/validate_gltf.mjs)
+  set(SEATSIM_GLTF_VALIDATOR_SCRIPT ${js_dir}/validate_gltf.mjs CACHE INTERNAL "the tests' glTF validator (node SCRIPT FILE)")
+endif()

@@ -156,7 +156,7 @@ TEST(CamiOneOccupantRun, SeatLoadsDoNotAlternateBetweenSamples) {
 TEST(SeatOnlyRun, WarpReactionsBalance) {
   const DeckRun run = run_test_deck("seat_only_warp.yaml", "");
   ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
-  EXPECT_FALSE(run.wrote_animation);  // nothing to animate without occupants
+  EXPECT_TRUE(run.wrote_animation);  // the seat's beams, deforming under the warp
   ASSERT_TRUE(run.recording.has_value());
   const sim::Recording& rec = *run.recording;
   for (const char axis : {'x', 'y', 'z'}) {

@@ -1,41 +1,27 @@
 #pragma once
 // Running the seatsim executable on the FE-seat sample decks (samples/cami-a83-085, far25-562-*,
 // helicopter-troop-seat) and reading what it wrote.
-#include <sys/wait.h>
-
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <optional>
 #include <string>
 
+#include "command_output.h"
 #include "sim/core/recording.h"
 #include "sim/io/recording_io.h"
 
 namespace fe_samples {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using test_command::CommandResult;  // output: stdout and stderr together
 
 // "seatsim ARGS" -> exit code and output.
 inline CommandResult run_seatsim(const std::string& args) {
-  const std::string command = std::string("\"") + SEATSIM_EXE + "\" " + args + " 2>&1";
-  CommandResult r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return test_command::run_command(std::string("\"") + SEATSIM_EXE + "\" " + args + " 2>&1");
 }
 
 inline std::string sample_deck(const std::string& folder) {
