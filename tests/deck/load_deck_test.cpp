@@ -39,8 +39,26 @@ TEST(LoadDeck, BaseDeckLoadsInSi) {
   EXPECT_DOUBLE_EQ(ax(0.2), 0.0) << "a pulse is zero after its last point";
   EXPECT_DOUBLE_EQ(d.output.print_interval, 0.01);
   EXPECT_EQ(d.output.strip_times.size(), 6u);
+  EXPECT_DOUBLE_EQ(d.output.animation_time_scale, 1.0);
   EXPECT_EQ(d.files.size(), 2u) << "the deck and the occupant file";
   EXPECT_EQ(d.hash.size(), 64u);
+}
+
+TEST(LoadDeck, AnimationTimeScaleIsReadAndMustBePositive) {
+  const std::string deck = R"(
+title: slow motion
+pulse:
+  acceleration: {x: [[0, 0], [0.1, -100], [0.2, 0]]}
+solver: {t_end: 0.2}
+output: {animation_time_scale: SCALE}
+)";
+  auto with = [&](const std::string& scale) {
+    std::string text = deck;
+    text.replace(text.find("SCALE"), 5, scale);
+    return write_temp("time_scale.yaml", text);
+  };
+  EXPECT_DOUBLE_EQ(load_deck(with("10")).output.animation_time_scale, 10.0);
+  EXPECT_THROW(load_deck(with("0")), InputError);
 }
 
 TEST(LoadDeck, EnglishUnitsConvertAtTheBoundary) {

@@ -61,6 +61,7 @@ sim::Recording sample_recording() {
   r.scene.subtitle = "two snapshots";
   r.scene.occupants.push_back({"center", "somta-part572-3d", 77.0});
   r.scene.strip_times = {0.0, 0.01};
+  r.scene.animation_time_scale = 10.0;  // not the default: the round trip keeps it
   sim::ViewSpec v;
   v.name = v.preset = "oblique";
   r.scene.views.push_back(v);
