@@ -139,15 +139,15 @@ void add_meshes(Export& x, int root) {
       TriangleBatch batch;
       add_mesh(batch, scene[m].vertices, scene[m].triangles, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(),
                mesh_colour());
-      g->second = x.gltf.add_mesh("mesh_" + scene[m].name, {x.gltf.triangles(batch, x.gltf.add_material(scene[m].name, mesh_colour()))});
+      const int material = x.gltf.add_material(scene[m].name, mesh_colour());
+      g->second = x.gltf.add_mesh("mesh_" + scene[m].name, {x.gltf.triangles(batch, material)});
     }
     add_posed_node(x, "mesh_" + scene[m].name, g->second, group, pose_track(x, &sim::Snapshot::meshes, i, mesh_pose), false);
   }
 }
 
-// Polylines (polylines[k][i]: line i at key k) as one node of lines whose vertices follow them.
-void add_lines(Export& x, const std::string& name, const std::vector<std::vector<std::vector<Eigen::Vector3d>>>& polylines,
-               Rgba colour, int root) {
+// Polylines as one node of lines whose vertices follow them.
+void add_lines(Export& x, const std::string& name, const KeyedPolylines& polylines, Rgba colour, int root) {
   if (polylines.front().empty()) return;
   const LineKeys k = line_keys(polylines);
   tinygltf::Primitive lines;
@@ -155,7 +155,8 @@ void add_lines(Export& x, const std::string& name, const std::vector<std::vector
   lines.indices = x.gltf.add_indices(k.indices);
   lines.material = x.gltf.add_material(name, colour);
   lines.mode = TINYGLTF_MODE_LINE;
-  for (const std::vector<float>& target : k.targets) lines.targets.push_back({{"POSITION", x.gltf.add_floats(target, 3, true)}});
+  for (const std::vector<float>& target : k.targets)
+    lines.targets.push_back({{"POSITION", x.gltf.add_floats(target, 3, true)}});
   tinygltf::Node node;
   node.name = x.names.unique(name);
   node.mesh = x.gltf.add_mesh(name, {lines}, std::vector<double>(k.targets.size(), 0.0));  // the first key's shape
@@ -166,9 +167,8 @@ void add_lines(Export& x, const std::string& name, const std::vector<std::vector
 
 // The points of every part's `points` at every key, for the parts of the first key with two or more.
 template <class Part>
-std::vector<std::vector<std::vector<Eigen::Vector3d>>> polylines(const Export& x, std::vector<Part> sim::Snapshot::*parts,
-                                                                std::vector<Eigen::Vector3d> Part::*points) {
-  std::vector<std::vector<std::vector<Eigen::Vector3d>>> out(x.keys.size());
+KeyedPolylines polylines(const Export& x, std::vector<Part> sim::Snapshot::*parts, std::vector<Eigen::Vector3d> Part::*points) {
+  KeyedPolylines out(x.keys.size());
   const std::vector<Part>& first = x.rec.snapshots[x.keys.front()].*parts;
   for (size_t i = 0; i < first.size(); ++i) {
     if ((first[i].*points).size() < 2) continue;

@@ -64,18 +64,21 @@ PoseKeys pose_keys(const std::vector<Pose>& poses) {
   return keys;
 }
 
-LineKeys line_keys(const std::vector<std::vector<std::vector<Eigen::Vector3d>>>& polylines) {
+LineKeys line_keys(const KeyedPolylines& polylines) {
   LineKeys out;
   if (polylines.empty()) return out;
   const size_t n_lines = polylines.front().size();
   std::vector<size_t> points(n_lines, 0);
   for (const auto& key : polylines)
     for (size_t i = 0; i < n_lines; ++i) points[i] = std::max(points[i], key[i].size());
-  // Key k's vertices: each polyline's points, its last repeated up to its count.
+  // Key k's vertices: each polyline's points, its last repeated up to its count (a polyline a key
+  // has no points for keeps the first key's).
   auto vertices = [&](size_t k) {
     std::vector<Eigen::Vector3d> v;
-    for (size_t i = 0; i < n_lines; ++i)
-      for (size_t j = 0; j < points[i]; ++j) v.push_back(polylines[k][i][std::min(j, polylines[k][i].size() - 1)]);
+    for (size_t i = 0; i < n_lines; ++i) {
+      const std::vector<Eigen::Vector3d>& line = polylines[k][i].empty() ? polylines[0][i] : polylines[k][i];
+      for (size_t j = 0; j < points[i]; ++j) v.push_back(line[std::min(j, line.size() - 1)]);
+    }
     return v;
   };
   const std::vector<Eigen::Vector3d> base = vertices(0);

@@ -62,8 +62,10 @@ struct LineKeys {
   std::vector<std::vector<float>> targets;  // per key after the first: 3 a vertex
   std::vector<uint32_t> indices;            // 2 a segment
 };
-// polylines[k][i]: polyline i at key k (the same count at every key).
-LineKeys line_keys(const std::vector<std::vector<std::vector<Eigen::Vector3d>>>& polylines);
+// polylines[k][i]: polyline i at key k (the same count at every key; at the first key, each with
+// a point or more).
+using KeyedPolylines = std::vector<std::vector<std::vector<Eigen::Vector3d>>>;
+LineKeys line_keys(const KeyedPolylines& polylines);
 
 // The morph weights of `keys` keys, keys - 1 a key: all zero at the first key (the base), then
 // target k - 1 alone at key k. Linear interpolation between keys then moves every vertex on the

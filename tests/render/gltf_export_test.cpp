@@ -78,7 +78,8 @@ TEST(GltfExport, StaticPosesAreTheFirstKeysAndTheFirstSnapshot) {
 
 // A surface node's quad, posed at key k: its mesh's vertices through the key's translation and rotation.
 std::vector<Eigen::Vector3d> posed_quad(const tinygltf::Model& m, int node, size_t k) {
-  const std::vector<float> local = gltf_checks::floats(m, m.meshes.at(m.nodes[node].mesh).primitives.at(0).attributes.at("POSITION"));
+  const tinygltf::Primitive& quad = m.meshes.at(m.nodes[node].mesh).primitives.at(0);
+  const std::vector<float> local = gltf_checks::floats(m, quad.attributes.at("POSITION"));
   const Eigen::Vector3d t = gltf_checks::vec3(keys(m, node, "translation"), k);
   const Eigen::Quaterniond q = gltf_checks::quat(keys(m, node, "rotation"), k);
   std::vector<Eigen::Vector3d> out;
@@ -132,6 +133,25 @@ TEST(GltfExport, BeamsAndBeltsReachEverySnapshotsPoints) {
       EXPECT_LT((line_vertex(m, belts, k, v++) - p).norm(), 1e-6);
   }
   EXPECT_EQ(m.meshes.at(m.nodes[beams].mesh).primitives.at(0).mode, TINYGLTF_MODE_LINE);
+}
+
+TEST(GltfExport, PlacedMeshesFollowTheirPoses) {
+  sim::Recording rec = render_test::seated_recording(5, kSledSpeed);
+  rec.scene.meshes.push_back({"bulkhead", "bulkhead.stl", {{0, 0, 0}, {0, 0.5f, 0}, {0, 0, 0.5f}}, {{0, 1, 2}}});
+  for (sim::Snapshot& s : rec.snapshots) {  // ahead of the seat, carried by the sled and turning
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(s.time, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    s.meshes.push_back({0, R, s.p_WS + Eigen::Vector3d(0.9, 0, 0)});
+  }
+  const auto path = write(rec, "meshes");
+  const gltf_checks::Validation v = gltf_checks::validate(path);
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  const tinygltf::Model m = load_glb(path);
+  const int n = node_named(m, "mesh_bulkhead");
+  const std::vector<float> t = keys(m, n, "translation"), r = keys(m, n, "rotation");
+  for (size_t k = 0; k < 5; ++k) {
+    EXPECT_LT((gltf_checks::vec3(t, k) - rec.snapshots[k].meshes[0].p_WM).norm(), 1e-6) << "key " << k;
+    EXPECT_LT((gltf_checks::quat(r, k).toRotationMatrix() - rec.snapshots[k].meshes[0].R_WM).norm(), 1e-6) << "key " << k;
+  }
 }
 
 TEST(GltfExport, RootTurnsZUpToYUp) {

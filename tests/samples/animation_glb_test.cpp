@@ -23,8 +23,9 @@ struct SampleRun {
 SampleRun run_sample(const std::string& sample) {
   const fs::path out = fs::temp_directory_path() / ("seatsim_glb_" + sample + "_" + std::to_string(getpid()));
   fs::remove_all(out);
-  const fe_samples::CommandResult r = fe_samples::run_seatsim("--quiet run " + fe_samples::quoted(fe_samples::sample_deck(sample)) +
-                                                              " -o " + fe_samples::quoted(out.string()) + " --no-frames --no-report");
+  using fe_samples::quoted;
+  const fe_samples::CommandResult r = fe_samples::run_seatsim("--quiet run " + quoted(fe_samples::sample_deck(sample)) + " -o " +
+                                                              quoted(out.string()) + " --no-frames --no-report");
   if (r.exit_code != 0 && r.exit_code != 1) throw std::runtime_error(sample + ": seatsim run failed: " + r.output);
   SampleRun run{sim::read_recording(out, {.channels = false}), gltf_checks::load_glb(out / "animation.glb"),
                 gltf_checks::validate(out / "animation.glb")};
@@ -44,7 +45,8 @@ Eigen::Vector3d with_sled(const Eigen::Vector3d& p, const sim::Snapshot& first, 
   return later.p_WS + later.R_WS * first.R_WS.transpose() * (p - first.p_WS);
 }
 
-bool fixed_to_sled(const sim::SnapSurface& first, const sim::SnapSurface& last, const sim::Snapshot& s0, const sim::Snapshot& s1) {
+bool fixed_to_sled(const sim::SnapSurface& first, const sim::SnapSurface& last, const sim::Snapshot& s0,
+                   const sim::Snapshot& s1) {
   for (int c = 0; c < 4; ++c)
     if ((with_sled(first.corners_W[c], s0, s1) - last.corners_W[c]).norm() > 1e-9) return false;
   return true;
