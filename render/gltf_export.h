@@ -5,7 +5,7 @@
 // semi-axes, a node each under its occupant), the contact surfaces (a quad node each, moving
 // rigidly with the sled or seat part that carries it), the placed meshes, and the seat beams'
 // deformed centre lines and the belts' paths as lines whose vertices move (morph targets).
-// docs/rendering.md, "animation.glb". Needs no GL.
+// docs/rendering.md, "glTF animation". Needs no GL.
 #include <filesystem>
 
 #include "sim/core/recording.h"
