@@ -5,6 +5,7 @@
 #include "app/command.h"
 #include "app/confine_options.h"
 #include "app/model_summary.h"
+#include "app/set_option.h"
 #include "sim/deck/load_deck.h"
 #include "sim/solver/build_model.h"
 
@@ -14,14 +15,18 @@ void add_check_command(CLI::App& root, const GlobalOptions&, int& exit_code) {
   struct Args {
     std::string deck;
     ConfineArgs confine;
+    std::vector<std::string> set;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = root.add_subcommand("check", "Validate a deck, print a summary of its model and what a run will cost (writes nothing)");
   cmd->add_option("DECK", a->deck, "Input deck (YAML)")->required();
   add_confine_options(*cmd, a->confine);
+  add_set_option(*cmd, a->set);
   cmd->callback([a, &exit_code] {
     exit_code = guarded([&] {
-      const sim::DeckSpec spec = sim::load_deck(a->deck, load_options(a->confine));
+      sim::LoadOptions options = load_options(a->confine);
+      options.overrides = a->set;
+      const sim::DeckSpec spec = sim::load_deck(a->deck, options);
       const sim::solver::Model model = sim::solver::build_model(spec);  // throws InputError as `run` would
       std::cout << model_summary(spec) << run_cost_summary(spec, model);
       return kExitOk;

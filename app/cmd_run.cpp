@@ -7,6 +7,7 @@
 #include "app/output_folder.h"
 #include "app/outputs.h"
 #include "app/progress.h"
+#include "app/set_option.h"
 #include "seatsim/version.h"
 #include "sim/criteria/evaluate_criteria.h"
 #include "sim/criteria/judge_requirements.h"
@@ -28,12 +29,15 @@ struct RunArgs {
   bool force = false;
   int threads = 0;
   ConfineArgs confine;
+  std::vector<std::string> set;
 };
 
 int run(const RunArgs& a, const GlobalOptions& global) {
   // Everything that can reject the input happens before OUT is touched, and OUT is claimed
   // (checked, cleared of an earlier run's files, marked) before the solve.
-  const sim::DeckSpec deck = sim::load_deck(a.deck, load_options(a.confine));
+  sim::LoadOptions options = load_options(a.confine);
+  options.overrides = a.set;
+  const sim::DeckSpec deck = sim::load_deck(a.deck, options);
   const sim::solver::Model model = sim::solver::build_model(deck);
   const OutputFolder out = OutputFolder::claim(a.out, a.force);
   install_interrupt_handlers();
@@ -94,6 +98,7 @@ void add_run_command(CLI::App& root, const GlobalOptions& global, int& exit_code
   cmd->add_option("--threads", a->threads, "Render threads (0: the deck's setting, else one per core)");
   cmd->add_flag("--force", a->force, "Write into a folder that holds files seatsim did not write (they are kept and never read)");
   add_confine_options(*cmd, a->confine);
+  add_set_option(*cmd, a->set);
   cmd->callback([a, &global, &exit_code] { exit_code = guarded([&] { return run(*a, global); }); });
 }
 

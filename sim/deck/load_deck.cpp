@@ -18,19 +18,31 @@ namespace {
 
 // SHA-256 over every file read, in reading order, each prefixed by its size so that moving text
 // between files changes the hash.
-std::string hash_files(const std::vector<deck::LoadContext::File>& files) {
+// The overrides follow, each as "--set <size>:path=value", so that a deck without any keeps the
+// hash of its files alone.
+std::string hash_input(const std::vector<deck::LoadContext::File>& files, const deck::Overrides& overrides) {
   Sha256 hash;
   for (const auto& f : files) {
     hash.update(std::to_string(f.content.size()) + ":");
     hash.update(f.content);
   }
+  for (const deck::Override& o : overrides.items()) {
+    const std::string assignment = o.path + "=" + o.written;
+    hash.update("--set " + std::to_string(assignment.size()) + ":" + assignment);
+  }
   return hash.hex();
+}
+
+// A top-level key read before validation: its override if any, else what the deck wrote.
+YAML::Node top_level(const YAML::Node& root, const deck::Overrides& overrides, const std::string& key) {
+  if (const deck::Override* o = overrides.peek(key)) return o->node;
+  return root[key];
 }
 
 // The deck's own unit system, needed before validation (which converts with it); an unknown
 // name is left to validation to report, with its location.
-UnitSystem read_units(const YAML::Node& root) {
-  const YAML::Node u = root["units"];
+UnitSystem read_units(const YAML::Node& root, const deck::Overrides& overrides) {
+  const YAML::Node u = top_level(root, overrides, "units");
   return u.IsDefined() && u.IsScalar() && u.Scalar() == "english" ? UnitSystem::English : UnitSystem::SI;
 }
 
@@ -43,8 +55,8 @@ std::string text_within(const deck::Value& v, size_t limit) {
 }
 
 // The deck's own `confine: true`, read before validation (a malformed value is reported by it).
-bool confines_itself(const YAML::Node& root) {
-  const YAML::Node c = root["confine"];
+bool confines_itself(const YAML::Node& root, const deck::Overrides& overrides) {
+  const YAML::Node c = top_level(root, overrides, "confine");
   bool b = false;
   return c.IsDefined() && c.IsScalar() && YAML::convert<bool>::decode(c, b) && b;
 }
@@ -71,15 +83,18 @@ DeckSpec load_deck(const std::filesystem::path& path, const LoadOptions& given) 
   if (!root.IsMap())
     throw InputError({resolved.string(), 1, 1}, "", "expected a deck (a mapping with title, pulse, solver...), found " +
                                                         std::string(root.IsNull() ? "an empty file" : "something else"));
-  // Set before validation, which follows the includes.
+  deck::Overrides overrides(options.overrides);
+  // Set before validation, which follows the includes. An override can confine a deck, never
+  // release one that confines itself.
   Confinement confinement;
-  if (options.confine || confines_itself(root)) {
+  if (options.confine || confines_itself(root, overrides) || confines_itself(root, deck::Overrides({}))) {
     std::vector<std::filesystem::path> folders = options.allowed;
     folders.push_back(resolved.has_parent_path() ? resolved.parent_path() : std::filesystem::path("."));
     confinement = Confinement::to(folders);
     context.confinement = &confinement;
   }
-  const deck::Value deck = deck::Value::root(root, resolved, deck::deck_schema(), read_units(root), &context);
+  const deck::Value deck = deck::Value::root(root, resolved, deck::deck_schema(), read_units(root, overrides),
+                                             &context, &overrides);
   deck::validate(deck);
 
   DeckSpec spec;
@@ -110,9 +125,10 @@ DeckSpec load_deck(const std::filesystem::path& path, const LoadOptions& given) 
   spec.requirements = deck::read_requirements(deck["criteria"]);
   for (const deck::Value& v : deck["test_data"].items()) spec.test_data.push_back(deck::read_test_data(v));
   deck::check_references(deck, spec);
+  deck::check_overrides_read(deck, overrides);
 
   for (const auto& f : context.files) spec.files.push_back(f.path);
-  spec.hash = hash_files(context.files);
+  spec.hash = hash_input(context.files, overrides);
   return spec;
 }
 

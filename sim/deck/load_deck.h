@@ -15,6 +15,9 @@ struct LoadOptions {
   // deck's folder tree and `allowed` folders. A deck's own `confine: true` confines it too.
   bool confine = false;
   std::vector<std::filesystem::path> allowed;
+  // `--set key.path=value` each (sim/deck/overrides.h), validated as the deck is. The deck hash
+  // then covers them too (after the files, sorted by key path), so an overridden run is told apart.
+  std::vector<std::string> overrides;
 };
 
 DeckSpec load_deck(const std::filesystem::path& path, const LoadOptions& options = {});

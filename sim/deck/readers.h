@@ -33,5 +33,8 @@ std::vector<RequirementSpec> read_requirements(const Value& criteria);
 
 // Checks done once every section is read: names unique and references found.
 void check_references(const Value& deck, const DeckSpec& spec);
+// Every --set was read by validation; else an InputError at "--set" saying why its key path
+// names nothing of this deck (unknown key, no such element, a section the deck does not write).
+void check_overrides_read(const Value& deck, const Overrides& overrides);
 
 }  // namespace sim::deck

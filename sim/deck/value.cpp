@@ -127,7 +127,7 @@ YAML::Node LoadContext::load(const std::filesystem::path& path, const std::files
 // ---------------------------------------------------------------------------------------------
 
 Value Value::root(YAML::Node node, std::filesystem::path file, const Schema& schema, UnitSystem units,
-                  LoadContext* context) {
+                  LoadContext* context, Overrides* overrides) {
   Value v;
   v.node_ = std::move(node);
   v.kind_ = Kind::Map;
@@ -136,11 +136,13 @@ Value Value::root(YAML::Node node, std::filesystem::path file, const Schema& sch
   v.units_ = units;
   v.schema_ = &schema;
   v.context_ = context;
+  v.overrides_ = overrides;
   v.parent_where_ = {v.file_->string(), 1, 1};
   return v;
 }
 
 SourceLocation Value::where() const {
+  if (overridden_) return {"--set", 0, 0};
   if (node_.IsDefined() && node_.Mark().line >= 0) return location_of(node_, *file_);
   return parent_where_;
 }
@@ -167,7 +169,14 @@ Value Value::child(YAML::Node node, std::string path, const Field* field, Kind k
   c.kind_ = kind;
   c.schema_ = schema;
   c.context_ = context_;
+  c.overrides_ = overrides_;
+  c.overridden_ = overridden_;
   c.parent_where_ = where();
+  // Before following an `!include`: an overridden value's file is not read.
+  if (const Override* o = overrides_ ? overrides_->take(c.path_) : nullptr) {
+    node = o->node;
+    c.overridden_ = true;
+  }
   if (node.IsDefined() && node.Tag() == "!include") {
     if (!node.IsScalar()) c.fail("!include needs a file name, found " + found(node));
     if (!context_) c.fail("!include is not allowed here");

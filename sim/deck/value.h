@@ -23,6 +23,7 @@
 #include "sim/core/input_file.h"
 #include "sim/core/table.h"
 #include "sim/core/units.h"
+#include "sim/deck/overrides.h"
 #include "sim/deck/schema.h"
 
 namespace sim::deck {
@@ -48,9 +49,10 @@ struct LoadContext {
 
 class Value {
  public:
-  // The top-level mapping of a deck file already parsed into `node`.
+  // The top-level mapping of a deck file already parsed into `node`; `overrides` (which must
+  // outlive the value) replace the values of the key paths they name (sim/deck/overrides.h).
   static Value root(YAML::Node node, std::filesystem::path file, const Schema& schema, UnitSystem units,
-                    LoadContext* context);
+                    LoadContext* context, Overrides* overrides = nullptr);
 
   const std::string& path() const { return path_; }
   SourceLocation where() const;
@@ -120,6 +122,8 @@ class Value {
   const Schema* schema_ = nullptr;  // for mappings: the schema of this value's keys
   LoadContext* context_ = nullptr;
   SourceLocation parent_where_;     // where the enclosing mapping is, for absent keys
+  Overrides* overrides_ = nullptr;  // the command line's --set, for the deck's own tree only
+  bool overridden_ = false;         // this value (or one it is inside) came from --set
 };
 
 // Checks the whole tree below `root` against its schema: unknown keys (with a suggestion),
