@@ -1,6 +1,7 @@
 // The seatsim deck format. Every key a deck may hold is listed here with its kind, unit,
 // default and meaning; docs/deck.md and docs/deck.schema.json are generated from this file.
 #include "sim/deck/schema.h"
+#include "sim/deck/schema_builder.h"
 
 #include "sim/criteria/criterion_catalogue.h"
 
@@ -9,70 +10,8 @@
 namespace sim::deck {
 namespace {
 
-using Q = sim::Quantity;
+using namespace schema_builder;
 constexpr double kDegreeInRadians = 0.017453292519943295;
-
-// A small builder so that each field reads as one line.
-struct F {
-  Field f;
-  F& req() { f.required = true; return *this; }
-  F& def(std::string text) { f.default_text = std::move(text); return *this; }
-  F& gt0() { f.min = 0.0; f.min_exclusive = true; return *this; }
-  F& ge0() { f.min = 0.0; return *this; }
-  F& range(double lo, double hi) { f.min = lo; f.max = hi; return *this; }
-  F& ident() { f.identifier = true; return *this; }
-  operator Field() const { return f; }
-};
-
-F make(std::string key, Kind kind, std::string doc) {
-  F out;
-  out.f.key = std::move(key);
-  out.f.kind = kind;
-  out.f.doc = std::move(doc);
-  return out;
-}
-F with_quantity(F f, Q q) {
-  f.f.quantity = q;
-  return f;
-}
-F with_schema(F f, const Schema& s, Kind element = Kind::Map) {
-  f.f.schema = &s;
-  f.f.element = element;
-  return f;
-}
-
-F str(std::string key, std::string doc) { return make(key, Kind::String, doc); }
-F boolean(std::string key, std::string doc) { return make(key, Kind::Bool, doc); }
-F integer(std::string key, std::string doc) { return make(key, Kind::Integer, doc); }
-F number(std::string key, std::string doc) { return make(key, Kind::Number, doc); }
-F qty(std::string key, Q q, std::string doc) { return with_quantity(make(key, Kind::Quantity, doc), q); }
-F enm(std::string key, std::vector<std::string> choices, std::string doc) {
-  F f = make(key, Kind::Enum, doc);
-  f.f.choices = std::move(choices);
-  return f;
-}
-F vec3(std::string key, Q q, std::string doc) { return with_quantity(make(key, Kind::Vec3, doc), q); }
-F table(std::string key, Q x, Q y, std::string doc) {
-  F f = with_quantity(make(key, Kind::Table, doc), y);
-  f.f.x_quantity = x;
-  return f;
-}
-F map(std::string key, const Schema& s, std::string doc) { return with_schema(make(key, Kind::Map, doc), s); }
-F list(std::string key, const Schema& s, std::string doc) { return with_schema(make(key, Kind::List, doc), s); }
-F list_of(std::string key, Kind element, Q q, std::string doc) {
-  F f = with_quantity(make(key, Kind::List, doc), q);
-  f.f.element = element;
-  return f;
-}
-F dict(std::string key, const Schema& s, std::string doc) { return with_schema(make(key, Kind::Dictionary, doc), s); }
-F dict_of(std::string key, Kind element, Q q, std::string doc) {
-  F f = with_quantity(make(key, Kind::Dictionary, doc), q);
-  f.f.element = element;
-  return f;
-}
-F name_or_map(std::string key, const Schema& s, std::string doc) {
-  return with_schema(make(key, Kind::StringOrMap, doc), s);
-}
 
 const std::vector<std::string> kRegions = {"head", "neck", "torso", "pelvis", "upper_arm", "forearm",
                                            "thigh", "lower_leg", "foot", "other"};

@@ -142,24 +142,28 @@ std::string cell(std::string s) {
 
 }  // namespace
 
-std::string json_schema_text() {
-  std::set<std::string> needed{deck_schema().name};
+std::string json_schema_text() { return json_schema_text(deck_schema(), "seatsim deck", "deck.schema.json"); }
+
+std::string json_schema_text(const Schema& top, const std::string& title, const std::string& file_name) {
+  std::set<std::string> needed{top.name};
   std::vector<const Schema*> order;
-  json root = schema_json(deck_schema(), needed, order);
+  json root = schema_json(top, needed, order);
   json defs = json::object();
   for (size_t i = 0; i < order.size(); ++i) defs[ref_name(*order[i])] = schema_json(*order[i], needed, order);
   root["$schema"] = "https://json-schema.org/draft/2020-12/schema";
-  root["$id"] = "https://seatsim.invalid/deck.schema.json";
-  root["title"] = "seatsim deck";
+  root["$id"] = "https://seatsim.invalid/" + file_name;
+  root["title"] = title;
   root["$defs"] = defs;
   // The occupant data files have their own root.
   return root.dump(2) + "\n";
 }
 
-std::string markdown_reference() {
+std::string markdown_reference() { return markdown_reference(deck_schema()); }
+
+std::string markdown_reference(const Schema& top) {
   std::ostringstream out;
-  std::vector<const Schema*> order{&deck_schema()};
-  std::set<std::string> seen{deck_schema().name};
+  std::vector<const Schema*> order{&top};
+  std::set<std::string> seen{top.name};
   for (size_t i = 0; i < order.size(); ++i) {
     const Schema& s = *order[i];
     out << "### " << s.name << "\n\n" << s.doc << "\n\n";
