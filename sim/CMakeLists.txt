@@ -17,3 +17,6 @@ seatsim_module(seatsim_solver     solver     DEPS seatsim_core seatsim_spec seat
 seatsim_module(seatsim_io         io         DEPS seatsim_core nlohmann_json::nlohmann_json)
 seatsim_module(seatsim_deck       deck       DEPS seatsim_spec seatsim_criteria seatsim_airbag yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto
                                              DEFINES SEATSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# Design studies (docs/studies.md): the study file, designs, responses read from finished runs and
+# their statistics and surfaces. It runs nothing; `seatsim study` (app/) runs the points.
+seatsim_module(seatsim_study      study      DEPS seatsim_deck seatsim_io Eigen3::Eigen nlohmann_json::nlohmann_json)

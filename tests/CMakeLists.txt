@@ -16,13 +16,14 @@ seatsim_test_suite(render     DEPS seatsim_render)
 seatsim_test_suite(report     DEPS seatsim_report)
 seatsim_test_suite(samples    DEPS seatsim_solver seatsim_deck seatsim_io)
 seatsim_test_suite(app        DEPS seatsim_deck)
+seatsim_test_suite(study      DEPS seatsim_study)
 seatsim_test_suite(validation DEPS seatsim_validation)
 # The committed tables of docs/validation.md against fresh runs (label validation_figures): about
 # 20 runs of the samples and seat-only decks, so scripts/sanitize.sh leaves them out (its
 # sanitized samples tests run the same decks; docs/validation.md, "How the tables are made").
 seatsim_test_suite(validation_figures DEPS seatsim_validation)
 # Suites that run the seatsim executable get its path.
-foreach(suite app samples solver airbag validation_figures)
+foreach(suite app study samples solver airbag validation_figures)
   if(TARGET ${suite}_tests)
     add_dependencies(${suite}_tests seatsim)
     target_compile_definitions(${suite}_tests PRIVATE SEATSIM_EXE="$<TARGET_FILE:seatsim>")
