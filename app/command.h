@@ -23,6 +23,7 @@ void add_compare_command(CLI::App& root, const GlobalOptions& global, int& exit_
 void add_criteria_command(CLI::App& root, const GlobalOptions& global, int& exit_code);
 void add_correlate_command(CLI::App& root, const GlobalOptions& global, int& exit_code);
 void add_schema_command(CLI::App& root, const GlobalOptions& global, int& exit_code);
+void add_study_command(CLI::App& root, const GlobalOptions& global, int& exit_code);
 
 // Runs `body`, turning the errors every command can meet into messages and exit codes:
 // sim::InputError -> 2, sim::DivergenceError -> 3, anything else -> 2 with "error: ...".
