@@ -59,7 +59,7 @@ void run_jobs(const std::vector<Job>& jobs, int workers, const std::function<voi
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid == 0 || (pid < 0 && errno == EINTR)) {
-      ::usleep(20'000);
+      ::usleep(2'000);
       continue;
     }
     if (pid < 0) break;
