@@ -2,32 +2,34 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <map>
 
-extern char** environ;
-
 namespace app {
 namespace {
 
-// The child's pid, or -1 when it could not be started.
+// The child's pid, or -1 when it could not be started. fork and exec rather than posix_spawn for
+// PR_SET_PDEATHSIG: a study killed outright (SIGKILL, a lost session) takes its running points
+// with it (each is asked to stop, as by SIGTERM), instead of leaving them to write into point
+// folders that the resumed study runs again.
 pid_t start(const Job& job) {
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&files, 2, job.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   std::vector<char*> argv;
   for (const std::string& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int error = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  return error == 0 ? pid : -1;
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != parent) ::_exit(128 + SIGTERM);  // the study died before the line above
+  const int in = ::open("/dev/null", O_RDONLY), out = ::open("/dev/null", O_WRONLY);
+  const int log = ::open(job.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (in < 0 || out < 0 || log < 0 || ::dup2(in, 0) < 0 || ::dup2(out, 1) < 0 || ::dup2(log, 2) < 0) ::_exit(127);
+  ::execv(argv[0], argv.data());
+  ::_exit(127);
 }
 
 int exit_code_of(int status) {

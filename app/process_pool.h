@@ -1,7 +1,8 @@
 #pragma once
-// A local pool of worker processes: each job is a child process (posix_spawn) with stdout to
+// A local pool of worker processes: each job is a child process (fork and exec) with stdout to
 // /dev/null and stderr to its log file, at most `workers` at a time, reaped with waitpid. No
-// threads: the calling process only starts, waits and records.
+// threads: the calling process only starts, waits and records. A child is asked to stop
+// (SIGTERM) when the calling process dies.
 #include <filesystem>
 #include <functional>
 #include <string>

@@ -36,7 +36,7 @@ std::string key_path_of(const std::string& dotted) {
   while (begin <= dotted.size()) {
     const size_t end = std::min(dotted.find('.', begin), dotted.size());
     const std::string segment = dotted.substr(begin, end - begin);
-    if (segment.empty()) throw InputError(kCommandLine, dotted, "expected a key path like solver.t_end or occupants.0.mass");
+    if (segment.empty()) throw InputError(kCommandLine, dotted, "expected a key path like solver.t_end or occupants.0.place");
     out += is_index(segment) ? "[" + segment + "]" : (out.empty() ? "" : ".") + segment;
     begin = end + 1;
   }

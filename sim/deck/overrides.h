@@ -4,8 +4,8 @@
 // mapping all work). They are applied as the deck is read, below `!include`s too: the value a key
 // path would have had is replaced by the override before validation, so an override is checked
 // exactly as the deck is (same expected/found messages, at "--set" instead of a line). A path
-// segment that is a number is an element index: `occupants.0.mass` is the key path
-// `occupants[0].mass` (which may also be written as such).
+// segment that is a number is an element index: `occupants.0.place` is the key path
+// `occupants[0].place` (which may also be written as such).
 #include <string>
 #include <vector>
 
@@ -14,7 +14,7 @@
 namespace sim::deck {
 
 struct Override {
-  std::string path;     // the key path as messages write it: occupants[0].mass
+  std::string path;     // the key path as messages write it: occupants[0].place
   std::string written;  // the value as given
   YAML::Node node;      // the value parsed as YAML
   bool used = false;    // read by the deck's validation
@@ -38,7 +38,7 @@ class Overrides {
   std::vector<Override> items_;
 };
 
-// "occupants.0.mass" -> "occupants[0].mass".
+// "occupants.0.place" -> "occupants[0].place".
 std::string key_path_of(const std::string& dotted);
 
 }  // namespace sim::deck

@@ -26,7 +26,7 @@ const Schema& uniform_schema() {
 const Schema& factor_schema() {
   static const Schema s{"factor", "A deck value varied by the study. Give exactly one of levels, range, normal, uniform, "
       "as the design needs (docs/studies.md).",
-      {str("key", "Deck key path, as `seatsim run --set` takes it (occupants.0.mass, seat.materials.1.E).").req(),
+      {str("key", "Deck key path, as `seatsim run --set` takes it (occupants.0.position.pelvis, seat.materials.1.E).").req(),
        str("name", "Column name in study.csv and study.json (default: the key path).").ident(),
        list_of("levels", Kind::String, Q::Dimensionless, "full_factorial, one_at_a_time: the values, each written as "
                "the deck would write it (a number in the deck's unit, or a string with a unit)."),

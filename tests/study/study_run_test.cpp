@@ -101,27 +101,35 @@ TEST(StudyRun, ResumeRunsOnlyThePointsWithoutARecord) {
   EXPECT_EQ(read_text(out / "study.json"), read_text(reference_run() / "study.json"));
 }
 
-TEST(StudyRun, AnInterruptedStudyContinuesWhereItStopped) {
-  const fs::path out = cli_test::fresh_dir("study-interrupted") / "out";
+// Stops a 1-worker study with `signal` once three points are finished, then resumes it with 2.
+void interrupt_and_resume(int signal, const std::string& name) {
+  const fs::path out = cli_test::fresh_dir(name) / "out";
   cli_test::Process p({"study", kFullFactorial.string(), "-o", out.string(), "--workers", "1"});
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!fs::exists(out / "points/0002.json") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ::kill(p.pid(), SIGTERM);
+  ::kill(p.pid(), signal);
   const auto stopped = p.wait(60);
-  EXPECT_EQ(stopped.exit_code, 128 + SIGTERM) << stopped.err;
+  if (signal == SIGKILL) EXPECT_EQ(stopped.signal, SIGKILL);
+  else EXPECT_EQ(stopped.exit_code, 128 + signal) << stopped.err;
   EXPECT_FALSE(fs::exists(out / "study.json"));
   std::vector<std::pair<std::string, fs::file_time_type>> finished;
   for (int i = 0; i < 9; ++i) {
-    const std::string name = "000" + std::to_string(i);
-    if (fs::exists(out / "points" / (name + ".json"))) finished.emplace_back(name, written_at(out, name));
+    const std::string point = "000" + std::to_string(i);
+    if (fs::exists(out / "points" / (point + ".json"))) finished.emplace_back(point, written_at(out, point));
   }
   ASSERT_GE(finished.size(), 3u);
   ASSERT_LT(finished.size(), 9u) << "the study ended before it was interrupted: nothing to resume";
   ASSERT_EQ(study(kFullFactorial, out, 2).exit_code, 0);
-  for (const auto& [name, at] : finished) EXPECT_EQ(written_at(out, name), at) << name << " was run twice";
+  for (const auto& [point, at] : finished) EXPECT_EQ(written_at(out, point), at) << point << " was run twice";
   EXPECT_EQ(read_text(out / "study.json"), read_text(reference_run() / "study.json"));
 }
+
+TEST(StudyRun, AStudyStoppedBySigtermContinuesWhereItStopped) { interrupt_and_resume(SIGTERM, "study-sigterm"); }
+
+// Killed outright, the study cannot stop its running point; the point is stopped by
+// PR_SET_PDEATHSIG and run again by the resumed study.
+TEST(StudyRun, AKilledStudyContinuesWhereItStopped) { interrupt_and_resume(SIGKILL, "study-sigkill"); }
 
 TEST(StudyRun, MonteCarloReportsMeanSdAndQuantiles) {
   const fs::path file = study_file("study-monte-carlo",
