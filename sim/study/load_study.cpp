@@ -44,9 +44,9 @@ Factor read_factor(const Value& v, DesignType type, const std::string& design_na
   if (v["levels"].present() && f.levels.empty()) v["levels"].fail("expected at least one level, found none");
   if (const Value r = v["range"]; r.present()) {
     const std::vector<Value> ends = r.items();
-    if (ends.size() != 2 || !(ends[0].number() < ends[1].number()))
-      r.fail("expected [lo, hi] with lo < hi, found " + std::to_string(ends.size()) + " number(s)" +
-             (ends.size() == 2 ? " with lo >= hi" : ""));
+    if (ends.size() != 2) r.fail("expected [lo, hi], found " + std::to_string(ends.size()) + " number(s)");
+    if (!(ends[0].number() < ends[1].number()))
+      r.fail("expected [lo, hi] with lo < hi, found [" + ends[0].text() + ", " + ends[1].text() + "]");
     f.range = {ends[0].number(), ends[1].number()};
   }
   if (const Value n = v["normal"]; n.present()) f.distribution = {Distribution::Kind::Normal, n["mean"].number(), n["sd"].number()};

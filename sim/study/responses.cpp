@@ -17,6 +17,12 @@ json read_json(const std::filesystem::path& file) {
   return json::parse(in);
 }
 
+// j[key] when it is there, else an empty list (a reference: entries found in it are returned).
+const json& list_at(const json& j, const char* key) {
+  static const json empty = json::array();
+  return j.is_object() && j.contains(key) ? j[key] : empty;
+}
+
 // The entry with this id in a summary.json list, or nullptr.
 const json* find_entry(const json& list, const std::string& id) {
   if (!list.is_array()) return nullptr;
@@ -26,9 +32,9 @@ const json* find_entry(const json& list, const std::string& id) {
 }
 
 const json* find_criterion(const json& summary, const Response& r) {
-  for (const json& o : summary.value("occupants", json::array()))
+  for (const json& o : list_at(summary, "occupants"))
     if (r.occupant.empty() || o.value("name", "") == r.occupant)
-      if (const json* c = find_entry(o.value("criteria", json::array()), r.what)) return c;
+      if (const json* c = find_entry(list_at(o, "criteria"), r.what)) return c;
   return nullptr;
 }
 
@@ -41,7 +47,7 @@ std::optional<json> from_summary(const json& summary, const Response& r, std::st
     return std::nullopt;
   }
   const bool criterion = r.source == Response::Source::Criterion;
-  const json* entry = criterion ? find_criterion(summary, r) : find_entry(summary.value("verdicts", json::array()), r.what);
+  const json* entry = criterion ? find_criterion(summary, r) : find_entry(list_at(summary, "verdicts"), r.what);
   if (!entry) {
     *why = std::string("summary.json has no ") + (criterion ? "criterion '" : "verdict '") + r.what + "'" +
            (r.occupant.empty() ? "" : " of occupant '" + r.occupant + "'");
