@@ -20,6 +20,23 @@ namespace fs = std::filesystem;
 using cli_test::read_text;
 using nlohmann::json;
 
+// Removes, once the tests of this process are done, the folders they made (cli_test::fresh_dir
+// names them seatsim-cli-<name>-<pid>): study folders of every test of tests/study.
+class RemoveTestFolders : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    const std::string suffix = "-" + std::to_string(::getpid());
+    std::vector<fs::path> made;
+    for (const fs::directory_entry& e : fs::directory_iterator(fs::temp_directory_path())) {
+      const std::string name = e.path().filename().string();
+      if (name.starts_with("seatsim-cli-") && name.ends_with(suffix)) made.push_back(e.path());
+    }
+    for (const fs::path& dir : made) fs::remove_all(dir);
+  }
+};
+[[maybe_unused]] const ::testing::Environment* const kRemoveTestFolders =
+    ::testing::AddGlobalTestEnvironment(new RemoveTestFolders);
+
 const fs::path kData = fs::path(SEATSIM_TEST_DATA_DIR) / "study";
 const fs::path kFullFactorial = kData / "cantilever_full_factorial.yaml";
 
