@@ -352,15 +352,29 @@ Section time_history_section(const sim::Recording& rec, const ReportOptions& opt
   const sim::UnitSystem units = units_of(rec, opt);
   Section s{"time_histories", "Time histories", {}, true};
   const std::vector<Panel> panels = collect_panels(rec);
+  if (!panels.empty())
+    s.blocks.push_back(Paragraph{"Simulated curves are plotted as solved, unfiltered, one sample every " +
+                                     display_value(rec.time.size() > 1 ? rec.time[1] - rec.time[0] : 0.0, "s", units) +
+                                     "; a curve with a test overlaid is shown, like its test, at the class the "
+                                     "comparison filtered both at (in its legend). The criteria filter their inputs "
+                                     "at the classes in the criteria table.",
+                                 Style::Note});
   for (const Panel& p : panels) {
     PlotSpec plot{p.title, "Time [ms]", axis_label(p.quantity, p.curves.front().unit, units), {}, true};
     int color = 0;
     for (const Curve& c : p.curves) {
       const Rgb rgb = palette(color++);
-      plot.series.push_back(to_series(c, units, rgb, Dash::Solid, c.name));
-      if (const sim::TestOverlay* o = overlay_for(rec, c.name)) {
+      const sim::TestOverlay* o = overlay_for(rec, c.name);
+      if (!o) {
+        plot.series.push_back(to_series(c, units, rgb, Dash::Solid, c.name));
+      } else {
+        // Under a test, the simulated curve as it was rated: at the comparison's class.
+        const std::string filter = filter_text(o->cfc) == "none" ? "unfiltered" : filter_text(o->cfc);
+        const bool rated = o->sim_values.size() == c.time.size();
+        const Curve compared = rated ? Curve{c.name, c.unit, c.time, o->sim_values} : c;
+        plot.series.push_back(to_series(compared, units, rgb, Dash::Solid, c.name + " (" + filter + ")"));
         Series t = to_series({o->test_channel, o->unit, o->time, o->values}, units, rgb, Dash::Dashed,
-                             "test " + o->test_channel + " (" + rating_text(*o) + ")");
+                             "test " + o->test_channel + " (" + filter + "; " + rating_text(*o) + ")");
         t.width = 1.1;
         plot.series.push_back(std::move(t));
       }

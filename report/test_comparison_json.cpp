@@ -35,7 +35,8 @@ ordered_json rating_json(const sim::TestOverlay& o) {
 
 ordered_json overlay_json(const sim::TestOverlay& o) {
   ordered_json c{{"sim_channel", o.sim_channel}, {"test_channel", o.test_channel}, {"source", o.source},
-                 {"source_sha256", o.source_sha256}, {"unit", o.unit}};
+                 {"source_sha256", o.source_sha256}, {"unit", o.unit},
+                 {"cfc", o.cfc ? ordered_json(*o.cfc) : ordered_json("unfiltered")}, {"cfc_source", o.cfc_source}};
   c["rating"] = rating_json(o);
   c["not_rated"] = o.not_rated.empty() ? ordered_json(nullptr) : ordered_json(o.not_rated);
   c["sprague_geers"] = o.sprague_geers ? ordered_json{{"M", o.sprague_geers->magnitude}, {"P", o.sprague_geers->phase},

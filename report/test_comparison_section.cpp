@@ -25,13 +25,13 @@ Style verdict_style(const std::string& verdict) {
 // Where each compared curve came from and how its rating was formed.
 Table provenance_table(const sim::Recording& rec) {
   Table t;
-  t.caption = "How each rating was formed: common grid, step, largest time shift tried";
-  t.header = {"Simulation channel", "Test channel", "Test file", "Interval", "Step", "Allowed shift"};
-  t.widths = {1.9, 1.5, 1.4, 1.4, 0.8, 0.9};
-  t.numeric = {false, false, false, true, true, true};
+  t.caption = "How each rating was formed: the filter both curves had, common grid, step, largest time shift tried";
+  t.header = {"Simulation channel", "Test channel", "Test file", "Filter", "Interval", "Step", "Allowed shift"};
+  t.widths = {1.8, 1.4, 1.2, 1.2, 1.3, 0.75, 0.85};
+  t.numeric = {false, false, false, false, true, true, true};
   for (const sim::TestOverlay& o : rec.test_data) {
     const bool r = o.rating.has_value();
-    t.rows.push_back({{o.sim_channel}, {o.test_channel}, {o.source},
+    t.rows.push_back({{o.sim_channel}, {o.test_channel}, {o.source}, {filter_text(o.cfc) + " (" + o.cfc_source + ")"},
                       {r ? format_number(o.rating->t_start * 1e3, 4) + "–" + format_number(o.rating->t_end * 1e3, 4) + " ms" : "—"},
                       {r ? format_number(o.rating->step * 1e6, 4) + " µs" : "—"},
                       {r ? format_number(o.rating->max_shift * 1e3, 4) + " ms" : "—"}});

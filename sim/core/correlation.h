@@ -79,6 +79,12 @@ struct TestOverlay {
   std::vector<ValidationCheck> checks;
   std::string verdict;       // "pass", "fail", "incomplete" (a check lacked its metric), "reported" (none)
   std::string source_sha256;  // SHA-256 of the source file's bytes (provenance)
+  // The class test and simulation were both filtered at before they were plotted and rated; unset:
+  // both unfiltered. cfc_source says who named it: "deck" (the mapping), "test file" (the
+  // ISO-MME channel's own class), or "none named".
+  std::optional<int> cfc;
+  std::string cfc_source = "none named";
+  std::vector<double> sim_values;  // the simulated channel as compared (at cfc), on the run's time base; filled when rated
 };
 
 // The verdict of a run's test comparison: "fail" when a channel failed, else "incomplete" when

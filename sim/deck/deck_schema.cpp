@@ -929,11 +929,19 @@ const Schema& criteria_schema() {
   return s;
 }
 
+// SAE J211 class both curves of a comparison are filtered at.
+F cfc_key(const char* what) {
+  return enm("cfc", {"60", "180", "600", "1000", "none"},
+             std::string("SAE J211 channel frequency class both the test and the simulated curve are filtered at "
+                         "before they are plotted and rated (none: both unfiltered). ") + what);
+}
+
 const Schema& channel_map_schema() {
   static const Schema s{"channel_map", "A measured channel mapped onto a simulated one.",
       {
           str("test", "Test channel: ISO-MME code or CSV column name.").req(),
           str("sim", "Simulated channel name.").req(),
+          cfc_key("The class for this channel (default: the entry's cfc)."),
       }};
   return s;
 }
@@ -966,6 +974,7 @@ const Schema& test_data_schema() {
           enm("format", {"csv", "iso-mme"}, "File format (default from the extension)."),
           list("channels", channel_map_schema(), "Channel mapping.").req(),
           map("validation", validation_schema(), "Thresholds every mapped channel is judged by."),
+          cfc_key("Default: the ISO-MME channel's own class where the file gives one, else none."),
       }};
   return s;
 }
@@ -989,7 +998,8 @@ const Schema& occupant_file_schema() {
 const Schema& test_map_file_schema() {
   static const Schema s{"test_map_file", "A test mapping file (seatsim report OUT --test FILE --map MAPFILE).",
       {list("channels", channel_map_schema(), "Channel mapping, as in test_data[i].channels.").req(),
-       map("validation", validation_schema(), "Thresholds, as in test_data[i].validation.")}};
+       map("validation", validation_schema(), "Thresholds, as in test_data[i].validation."),
+       cfc_key("As in test_data[i].cfc.")}};
   return s;
 }
 

@@ -173,9 +173,18 @@ ValidationThresholds read_validation(const Value& v) {
 
 std::vector<TestChannelMap> read_test_channels(const Value& v) {
   const ValidationThresholds thresholds = read_validation(v["validation"]);
+  // "none" -> 0 (unfiltered), a class -> its number; absent: not named.
+  const auto cfc_of = [](const Value& key) -> std::optional<int> {
+    if (!key.present()) return std::nullopt;
+    const std::string c = key.choice();
+    return c == "none" ? 0 : std::stoi(c);
+  };
+  const std::optional<int> entry_cfc = cfc_of(v["cfc"]);
   std::vector<TestChannelMap> channels;
-  for (const Value& c : v["channels"].items())
+  for (const Value& c : v["channels"].items()) {
     channels.push_back({c["test"].text(), c["sim"].text(), c.path(), c["test"].where(), c["sim"].where(), thresholds});
+    channels.back().cfc = c["cfc"].present() ? cfc_of(c["cfc"]) : entry_cfc;
+  }
   return channels;
 }
 

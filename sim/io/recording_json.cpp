@@ -426,7 +426,9 @@ ValidationCheck check_from_json(const json& j) {
 
 json to_json(const TestOverlay& t) {
   json j{{"sim_channel", t.sim_channel}, {"test_channel", t.test_channel}, {"source", t.source},
-         {"source_sha256", t.source_sha256}, {"unit", t.unit}, {"time", t.time}, {"values", t.values}};
+         {"source_sha256", t.source_sha256}, {"unit", t.unit}, {"time", t.time}, {"values", t.values},
+         {"sim_values", t.sim_values},
+         {"cfc", t.cfc ? json(*t.cfc) : json(nullptr)}, {"cfc_source", t.cfc_source}};
   if (t.rating)
     j["rating"] = {{"corridor", t.rating->corridor}, {"phase", t.rating->phase}, {"magnitude", t.rating->magnitude},
                    {"slope", t.rating->slope}, {"overall", t.rating->overall}, {"grade", t.rating->grade},
@@ -452,9 +454,12 @@ TestOverlay overlay_from_json(const json& j) {
   t.test_channel = j.at("test_channel");
   t.source = j.at("source");
   t.source_sha256 = j.value("source_sha256", std::string());
+  if (j.contains("cfc") && !j.at("cfc").is_null()) t.cfc = j.at("cfc").get<int>();
+  t.cfc_source = j.value("cfc_source", std::string("none named"));
   t.unit = j.at("unit");
   t.time = j.at("time").get<std::vector<double>>();
   t.values = j.at("values").get<std::vector<double>>();
+  if (j.contains("sim_values")) t.sim_values = j.at("sim_values").get<std::vector<double>>();
   if (j.contains("rating")) {
     const json& r = j.at("rating");
     t.rating = CorrelationRating{r.at("corridor"), r.at("phase"), r.at("magnitude"), r.at("slope"), r.at("overall"),

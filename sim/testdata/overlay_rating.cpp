@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/criteria/cfc_filter.h"
 #include "sim/testdata/overlay.h"
 #include "sim/testdata/sprague_geers.h"
 #include "sim/testdata/validation_checks.h"
@@ -17,9 +18,9 @@ size_t largest_magnitude(std::span<const double> v) {
   return k;
 }
 
-void rate_iso18571(TestOverlay& o, const Recording& rec, const Channel& c, const Iso18571Options& options) {
+void rate_iso18571(TestOverlay& o, std::span<const double> time, std::span<const double> sim, const Iso18571Options& options) {
   try {
-    o.rating = iso18571_rating(o.time, o.values, rec.time, c.values, options);
+    o.rating = iso18571_rating(o.time, o.values, time, sim, options);
   } catch (const Iso18571NotRated& e) {
     o.not_rated = e.reason();
   }
@@ -31,6 +32,13 @@ void rate_sprague_geers(TestOverlay& o, std::span<const double> sim) {
   } catch (const std::invalid_argument& e) {
     o.sg_not_rated = e.what();
   }
+}
+
+// The simulated channel as it is compared with overlay `o`: filtered at the overlay's class on the
+// run's time base, or as recorded when the comparison is unfiltered.
+std::vector<double> compared_values(const Recording& rec, const Channel& c, const TestOverlay& o) {
+  if (!o.cfc) return c.values;
+  return cfc_filter(c.values, uniform_sample_interval(rec.time), cfc_from_class(*o.cfc));
 }
 
 }  // namespace
@@ -58,6 +66,7 @@ void rate_overlays(Recording& recording, const Iso18571Options& options) {
     if (!c) throw std::invalid_argument("rate_overlays: test overlay '" + o.test_channel +
                                         "' names channel '" + o.sim_channel + "', which is not recorded");
     o.rating.reset();
+    o.sim_values.clear();
     o.sprague_geers.reset();
     o.peak.reset();
     o.corridor_deviation.reset();
@@ -66,9 +75,11 @@ void rate_overlays(Recording& recording, const Iso18571Options& options) {
     if (o.time.size() < 2) {
       o.not_rated = o.sg_not_rated = "the test record overlaps the simulation at fewer than 2 times";
     } else {
-      rate_iso18571(o, recording, *c, options);
+      const std::vector<double> sim_full = compared_values(recording, *c, o);
+      rate_iso18571(o, recording.time, sim_full, options);
       // The overlay's times are grid times of the run, so this picks the channel's own samples.
-      const std::vector<double> sim = resample_linear(recording.time, c->values, o.time);
+      const std::vector<double> sim = resample_linear(recording.time, sim_full, o.time);
+      o.sim_values = sim_full;
       rate_sprague_geers(o, sim);
       o.peak = compare_peaks(o.time, o.values, sim);
       o.corridor_deviation = corridor_deviation(o.values, sim);

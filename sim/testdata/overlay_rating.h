@@ -7,6 +7,8 @@
 
 namespace sim {
 
+// The simulated curve is compared at the overlay's class (TestOverlay::cfc; as recorded when
+// unset) and kept, on the run's time base, as TestOverlay::sim_values for the report to plot.
 // An overlay that gives no rating (Iso18571NotRated) keeps rating empty and says why in
 // TestOverlay::not_rated; likewise Sprague–Geers (sg_not_rated). Throws std::invalid_argument
 // naming an overlay whose sim_channel is not recorded.

@@ -29,6 +29,13 @@ std::string listed(const TestData& data) {
 
 }  // namespace
 
+std::pair<std::optional<Cfc>, std::string> comparison_class(const TestChannelMap& m, const TestSignal& signal) {
+  if (m.cfc) return {*m.cfc == 0 ? std::nullopt : std::optional<Cfc>(cfc_from_class(*m.cfc)), "deck"};
+  const std::optional<int> own = signal.recorded_cfc;
+  if (own && (*own == 60 || *own == 180 || *own == 600 || *own == 1000)) return {cfc_from_class(*own), "test file"};
+  return {std::nullopt, "none named"};
+}
+
 void check_test_mapping(const TestData& data, std::span<const TestChannelMap> map, const Recording& rec) {
   const std::string file = std::filesystem::path(data.source).filename().string();
   for (const TestChannelMap& m : map) {
@@ -54,7 +61,11 @@ void add_test_overlays(const TestData& data, std::span<const TestChannelMap> map
   const std::string file = std::filesystem::path(data.source).filename().string();
   const std::string hash = sha256_of_file(data.source);
   for (const TestChannelMap& m : map) {
-    rec.test_data.push_back(make_overlay(*data.find(m.test), m.sim, rec.time, std::nullopt));
+    const TestSignal& signal = *data.find(m.test);
+    const auto [cfc, who] = comparison_class(m, signal);
+    rec.test_data.push_back(make_overlay(signal, m.sim, rec.time, cfc));
+    rec.test_data.back().cfc = cfc ? std::optional<int>(static_cast<int>(*cfc)) : std::nullopt;
+    rec.test_data.back().cfc_source = who;
     rec.test_data.back().source = file;
     rec.test_data.back().thresholds = m.thresholds;
     rec.test_data.back().source_sha256 = hash;

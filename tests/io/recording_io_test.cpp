@@ -115,6 +115,8 @@ sim::Recording sample_recording() {
   c.limit = 1000.0;
   r.criteria.push_back(c);
   r.test_data.push_back({"belt.lap.force", "LAPBELT", "test.csv", "N", {0.0, 0.01}, {0.0, 150.0}, std::nullopt});
+  r.test_data.back().cfc = 600;
+  r.test_data.back().cfc_source = "deck";
   add_structure(r);
   return r;
 }
@@ -153,6 +155,8 @@ TEST(RecordingIo, FullReadGivesBackWhatWasWritten) {
   EXPECT_EQ(read.criteria[0].value, 321.0);
   ASSERT_EQ(read.test_data.size(), 1u);
   EXPECT_EQ(read.test_data[0].values, written.test_data[0].values);
+  EXPECT_EQ(read.test_data[0].cfc, std::optional<int>(600));
+  EXPECT_EQ(read.test_data[0].cfc_source, "deck");
 }
 
 // The structure's margins, the verdicts (a not-assessed one included) and the warnings come back

@@ -218,9 +218,9 @@ TEST_F(ReportOutput, TestDataBringTheIsoTable) {
   EXPECT_EQ(without_test_->html.find("<section id=\"correlation\">"), std::string::npos);
   EXPECT_EQ(without_test_->html.find("18571 ratings"), std::string::npos);
   EXPECT_EQ(without_test_->pdf_text.find("Comparison with the test"), std::string::npos);
-  // The rating is in the legend of the overlaid plot.
+  // The rating and the comparison's filter are in the legend of the overlaid plot.
   const std::string head = read_file(with_test_->dir / "report_assets" / "head_accel_center.svg");
-  EXPECT_NE(head.find("test 11HEAD0000H3ACXA (R = 0.894, good)"), std::string::npos);
+  EXPECT_NE(head.find("test 11HEAD0000H3ACXA (unfiltered; R = 0.894, good)"), std::string::npos);  // and its filter
 }
 
 TEST_F(ReportOutput, FailuresStandOutInWordAndColour) {
