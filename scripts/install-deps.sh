@@ -14,6 +14,7 @@ packages=(
   libassimp-dev zlib1g-dev  # meshes in
   libtinygltf-dev           # animation.glb out (glTF 2 written as built: unit rotations, static pose = first key)
   libpng-dev                # PNG frames
+  ffmpeg                    # per-view films: MP4 (libx264) and WebM (libvpx-vp9); ffprobe for their tests
   libcairo2-dev             # PDF/SVG report, frame annotations
   libmstch-dev              # mustache templates for the HTML report
   fonts-dejavu-core         # fonts embedded in the PDF and drawn on frames
