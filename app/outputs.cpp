@@ -56,6 +56,7 @@ void write_products(const sim::Recording& rec, const OutputFolder& out, const Ou
     report::ReportOptions po;
     po.frames = report::frames_from_files(out.path(), out.written_files());
     if (rr.frames_skipped) po.frames_skipped_reason = rr.skip_reason;
+    po.video_note = rr.video_note;
     po.minimum_pulse = minimum_pulse(rec);
     report::write_report(rec, out.path(), po);
     if (!o.quiet) std::cerr << "seatsim: wrote " << (out.path() / "report.html").string() << ", report.pdf, summary.json, junit.xml\n";

@@ -77,6 +77,22 @@ RenderContexts create_contexts(int n, int msaa_samples) {
   return made;
 }
 
+// Each view's MP4 and WebM from its frame PNGs; without ffmpeg, a note (stderr and the report).
+void encode_videos(RenderResult& result, double fps) {
+  const auto ffmpeg = find_ffmpeg();
+  if (!ffmpeg) {
+    result.video_note = no_ffmpeg_note();
+    result.warnings.push_back(result.video_note);
+    return;
+  }
+  for (auto& vr : result.views)
+    for (const VideoCodec codec : {VideoCodec::H264Mp4, VideoCodec::Vp9Webm}) {
+      const auto file = vr.folder / (vr.name + "." + video_extension(codec));
+      if (const std::string err = encode_video(*ffmpeg, vr.folder, file, fps, codec); err.empty()) vr.videos.push_back(file);
+      else result.warnings.push_back(err);
+    }
+}
+
 }  // namespace
 
 RenderContexts make_render_contexts(const RenderOptions& options) {
@@ -259,15 +275,7 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
     }
   }
 
-  if (options.video && options.frames) {
-    if (const auto ffmpeg = find_ffmpeg()) {
-      for (auto& vr : result.views) {
-        const auto mp4 = vr.folder / (vr.name + ".mp4");
-        if (const std::string err = encode_video(*ffmpeg, vr.folder, mp4, options.video_fps); err.empty()) vr.video = mp4;
-        else result.warnings.push_back(err);
-      }
-    }
-  }
+  if (options.video && options.frames) encode_videos(result, options.video_fps);
   return result;
 }
 

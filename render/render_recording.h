@@ -1,6 +1,6 @@
 #pragma once
 // The entry point the CLI calls: Recording -> frames/<view>/frame_NNNN.png per print interval,
-// frames/<view>/strip.png, frames/<view>/<view>.mp4 (ffmpeg on PATH), animation.glb.
+// frames/<view>/strip.png, frames/<view>/<view>.mp4 and .webm (ffmpeg), animation.glb.
 // A pure function of (Recording, options): same input, byte-identical files, any thread count.
 #include <filesystem>
 #include <functional>
@@ -27,8 +27,8 @@ struct RenderOptions {
   bool frames = true;                // frame PNGs
   bool strips = true;                // contact sheets
   bool gltf = true;                  // animation.glb (needs no GL)
-  bool video = true;                 // an MP4 per view when ffmpeg is on PATH
-  double video_fps = 25.0;
+  bool video = true;                 // an MP4 and a WebM per view (ffmpeg on PATH; else a note)
+  double video_fps = 25.0;           // frames a second of the films (docs/rendering.md)
   bool use_gl = true;                // false: skip frames as a build without OSMesa would
   BeamColouring beam_colouring = BeamColouring::Auto;
   SceneStyle style;
@@ -41,7 +41,7 @@ struct ViewResult {
   size_t frames_written = 0;
   std::filesystem::path folder;  // frames/<view>
   std::filesystem::path strip;   // empty when not written
-  std::filesystem::path video;   // empty when not written
+  std::vector<std::filesystem::path> videos;  // <view>.mp4, <view>.webm as written
 };
 
 struct RenderResult {
@@ -52,6 +52,7 @@ struct RenderResult {
   std::filesystem::path gltf;          // empty when not written
   std::string renderer;                // GL_RENDERER of the contexts used
   std::vector<std::string> warnings;   // e.g. an ffmpeg failure; the frames are still good
+  std::string video_note;              // why no video was written though frames were (no ffmpeg)
   bool stopped = false;                // RenderOptions::stop_requested stopped it: no strips, no video
 };
 

@@ -32,17 +32,40 @@ std::optional<std::filesystem::path> find_ffmpeg() {
   return std::nullopt;
 }
 
+const char* video_extension(VideoCodec codec) { return codec == VideoCodec::Vp9Webm ? "webm" : "mp4"; }
+
+std::string no_ffmpeg_note() {
+  return "no video written: ffmpeg was not found on PATH (scripts/install-deps.sh installs it)";
+}
+
+namespace {
+
+// The encoder's arguments. Both at one thread (libvpx's row threading off too): a multi-threaded
+// encode may split the picture differently from run to run, and the bytes must not change.
+std::vector<std::string> codec_args(VideoCodec codec) {
+  if (codec == VideoCodec::Vp9Webm)
+    // Constant quality (-b:v 0 -crf): line drawings on white stay sharp at a small size.
+    // -cpu-used 4: a few times faster than the default and still clean on these frames.
+    return {"-c:v", "libvpx-vp9", "-pix_fmt", "yuv420p", "-b:v", "0", "-crf", "32", "-deadline", "good",
+            "-cpu-used", "4", "-row-mt", "0", "-threads", "1", "-f", "webm"};
+  return {"-c:v", "libx264", "-pix_fmt", "yuv420p", "-threads", "1", "-f", "mp4"};
+}
+
+}  // namespace
+
 std::string encode_video(const std::filesystem::path& ffmpeg, const std::filesystem::path& frames_dir,
-                         const std::filesystem::path& out, double fps) {
+                         const std::filesystem::path& out, double fps, VideoCodec codec) {
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.6g", fps > 0 ? fps : 25.0);
   const std::filesystem::path tmp = sim::temporary_path_for(out);
   const std::string input = (frames_dir / "frame_%04d.png").string();
-  // Even sizes: yuv420p needs them. -threads 1 and no metadata keep the file reproducible.
+  // Even sizes: yuv420p needs them. No metadata and bit-exact flags: no encoder version strings
+  // or creation times in the file.
   std::vector<std::string> args = {ffmpeg.string(), "-nostdin", "-y", "-loglevel", "error", "-framerate", rate,
-                                   "-i", input, "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264",
-                                   "-pix_fmt", "yuv420p", "-threads", "1", "-map_metadata", "-1",
-                                   "-fflags", "+bitexact", "-f", "mp4", tmp.string()};
+                                   "-i", input, "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2"};
+  for (auto& a : codec_args(codec)) args.push_back(a);
+  for (const char* a : {"-map_metadata", "-1", "-fflags", "+bitexact", "-flags:v", "+bitexact"}) args.push_back(a);
+  args.push_back(tmp.string());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -281,6 +281,7 @@ Section frames_section(const sim::Recording& rec, const ReportOptions& opt) {
     }
     s.blocks.push_back(sheet);
   }
+  if (!opt.video_note.empty()) s.blocks.push_back(Paragraph{"Videos: " + opt.video_note + ".", Style::Note});
   return s;
 }
 

@@ -46,6 +46,7 @@ struct MinimumPulse {
 struct ReportOptions {
   std::vector<ViewFrames> frames;       // empty: the report says that frames were skipped
   std::string frames_skipped_reason = "frames were not rendered (no OSMesa or --no-frames)";
+  std::string video_note;               // not empty: frames were drawn but no video written, and why
   std::optional<MinimumPulse> minimum_pulse;
   std::string title;                    // overrides SceneInfo::title when not empty
   // Which deck unit system to display in; unset: Recording::scene.deck_units.

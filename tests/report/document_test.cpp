@@ -61,6 +61,25 @@ TEST(BuildDocument, SectionsInOrderAndCorrelationOnlyWithTestData) {
   EXPECT_FALSE(with.pass);
 }
 
+// Frames drawn but no film (no ffmpeg): the Frames section says so; with films it says nothing.
+TEST(BuildDocument, FramesSectionCarriesTheVideoNote) {
+  const sim::Recording rec = report_test::make_recording({.test_data = false});
+  ReportOptions opt;
+  ViewFrames v;
+  v.view = "left";
+  v.frames = {"frames/left/frame_0000.png", "frames/left/frame_0001.png"};
+  opt.frames = {v};
+  EXPECT_EQ(all_text(build_document(rec, opt)).find("Videos:"), std::string::npos);
+  opt.video_note = "no video written: ffmpeg was not found on PATH";
+  const Document d = build_document(rec, opt);
+  const Section* frames = find_section(d, "frames");
+  ASSERT_NE(frames, nullptr);
+  bool said = false;
+  for (const Block& b : frames->blocks)
+    if (const auto* p = std::get_if<Paragraph>(&b)) said |= p->text == "Videos: " + opt.video_note + ".";
+  EXPECT_TRUE(said);
+}
+
 TEST(BuildDocument, DivergedRunSaysSo) {
   sim::Recording rec = report_test::make_recording({.test_data = false});
   rec.criteria.clear();
