@@ -12,6 +12,13 @@
 namespace sim {
 namespace {
 
+// A channel of `rec` sampled from f(t) on rec.time.
+template <class F>
+void add_curve(Recording& rec, const std::string& name, F f, const std::string& unit = "x") {
+  const size_t i = rec.add_channel(name, unit, "test", "x");
+  for (double t : rec.time) rec.channels[i].values.push_back(f(t));
+}
+
 constexpr double g = kStandardGravity;
 
 const CriterionResult& find(const std::vector<CriterionResult>& rs, const std::string& occ, const std::string& id) {
@@ -25,10 +32,7 @@ Recording make_recording() {
   Recording rec;
   const size_t n = 2001;
   for (size_t k = 0; k < n; ++k) rec.time.push_back(static_cast<double>(k) * 1e-4);
-  auto add = [&](const std::string& name, const std::string& unit, auto f) {
-    const size_t i = rec.add_channel(name, unit, "test", "x");
-    for (double t : rec.time) rec.channels[i].values.push_back(f(t));
-  };
+  const auto add = [&](const std::string& name, const std::string& unit, auto f) { add_curve(rec, name, f, unit); };
   auto half_sine = [](double t, double t0, double d, double peak) {
     return (t >= t0 && t <= t0 + d) ? peak * std::sin(kPi * (t - t0) / d) : 0.0;
   };
@@ -100,10 +104,7 @@ TEST(EvaluateCriteria, Fmvss208AndMissingChannel) {
 TEST(EvaluateCriteria, BeltPositionIsJudgedWhileTheBeltIsTaut) {
   Recording rec;
   for (int k = 0; k <= 200; ++k) rec.time.push_back(k * 1e-3);
-  auto add = [&](const std::string& name, auto f) {
-    const size_t i = rec.add_channel(name, "x", "test", "x");
-    for (double t : rec.time) rec.channels[i].values.push_back(f(t));
-  };
+  const auto add = [&](const std::string& name, auto f) { add_curve(rec, name, f); };
   add("strap.force", [](double t) { return t < 0.1 ? 1000.0 : 0.0; });
   add("strap.margin", [](double t) { return t < 0.1 ? 0.03 - 0.035 * std::exp(-std::pow((t - 0.06) / 0.01, 2)) : -0.02; });
   add("lap.force", [](double) { return 0.0; });
@@ -134,10 +135,7 @@ TEST(EvaluateCriteria, BeltPositionIsJudgedWhileTheBeltIsTaut) {
 TEST(EvaluateCriteria, EachLoadedLapBeltOnceAndNamed) {
   Recording rec;
   for (int k = 0; k <= 100; ++k) rec.time.push_back(k * 1e-3);
-  auto add = [&](const std::string& name, auto f) {
-    const size_t i = rec.add_channel(name, "x", "test", "x");
-    for (double t : rec.time) rec.channels[i].values.push_back(f(t));
-  };
+  const auto add = [&](const std::string& name, auto f) { add_curve(rec, name, f); };
   add("lap.force", [](double t) { return 20000.0 * std::sin(kPi * t / 0.1); });
   add("lap.margin", [](double) { return 0.01; });
   add("stub.force", [](double) { return 0.0; });
@@ -173,10 +171,7 @@ TEST(EvaluateCriteria, HicOfAHeadStrikeUsesOnlyTheContactInterval) {
   auto half_sine = [](double t, double t0, double d, double peak) {
     return (t >= t0 && t <= t0 + d) ? peak * std::sin(kPi * (t - t0) / d) : 0.0;
   };
-  auto add = [&](const std::string& name, auto f) {
-    const size_t i = rec.add_channel(name, "x", "test", "x");
-    for (double t : rec.time) rec.channels[i].values.push_back(f(t));
-  };
+  const auto add = [&](const std::string& name, auto f) { add_curve(rec, name, f); };
   add("h.accel.res", [&](double t) { return half_sine(t, 0.02, 0.02, 80 * g) + half_sine(t, 0.1, 0.015, 50 * g); });
   add("h.contact.force", [&](double t) { return t > 0.1 && t < 0.115 ? 3000.0 : 0.0; });
   CriteriaMapping map;

@@ -11,7 +11,7 @@ using namespace solver_test;
 
 // Three segments on a ball joint and a hinge, springs and dampers at rest, accelerometers off
 // the mass centres (a wrong joint force would show there first), launched with a velocity.
-const char* kFreeFallDeck = R"(title: free fall
+const std::string kFreeFallDeck = R"(title: free fall
 units: SI
 environment: {gravity: 9.80665}
 occupants:
@@ -20,21 +20,7 @@ occupants:
       name: falling-three-link
       units: SI
       segments:
-        - {name: pelvis, parent: ~, mass: 20, com: [0.01, 0, 0], inertia: [0.2, 0.15, 0.2],
-           ellipsoids: [{name: pelvis, semi_axes: [0.12, 0.16, 0.1]}]}
-        - name: torso
-          parent: pelvis
-          mass: 30
-          com: [0, 0, 0.2]
-          inertia: [0.8, 0.7, 0.4]
-          joint: {name: lumbar, type: ball, in_parent: [0, 0, 0.1], resistance: {model: linear, stiffness: 200, damping: 5}}
-        - name: head
-          parent: torso
-          mass: 4.5
-          com: [0, 0, 0.1]
-          inertia: [0.02, 0.025, 0.015]
-          joint: {name: neck, type: hinge, axis: [0, 1, 0], in_parent: [0, 0, 0.45], resistance: {model: linear, stiffness: 50, damping: 1}}
-      accelerometers:
+)" + std::string(kThreeLinkSegments) + R"(      accelerometers:
         - {name: head, segment: head, point: [0.05, 0.02, 0.1]}
         - {name: chest, segment: torso, point: [0.1, 0, 0.3]}
         - {name: pelvis, segment: pelvis, point: [-0.1, 0.05, -0.05]}

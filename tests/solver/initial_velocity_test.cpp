@@ -16,8 +16,8 @@ using namespace solver_test;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-// Three segments on a ball joint and a hinge (the free-fall test's occupant), no gravity, no
-// contacts; {position} and {pulse} are filled in per test.
+// The three-link occupant (kThreeLinkSegments), no gravity, no contacts; {position} and {pulse}
+// are filled in per test.
 std::string three_link_deck(const std::string& position, const std::string& pulse, const std::string& seating = "none") {
   return R"(title: initial velocity
 units: SI
@@ -28,21 +28,7 @@ occupants:
       name: three-link
       units: SI
       segments:
-        - {name: pelvis, parent: ~, mass: 20, com: [0.01, 0, 0], inertia: [0.2, 0.15, 0.2],
-           ellipsoids: [{name: pelvis, semi_axes: [0.12, 0.16, 0.1]}]}
-        - name: torso
-          parent: pelvis
-          mass: 30
-          com: [0, 0, 0.2]
-          inertia: [0.8, 0.7, 0.4]
-          joint: {name: lumbar, type: ball, in_parent: [0, 0, 0.1], resistance: {model: linear, stiffness: 200, damping: 5}}
-        - name: head
-          parent: torso
-          mass: 4.5
-          com: [0, 0, 0.1]
-          inertia: [0.02, 0.025, 0.015]
-          joint: {name: neck, type: hinge, axis: [0, 1, 0], in_parent: [0, 0, 0.45], resistance: {model: linear, stiffness: 50, damping: 1}}
-    position: )" + position + R"(
+)" + std::string(kThreeLinkSegments) + R"(    position: )" + position + R"(
     seating: {method: )" + seating + R"(, duration: 0.2 s}
 pulse: )" + pulse + R"(
 solver: {t_end: 0.01, integrator: rk4, dt: 1e-3}

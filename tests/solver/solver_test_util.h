@@ -46,6 +46,25 @@ inline std::string read_text(const fs::path& file) {
   return s.str();
 }
 
+// An occupant's `segments:` entries (indented for model.segments): three segments on a ball joint
+// and a hinge with springs and dampers at rest, off-centre masses.
+inline constexpr const char* kThreeLinkSegments =
+    R"(        - {name: pelvis, parent: ~, mass: 20, com: [0.01, 0, 0], inertia: [0.2, 0.15, 0.2],
+           ellipsoids: [{name: pelvis, semi_axes: [0.12, 0.16, 0.1]}]}
+        - name: torso
+          parent: pelvis
+          mass: 30
+          com: [0, 0, 0.2]
+          inertia: [0.8, 0.7, 0.4]
+          joint: {name: lumbar, type: ball, in_parent: [0, 0, 0.1], resistance: {model: linear, stiffness: 200, damping: 5}}
+        - name: head
+          parent: torso
+          mass: 4.5
+          com: [0, 0, 0.1]
+          inertia: [0.02, 0.025, 0.015]
+          joint: {name: neck, type: hinge, axis: [0, 1, 0], in_parent: [0, 0, 0.45], resistance: {model: linear, stiffness: 50, damping: 1}}
+)";
+
 // The whole pipeline on a deck file.
 inline sim::Recording run_deck(const fs::path& deck) {
   const sim::DeckSpec spec = sim::load_deck(deck);
