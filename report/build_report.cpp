@@ -370,7 +370,7 @@ Section time_history_section(const sim::Recording& rec, const ReportOptions& opt
         plot.series.push_back(to_series(c, units, rgb, Dash::Solid, c.name));
       } else {
         // Under a test, the simulated curve as it was rated: at the comparison's class.
-        const std::string filter = filter_text(o->cfc) == "none" ? "unfiltered" : filter_text(o->cfc);
+        const std::string filter = o->cfc ? filter_text(o->cfc) : "unfiltered";
         const bool rated = o->sim_values.size() == c.time.size();
         const Curve compared = rated ? Curve{c.name, c.unit, c.time, o->sim_values} : c;
         plot.series.push_back(to_series(compared, units, rgb, Dash::Solid, c.name + " (" + filter + ")"));

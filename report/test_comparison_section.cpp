@@ -31,7 +31,8 @@ Table provenance_table(const sim::Recording& rec) {
   t.numeric = {false, false, false, false, true, true, true};
   for (const sim::TestOverlay& o : rec.test_data) {
     const bool r = o.rating.has_value();
-    t.rows.push_back({{o.sim_channel}, {o.test_channel}, {o.source}, {filter_text(o.cfc) + " (" + o.cfc_source + ")"},
+    const std::string filter = (o.cfc ? filter_text(o.cfc) : "unfiltered") + " (" + o.cfc_source + ")";
+    t.rows.push_back({{o.sim_channel}, {o.test_channel}, {o.source}, {filter},
                       {r ? format_number(o.rating->t_start * 1e3, 4) + "–" + format_number(o.rating->t_end * 1e3, 4) + " ms" : "—"},
                       {r ? format_number(o.rating->step * 1e6, 4) + " µs" : "—"},
                       {r ? format_number(o.rating->max_shift * 1e3, 4) + " ms" : "—"}});
