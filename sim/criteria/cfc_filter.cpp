@@ -37,16 +37,20 @@ double cfc_class_hz(Cfc cfc) { return static_cast<double>(static_cast<int>(cfc))
 
 std::string cfc_name(Cfc cfc) { return "CFC " + std::to_string(static_cast<int>(cfc)); }
 
-Cfc cfc_from_class(int class_number) {
+std::optional<Cfc> standard_cfc(int class_number) {
   switch (class_number) {
     case 60: return Cfc::k60;
     case 180: return Cfc::k180;
     case 600: return Cfc::k600;
     case 1000: return Cfc::k1000;
-    default:
-      throw std::invalid_argument("channel frequency class " + std::to_string(class_number) +
-                                  " is not one of SAE J211's 60, 180, 600, 1000");
+    default: return std::nullopt;
   }
+}
+
+Cfc cfc_from_class(int class_number) {
+  if (const std::optional<Cfc> c = standard_cfc(class_number)) return *c;
+  throw std::invalid_argument("channel frequency class " + std::to_string(class_number) +
+                              " is not one of SAE J211's 60, 180, 600, 1000");
 }
 
 CfcCoefficients cfc_coefficients(Cfc cfc, double sample_interval) {

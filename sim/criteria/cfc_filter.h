@@ -18,6 +18,7 @@
 // by an odd reflection about its end sample (x[−k] = 2 x[0] − x[k]), which keeps the end value
 // and slope, so a record that starts with an offset or a slope does not ring. The padding is
 // cfc_pad_samples() long; the padded part is dropped after the backward pass.
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -32,6 +33,8 @@ double cfc_class_hz(Cfc cfc);
 std::string cfc_name(Cfc cfc);
 // 60 -> Cfc::k60 ...; throws std::invalid_argument for any other number.
 Cfc cfc_from_class(int class_number);
+// The same, empty for a number that is not a J211 class (a file's own class may be anything).
+std::optional<Cfc> standard_cfc(int class_number);
 
 // One pass of the J211 second-order section.
 struct CfcCoefficients {

@@ -101,8 +101,7 @@ CriteriaMapping infer_mapping(const TestData& data) {
     if (!r) continue;
     const int wanted = static_cast<int>(default_cfc(r->body, r->kind, r->axis));
     r->filtered = s.recorded_cfc && *s.recorded_cfc <= wanted;
-    if (r->filtered && (*s.recorded_cfc == 60 || *s.recorded_cfc == 180 || *s.recorded_cfc == 600 || *s.recorded_cfc == 1000))
-      r->cfc = cfc_from_class(*s.recorded_cfc);  // reported as the class it was recorded at
+    if (r->filtered) r->cfc = standard_cfc(*s.recorded_cfc);  // reported as the class it was recorded at
     if (s.name.size() == 16) {
       const std::string dummy = s.name.substr(10, 2);
       if (dummy == "H3") m.dummies[r->occupant] = DummySize::Hybrid3Male50;

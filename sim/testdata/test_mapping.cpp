@@ -31,8 +31,8 @@ std::string listed(const TestData& data) {
 
 std::pair<std::optional<Cfc>, std::string> comparison_class(const TestChannelMap& m, const TestSignal& signal) {
   if (m.cfc) return {*m.cfc == 0 ? std::nullopt : std::optional<Cfc>(cfc_from_class(*m.cfc)), "deck"};
-  const std::optional<int> own = signal.recorded_cfc;
-  if (own && (*own == 60 || *own == 180 || *own == 600 || *own == 1000)) return {cfc_from_class(*own), "test file"};
+  if (const std::optional<Cfc> own = signal.recorded_cfc ? standard_cfc(*signal.recorded_cfc) : std::nullopt)
+    return {own, "test file"};
   return {std::nullopt, "none named"};
 }
 
