@@ -116,10 +116,10 @@ std::vector<Panel> collect_panels(const sim::Recording& rec) {
       panel.title = replace_occ(topic.title, occ);
       panel.quantity = std::string(topic.quantity);
       for (const sim::Channel& ch : rec.channels) {
-        if (!topic.group.empty() && !glob_match(topic.group, ch.group)) continue;
+        if (!topic.group.empty() && !glob_match(replace_occ(topic.group, occ), ch.group)) continue;
         if (!topic.quantity.empty() && ch.quantity != topic.quantity) continue;
         if (!glob_match(name_pattern, ch.name)) continue;
-        panel.curves.push_back({ch.name, ch.unit, rec.time, ch.values});
+        panel.curves.push_back({ch.name, ch.unit, rec.time, ch.values, ch.cfc});
       }
       if (topic.add_resultant) add_resultants(panel.curves);
       drop_identically_zero(panel.curves, rec);

@@ -21,6 +21,7 @@ struct Curve {
   std::string unit;
   std::vector<double> time;    // s
   std::vector<double> values;  // SI
+  int cfc = 0;                 // the class the channel was filtered at (Channel::cfc); 0: as solved
 };
 
 // One time-history panel: the channels that go on it, in display order.

@@ -354,7 +354,8 @@ Section time_history_section(const sim::Recording& rec, const ReportOptions& opt
   Section s{"time_histories", "Time histories", {}, true};
   const std::vector<Panel> panels = collect_panels(rec);
   if (!panels.empty())
-    s.blocks.push_back(Paragraph{"Simulated curves are plotted as solved, unfiltered, one sample every " +
+    s.blocks.push_back(Paragraph{"Simulated curves are plotted as solved, unfiltered (an output point that names a filter class: "
+                                 "at that class, in its legend), one sample every " +
                                      display_value(rec.time.size() > 1 ? rec.time[1] - rec.time[0] : 0.0, "s", units) +
                                      "; a curve with a test overlaid is shown, like its test, at the class the "
                                      "comparison filtered both at (in its legend). The criteria filter their inputs "
@@ -367,7 +368,7 @@ Section time_history_section(const sim::Recording& rec, const ReportOptions& opt
       const Rgb rgb = palette(color++);
       const sim::TestOverlay* o = overlay_for(rec, c.name);
       if (!o) {
-        plot.series.push_back(to_series(c, units, rgb, Dash::Solid, c.name));
+        plot.series.push_back(to_series(c, units, rgb, Dash::Solid, c.cfc ? c.name + " (CFC " + std::to_string(c.cfc) + ")" : c.name));
       } else {
         // Under a test, the simulated curve as it was rated: at the comparison's class.
         const std::string filter = o->cfc ? filter_text(o->cfc) : "unfiltered";

@@ -4,8 +4,8 @@
 // that names its channels this way gets every plot; anything else is still listed in the
 // "Other channels" panel of its group.
 //
-// Pattern syntax: '*' matches any run of characters (also dots); "{occ}" is replaced by each
-// occupant name of SceneInfo::occupants. An empty group or quantity matches any.
+// Pattern syntax: '*' matches any run of characters (also dots); "{occ}" (in a name or group) is
+// replaced by each occupant name of SceneInfo::occupants. An empty group or quantity matches any.
 #include <array>
 #include <string_view>
 
@@ -30,7 +30,7 @@ struct Topic {
 };
 
 // The panels in report order. Component channels end in .x/.y/.z, a resultant in .res.
-inline constexpr std::array<Topic, 16> kTopics{{
+inline constexpr std::array<Topic, 20> kTopics{{
     {"head_accel", "Head acceleration, {occ}", true, "", "acceleration", "{occ}.head.accel.*", true},
     {"chest_accel", "Chest acceleration, {occ}", true, "", "acceleration", "{occ}.chest.accel.*", true},
     {"pelvis_accel", "Pelvis acceleration, {occ}", true, "", "acceleration", "{occ}.pelvis.accel.*", true},
@@ -40,6 +40,7 @@ inline constexpr std::array<Topic, 16> kTopics{{
     {"femur", "Femur loads, {occ}", true, "", "force", "{occ}.femur*", false},
     {"cushion", "Cushion loads, {occ}", true, "", "force", "{occ}.*cushion*", false},
     {"belts", "Belt loads", false, "", "force", "*belt*", false},
+    {"springs", "Discrete spring forces", false, "springs", "force", "spring.*", false},
     {"seat_reactions", "Seat-leg reactions (forces)", false, "seat_reactions", "force", "*", false},
     {"seat_moments", "Seat-leg reactions (moments)", false, "seat_reactions", "moment", "*", false},
     {"absorber", "Energy-absorber stroke", false, "", "length", "*absorber*", false},
@@ -48,6 +49,10 @@ inline constexpr std::array<Topic, 16> kTopics{{
     {"airbag_pressure", "Airbag pressure (gauge)", false, "", "stress", "airbag.*.pressure", false},
     {"airbag_volume", "Airbag volume", false, "", "volume", "airbag.*.volume", false},
     {"airbag_force", "Airbag force on the occupants", false, "", "force", "airbag.*.force", false},
+    // The deck's output points (docs/solver.md, Output points), in the frame each names.
+    {"point_position", "Body-point positions, {occ}", true, "{occ}_points", "length", "*", false},
+    {"point_velocity", "Body-point velocities, {occ}", true, "{occ}_points", "velocity", "*", false},
+    {"point_accel", "Body-point accelerations (kinematic), {occ}", true, "{occ}_points", "acceleration", "*", false},
 }};
 
 // At most this many curves on one panel; more are split over panels "(1 of 2)".

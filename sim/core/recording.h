@@ -26,6 +26,7 @@ struct Channel {
   std::string group;     // output file channels/<group>.csv: "center_head", "belts", "seat"
   std::string quantity;  // quantity_info(...).name: "acceleration", "force", ...
   std::vector<double> values;
+  int cfc = 0;           // SAE J211 class the values were filtered at (an output point's); 0: as solved
 };
 
 // A triangle mesh in its own frame M, shared by every snapshot that places it.

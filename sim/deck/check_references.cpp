@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <set>
 
+#include "sim/criteria/cfc_filter.h"
 #include "sim/deck/readers.h"
 
 namespace sim::deck {
@@ -36,6 +37,7 @@ void check_references(const Value& deck, const DeckSpec& spec) {
   check_unique(deck["surfaces"], spec.surfaces, "surface");
   check_unique(deck["belts"], spec.belts, "belt");
   check_unique(deck["airbags"], spec.airbags, "airbag");
+  check_unique(deck["springs"], spec.springs, "spring");
   if (!spec.pulse.standard && spec.pulse.acceleration.empty() && spec.pulse.v0_S.norm() == 0.0 &&
       spec.pulse.attitude_rate0.norm() == 0.0 && spec.occupants.empty() && spec.seat.type.empty())
     deck["pulse"].fail("nothing to simulate: no occupant, no seat and no motion");
@@ -46,6 +48,19 @@ void check_references(const Value& deck, const DeckSpec& spec) {
   }
 
   const std::vector<Value> occupants = deck["occupants"].items();
+  // An output point's filter needs a sample rate its class allows (J211: 1/T > 4.24 CFC).
+  for (size_t i = 0; i < spec.occupants.size(); ++i) {
+    const std::vector<Value> points = occupants[i]["output_points"].items();
+    for (size_t k = 0; k < points.size(); ++k) {
+      const int cfc = spec.occupants[i].output_points[k].cfc;
+      if (cfc == 0) continue;
+      try {
+        (void)cfc_coefficients(cfc_from_class(cfc), spec.output.channel_interval);
+      } catch (const std::invalid_argument& e) {
+        points[k]["cfc"].fail(std::string(e.what()) + " (output.channel_interval)");
+      }
+    }
+  }
   for (size_t i = 0; i < spec.occupants.size(); ++i) {
     const std::optional<int> node = spec.occupants[i].seat_pan_node;
     if (!node) continue;

@@ -352,6 +352,24 @@ const Schema& seating_schema() {
   return s;
 }
 
+const Schema& output_point_schema() {
+  static const Schema s{"output_point", "A point of a segment whose position, velocity and acceleration are written "
+                        "as channels <occupant>.<name>.position|velocity|accel.x|y|z (docs/solver.md).",
+      {
+          str("name", "Channel name (knee_left, chin...): not one of the occupant's accelerometers or load cells.")
+              .req().ident(),
+          str("segment", "Segment the point is fixed to.").req(),
+          vec3("point", Q::Length, "Position in the segment frame.").def("[0, 0, 0]"),
+          enm("frame", {"sled", "world"}, "sled: the motion relative to the sled frame S, in S axes (what a film "
+              "analysis measures); world: the motion in the inertial frame W, in W axes.").def("sled"),
+          list_of("quantities", Kind::String, Q::Dimensionless, "Which of position, velocity, acceleration to write "
+                  "(default: all three)."),
+          enm("cfc", {"60", "180", "600", "1000", "none"}, "SAE J211 channel frequency class the channels are "
+              "filtered at after the run (none: as solved).").def("none"),
+      }};
+  return s;
+}
+
 const Schema& occupant_schema() {
   static const Schema s{"occupant", "One occupant in the deck.",
       {
@@ -367,6 +385,7 @@ const Schema& occupant_schema() {
               "joint angles are applied (absent: initial if the file has one, else reference)."),
           map("position", posture_schema(), "Initial position.").req(),
           map("seating", seating_schema(), "Initial seating procedure."),
+          list("output_points", output_point_schema(), "Body points whose motion is written as channels."),
       }};
   return s;
 }
@@ -979,6 +998,38 @@ const Schema& test_data_schema() {
   return s;
 }
 
+const Schema& spring_end_schema() {
+  static const Schema s{"spring_end", "One end of a discrete spring.",
+      {
+          str("body", "sled, or <occupant>.<segment>.").req(),
+          vec3("point", Q::Length, "The end in S (sled) or in the segment frame.").def("[0, 0, 0]"),
+      }};
+  return s;
+}
+
+const Schema& spring_schema() {
+  static const Schema s = with_provenance({"spring", "A discrete nonlinear spring along the line between two points "
+      "(a restraint strap, a tether, a bumper): force against deformation with loading and unloading "
+      "(docs/springs.md).",
+      {
+          str("name", "Channel name: spring.<name>.force, .deformation.").req().ident(),
+          list("ends", spring_end_schema(), "The two ends.").req(),
+          enm("acts_in", {"tension", "compression"}, "tension: pulls the ends together while longer than the free "
+              "length (webbing, a cable); compression: pushes them apart while shorter (a crush tube, a bumper).")
+              .def("tension"),
+          table("loading", Q::Length, Q::Force, "Force against deformation while loading (from 0 at 0).").req(),
+          table("unloading", Q::Length, Q::Force, "Force against deformation while unloading (absent: along "
+                "`hysteresis_slope`, or elastic without it)."),
+          qty("hysteresis_slope", Q::LinearStiffness, "Unloading and reloading slope (absent: elastic, unloading "
+              "along the loading table).").gt0(),
+          qty("elastic_limit", Q::Length, "Deformation up to which it stays elastic.").def("0").ge0(),
+          qty("damping", Q::LinearDamping, "Damping c while deformed: F = F_e + c ẋ, never below 0.").def("0").ge0(),
+          qty("free_length", Q::Length, "Length at which it starts to act (absent: the distance between its ends "
+              "when the pulse starts, after seating).").gt0(),
+      }});
+  return s;
+}
+
 const Schema& environment_schema() {
   static const Schema s{"environment", "The inertial frame W.",
       {
@@ -1019,6 +1070,7 @@ const Schema& deck_schema() {
           list("contacts", contact_schema(), "Contact pairs and their force laws."),
           list("belts", belt_schema(), "Restraints."),
           list("airbags", airbag_schema(), "Gas bags (docs/airbag.md)."),
+          list("springs", spring_schema(), "Discrete nonlinear springs between body points and the sled (docs/springs.md)."),
           map("pulse", pulse_schema(), "Crash pulse.").req(),
           map("solver", solver_schema(), "Integration settings.").req(),
           map("output", output_schema(), "Outputs."),

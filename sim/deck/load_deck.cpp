@@ -113,7 +113,8 @@ DeckSpec load_deck(const std::filesystem::path& path, const LoadOptions& given) 
   for (const deck::Value& v : deck["belts"].items()) spec.belts.push_back(deck::read_belt(v));
   for (const deck::Value& v : deck["airbags"].items())
     spec.airbags.push_back(deck::read_airbag(v, spec.occupants, spec.solver.t_end));
-  for (const char* key : {"pulse", "seat", "occupants", "surfaces", "contacts", "belts", "airbags"}) {
+  for (const deck::Value& v : deck["springs"].items()) spec.springs.push_back(deck::read_spring(v, spec.occupants));
+  for (const char* key : {"pulse", "seat", "occupants", "surfaces", "contacts", "belts", "airbags", "springs"}) {
     const deck::Value section = deck[key];
     if (!section.present()) continue;
     spec.places[key] = section.where();

@@ -234,6 +234,37 @@ BeltZoneSpec read_belt_zone(const Value& v, const OccupantModelSpec& m, const ch
   return z;
 }
 
+
+// A body point whose motion is written as channels. Its name must not give a channel that an
+// accelerometer, a load cell or the seat pan of the same occupant already writes.
+OutputPointSpec read_output_point(const Value& v, const OccupantSpec& o) {
+  OutputPointSpec p;
+  p.name = v["name"].text();
+  std::set<std::string> taken{"seat_pan"};
+  for (const AccelerometerSpec& a : o.model.accelerometers) taken.insert(a.name);
+  for (const LoadCellSpec& c : o.model.load_cells) taken.insert(c.name);
+  for (const OutputPointSpec& other : o.output_points) taken.insert(other.name);
+  if (taken.count(p.name)) v["name"].fail("'" + p.name + "' already names a channel of occupant '" + o.name + "'");
+  p.segment = o.model.find_segment(v["segment"].text());
+  if (p.segment < 0) v["segment"].fail("occupant model '" + o.model.name + "' has no segment '" + v["segment"].text() + "'");
+  p.p_GQ = v["point"].vec3();
+  p.relative_to_sled = v["frame"].choice() == "sled";
+  if (v["quantities"].present()) {
+    p.position = p.velocity = p.acceleration = false;
+    for (const Value& q : v["quantities"].items()) {
+      const std::string name = q.text();
+      bool& flag = name == "position" ? p.position : name == "velocity" ? p.velocity : p.acceleration;
+      if (name != "position" && name != "velocity" && name != "acceleration")
+        q.fail("expected position, velocity or acceleration, found '" + name + "'");
+      flag = true;
+    }
+    if (!p.position && !p.velocity && !p.acceleration) v["quantities"].fail("expected at least one quantity");
+  }
+  const std::string cfc = v["cfc"].choice();
+  p.cfc = cfc == "none" ? 0 : std::stoi(cfc);
+  return p;
+}
+
 }  // namespace
 
 OccupantModelSpec read_occupant_model(const Value& d, double gravity) {
@@ -348,6 +379,7 @@ OccupantSpec read_occupant(const Value& v, const LoadOptions& options, LoadConte
     if (j->resistance.model == "locked") rates.fail("joint '" + joint + "' is locked: it takes no rate");
     o.joint_rates[joint] = joint_values(rates, *j, sim::Quantity::AngularVelocity, "rate", "[ωx, ωy, ωz]");
   }
+  for (const Value& point : v["output_points"].items()) o.output_points.push_back(read_output_point(point, o));
   const Value seating = v["seating"];
   o.seating = seating["method"].choice();
   o.seating_duration = seating["duration"].quantity();

@@ -79,7 +79,10 @@ void write_recording(const Recording& r, const std::filesystem::path& out_dir) {
   j["channel_groups"] = nlohmann::json::array();
   for (const auto& [group, channels] : by_group(r)) {
     nlohmann::json g{{"group", group}, {"channels", nlohmann::json::array()}};
-    for (const Channel* c : channels) g["channels"].push_back({{"name", c->name}, {"quantity", c->quantity}});
+    for (const Channel* c : channels) {
+      g["channels"].push_back({{"name", c->name}, {"quantity", c->quantity}});
+      if (c->cfc != 0) g["channels"].back()["cfc"] = c->cfc;  // absent: as solved
+    }
     j["channel_groups"].push_back(g);
   }
   j["snapshots"] = nlohmann::json::array();
@@ -131,8 +134,8 @@ Recording read_recording(const std::filesystem::path& out_dir, const RecordingPa
       std::string name, unit;
       if (!split_header(header[k], &name, &unit))
         throw InputError({csv.string(), 1, 0}, "", "expected a header 'name [unit]', found '" + header[k] + "'");
-      const std::string quantity = k - 1 < g.at("channels").size() ? g.at("channels")[k - 1].value("quantity", "") : "";
-      r.channels.push_back({name, unit, group, quantity, {}});
+      const nlohmann::json entry = k - 1 < g.at("channels").size() ? g.at("channels")[k - 1] : nlohmann::json::object();
+      r.channels.push_back({name, unit, group, entry.value("quantity", ""), {}, entry.value("cfc", 0)});
     }
     const bool fill_time = r.time.empty();
     int line_no = 1;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "sim/core/number_text.h"
 #include "sim/pulse/standard_pulse.h"
@@ -316,6 +317,24 @@ void add_belt(const BeltSpec& b, const std::string& deck, Model& m) {
   m.belts.push_back(std::move(bm));
 }
 
+// A spring's end: the sled, or a segment's point moved into its body frame (p_B = R_BG p_G + p_BGo).
+std::pair<int, Vector3d> spring_end(const SpringEndSpec& e, const Model& m) {
+  if (e.body == "sled") return {-1, e.point};
+  const size_t dot = e.body.find('.');
+  for (const OccupantModel& o : m.occupants)
+    if (o.name == e.body.substr(0, dot))
+      for (int k = 0; k < o.nbody; ++k)
+        if (o.segment[k] == e.body.substr(dot + 1)) return {o.first_body + k, o.R_BG[k] * e.point + o.p_BGo[k]};
+  throw std::invalid_argument("no segment '" + e.body + "'");  // the reader checked it
+}
+
+void add_spring(const SpringSpec& s, Model& m) {
+  contact::TabulatedContact::Params law{s.loading, s.unloading, s.hysteresis_slope, s.elastic_limit, s.damping};
+  SpringModel out{s.name, {}, {}, s.compression, contact::TabulatedContact(std::move(law)), s.free_length};
+  for (int k = 0; k < 2; ++k) std::tie(out.body[k], out.p[k]) = spring_end(s.ends[k], m);
+  m.springs.push_back(std::move(out));
+}
+
 void add_airbag(const AirbagSpec& a, Model& m) {
   AirbagModel out;
   out.name = a.name;
@@ -479,6 +498,7 @@ Model build_model(const DeckSpec& deck) {
     building(deck, item("contacts", i), [&] { add_contacts(deck.contacts[i], m.deck_path, m); });
   for (size_t i = 0; i < deck.belts.size(); ++i) building(deck, item("belts", i), [&] { add_belt(deck.belts[i], m.deck_path, m); });
   for (size_t i = 0; i < deck.airbags.size(); ++i) building(deck, item("airbags", i), [&] { add_airbag(deck.airbags[i], m); });
+  for (size_t i = 0; i < deck.springs.size(); ++i) building(deck, item("springs", i), [&] { add_spring(deck.springs[i], m); });
   building(deck, "seat", [&] {
     if (m.seat) m.seat->load_dofs = seat_load_dofs(m);
   });

@@ -200,6 +200,26 @@ void belt_force(const Model& m, State& s, size_t i) {
   s.belt_result[i] = m.belts[i].restraint.evaluate(s.belt[i], belt_pose(m, s, m.belts[i]));
 }
 
+// A spring's force on its body ends (a sled end's reaction goes into the prescribed sled).
+void spring_force(const Model& m, State& s, size_t i) {
+  const SpringResult& r = s.spring_result[i] = evaluate_spring(m, s, i);
+  if (r.force == 0.0) return;
+  for (int k = 0; k < 2; ++k) {
+    const int body = m.springs[i].body[k];
+    if (body < 0) continue;
+    const Vector3d f_W = k == 0 ? r.f0_W : Vector3d(-r.f0_W);
+    mb::add_point_force_W(m.tree, s.f_ext_W, body, r.p_W[k], f_W);
+    s.power += f_W.dot(body_motion(s, body).velocity_of(r.p_W[k]));
+  }
+}
+
+// Each spring's free length (the deck's, or its length now) and a fresh history: when the belts
+// are fitted, at the start of the pulse.
+void fit_springs(const Model& m, State& s) {
+  s.spring.assign(m.springs.size(), {});
+  s.spring_free_length.resize(m.springs.size());
+  for (size_t i = 0; i < m.springs.size(); ++i) s.spring_free_length[i] = m.springs[i].free_length.value_or(spring_length(m, s, i));
+}
 
 void fwd_position(const Model& m, State& s, double t, const mb::VecX& q, const mb::VecX& v, SledMode mode) {
   mb::forward_kinematics(m.tree, q, v, s.data);                    // poses and velocities of the bodies
@@ -261,6 +281,7 @@ void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
         s.power += f_W.dot(body_motion(s, body).velocity_of(p_W));
       }
   }
+  for (size_t i = 0; i < m.springs.size() && s.belts_active; ++i) spring_force(m, s, i);  // discrete springs
   for (size_t i = 0; i < m.airbags.size(); ++i) airbag_force(m, s, i);  // gas bags
 }
 
@@ -491,6 +512,7 @@ State::State(const Model& m)
       ellipsoid_W(m.ellipsoids.size()),
       contact_result(m.contacts.size()),
       airbag_result(m.airbags.size()),
+      spring_result(m.springs.size()),
       belt_result(m.belts.size()),
       multi_belt_result(m.multi_belts.size()),
       f_ext_W(static_cast<size_t>(m.tree.nbody), mb::Force::Zero()),
@@ -525,6 +547,7 @@ State initial_state(const Model& m) {
   for (const BeltModel& b : m.belts) s.belt.push_back(b.restraint.initial_state(belt_pose(m, s, b)));
   fit_belt_positions(m, s);
   fit_multi_belts(m, s);
+  fit_springs(m, s);
   evaluate(m, s, 0.0, s.mb.q, s.mb.v);
   s.energy0 = mechanical_energy(m, s);
   s.power_prev = s.power;
@@ -537,6 +560,7 @@ void fit_belts(const Model& m, State& s) {
   for (const BeltModel& b : m.belts) s.belt.push_back(b.restraint.initial_state(belt_pose(m, s, b)));
   fit_belt_positions(m, s);
   fit_multi_belts(m, s);
+  fit_springs(m, s);
   s.belts_active = true;
   evaluate(m, s, s.mb.t, s.mb.q, s.mb.v);
 }
@@ -576,6 +600,8 @@ void commit_step(const Model& m, State& s, double dt, SledMode mode, std::option
   for (size_t i = 0; i < m.belts.size() && s.belts_active; ++i) m.belts[i].restraint.commit(s.belt[i], s.belt_result[i]);
   for (size_t k = 0; k < m.multi_belts.size() && s.belts_active; ++k)
     m.multi_belts[k].belt.commit(s.multi_belt[k], s.multi_belt_result[k], s.mb.t);
+  for (size_t i = 0; i < m.springs.size() && s.belts_active; ++i)
+    m.springs[i].law.commit(s.spring[i], s.spring_result[i].deformation, s.spring_result[i].rate);
   if (mode == SledMode::Pulse)  // the sled held still for seating neither fires nor fills a bag
     for (size_t i = 0; i < m.airbags.size(); ++i) {
       commit_airbag(m, s, i, dt);

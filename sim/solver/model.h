@@ -43,6 +43,16 @@ struct AccelerometerModel {
   Eigen::Matrix3d R_BG;         // segment axes G in B (the channel's axes)
 };
 
+// A body point whose motion is written as channels (sim/solver/output_points.h).
+struct OutputPointModel {
+  std::string channel;          // "center.knee_left"
+  int body = 0;                 // tree body
+  Eigen::Vector3d p_BQ;         // m, in B
+  bool relative_to_sled = true; // sled: relative to S, in S axes; world: in W
+  bool position = true, velocity = true, acceleration = true;
+  int cfc = 0;                  // SAE J211 class applied after the run; 0: as solved
+};
+
 // A load cell across a joint: the force and moment the mount segment exerts on the other side,
 // about the joint centre, in the cell axes L (z from the joint into the mount segment), so that
 // Fz is positive in tension (SAE J211).
@@ -77,6 +87,7 @@ struct OccupantModel {
   std::vector<Eigen::Vector3d> p_BGo;   // (nbody) segment frame origin in the body frame, m
   std::vector<AccelerometerModel> accelerometers;
   std::vector<LoadCellModel> load_cells;
+  std::vector<OutputPointModel> output_points;
   std::optional<SeatPanModel> seat_pan;  // none: no seat-pan channels
   std::optional<BeltZoneModel> shoulder_zone[2];  // left, right (the file's mirrored); none: not assessed
   std::optional<BeltZoneModel> pelvis_zone;
@@ -186,6 +197,18 @@ struct AirbagModel {
   double deploy_delay = 0.0;    // s
 };
 
+// A discrete nonlinear spring between two points (discrete_spring.h): the deformation x is the
+// stretch L − L0 (tension) or the shortening L0 − L (compression), the force F(x, ẋ) the
+// tabulated law's, never negative.
+struct SpringModel {
+  std::string name;
+  int body[2] = {-1, -1};       // tree body of each end; −1: the sled
+  Eigen::Vector3d p[2];         // each end in its body frame B, or in S for the sled, m
+  bool compression = false;
+  contact::TabulatedContact law;
+  std::optional<double> free_length;  // m; absent: the distance when the pulse starts
+};
+
 // A belt anchor whose load the structure checks follow (structure_envelope.h).
 struct AnchorLoadPoint {
   std::string name;             // "<belt>.<anchor>"
@@ -209,6 +232,7 @@ struct Model {
   std::vector<BeltModel> belts;
   std::vector<MultiBeltModel> multi_belts;
   std::vector<AirbagModel> airbags;
+  std::vector<SpringModel> springs;
   std::vector<AnchorLoadPoint> anchors;   // every belt anchor, belts in deck order
   std::optional<SeatCouplingModel> seat;  // the FE seat, when the deck has one
   bool rigid_seat = false;                // the deck's seat is rigid places (planes), not a structure

@@ -142,6 +142,11 @@ void add_occupant(const OccupantSpec& spec, int index, const std::string& deck_f
     const Mat3 R_BG = f.R_GB.transpose();
     occ.accelerometers.push_back({spec.name + "." + a.name, occ.first_body + a.segment, R_BG * (a.p_BA - f.p_GBo), R_BG});
   }
+  for (const OutputPointSpec& q : spec.output_points) {
+    const BodyFrame& f = frames[q.segment];
+    occ.output_points.push_back({spec.name + "." + q.name, occ.first_body + q.segment, f.R_GB.transpose() * (q.p_GQ - f.p_GBo),
+                                 q.relative_to_sled, q.position, q.velocity, q.acceleration, q.cfc});
+  }
   for (const LoadCellSpec& c : om.load_cells) {
     const int child = occ.first_body + c.child_segment;
     const int mount_segment = c.mount_is_child ? c.child_segment : om.segments[c.child_segment].parent;

@@ -11,6 +11,7 @@
 #include "sim/solver/belt_position.h"
 #include "sim/solver/dynamics.h"
 #include "sim/solver/multi_belt.h"
+#include "sim/solver/output_points.h"
 #include "sim/solver/seat_pan.h"
 
 namespace sim::solver {
@@ -112,6 +113,21 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
             [o = static_cast<size_t>(&occ - m.occupants.data()), i](const Model& m, const State& s) {
               return seat_pan_position_S(m, s, m.occupants[o])[i];
             });
+    for (const OutputPointModel& point : occ.output_points) {
+      const struct {
+        bool wanted;
+        const char* name;
+        const char* unit;
+        const char* quantity;
+        Vector3d PointMotion::*member;
+      } kinds[] = {{point.position, "position", "m", "length", &PointMotion::position},
+                   {point.velocity, "velocity", "m/s", "velocity", &PointMotion::velocity},
+                   {point.acceleration, "accel", "m/s^2", "acceleration", &PointMotion::acceleration}};
+      for (const auto& kind : kinds)
+        for (int i = 0; kind.wanted && i < 3; ++i)
+          add(point.channel + "." + kind.name + "." + kAxes[i], kind.unit, occ.name + "_points", kind.quantity,
+              [point, member = kind.member, i](const Model&, const State& s) { return (point_motion(s, point).*member)[i]; });
+    }
     for (size_t k = 0; k < m.resistances.size(); ++k) {  // SOM-TA 4.4.2.3: the 2-D spine and neck beams' loads
       const JointResistanceModel& r = m.resistances[k];
       if (!r.arc_beam || r.body < occ.first_body || r.body >= occ.first_body + occ.nbody) continue;
@@ -133,6 +149,12 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
     }
   }
   for (size_t k = 0; k < m.airbags.size(); ++k) add_airbag_channels(m, k, add);
+  for (size_t k = 0; k < m.springs.size(); ++k) {  // discrete springs (discrete_spring.h)
+    const std::string prefix = "spring." + m.springs[k].name;
+    add(prefix + ".force", "N", "springs", "force", [k](const Model&, const State& s) { return s.spring_result[k].force; });
+    add(prefix + ".deformation", "m", "springs", "length",
+        [k](const Model&, const State& s) { return s.spring_result[k].deformation; });
+  }
   for (size_t k = 0; k < m.contacts.size(); ++k) {
     const ContactModel& c = m.contacts[k];
     const std::string group = m.occupants[m.ellipsoids[c.ellipsoid].occupant].name + "_contacts";
@@ -286,6 +308,10 @@ void Recorder::snapshot(const Model& m, const State& s) {
     for (size_t i = 0; i + 1 < path.size(); ++i)
       snap.belts.push_back({m.multi_belts[k].name + ".segment" + std::to_string(i + 1), {path[i], path[i + 1]},
                             i < out.force.size() ? out.force[i] : 0.0, m.multi_belts[k].width});
+  }
+  for (size_t k = 0; k < m.springs.size() && s.belts_active; ++k) {  // drawn as a narrow strap
+    const SpringResult& r = s.spring_result[k];
+    snap.belts.push_back({"spring." + m.springs[k].name, {r.p_W[0], r.p_W[1]}, r.force, 0.02});
   }
   for (size_t i = 0; i < m.surfaces.size(); ++i) {
     const SurfaceModel& f = m.surfaces[i];

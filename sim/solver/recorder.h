@@ -13,6 +13,8 @@
 //   <contact>.gap, .gap_rate    predict_impact pairs only: signed gap −δ (m, > 0 apart) and its
 //                               rate (m/s, < 0 approaching); NaN while the pair is out of range
 //   belt.<name>.{lap,shoulder_left,shoulder_right}.{force,strain}
+//   spring.<name>.{force (N, ≥ 0), deformation (m: stretch, or shortening in compression; < 0 slack)}
+//   <occ>.<point>.{position,velocity,accel}.{x,y,z}   output points (output_points.h)
 //   airbag.<name>.{pressure (gauge, Pa), volume, mass, temperature, inflow, outflow, force,
 //                  energy, enthalpy_in, enthalpy_out, heat_lost}            docs/airbag.md
 //   energy.{kinetic,potential,external_work,balance_error}                 (J)

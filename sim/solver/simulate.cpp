@@ -12,6 +12,7 @@
 #include "sim/multibody/rnea.h"
 #include "sim/solver/dynamics.h"
 #include "sim/solver/last_evaluation.h"
+#include "sim/solver/output_points.h"
 #include "sim/solver/recorder.h"
 #include "sim/solver/seat_pan.h"
 #include "sim/solver/seating.h"
@@ -277,6 +278,7 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
     if (h.body < static_cast<int>(m.contacts.size()))
       rec.facts.impacts.push_back({m.contacts[h.body].name, h.record.time, h.record.approach_speed});
   add_seat_pan_accelerations(m, rec);
+  filter_output_points(m, rec);
   record_structure(m, s, rec);
   rec.facts.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return rec;

@@ -12,6 +12,7 @@
 #include "sim/multibody/rnea.h"
 #include "sim/multibody/tree_data.h"
 #include "sim/pulse/crash_pulse.h"
+#include "sim/solver/discrete_spring.h"
 #include "sim/solver/model.h"
 #include "sim/solver/structure_envelope.h"
 
@@ -57,6 +58,8 @@ struct State {
   std::vector<ContactStateVariant> contact;         // (ncontact)
   std::vector<restraint::SomtaRestraint::State> belt;  // (nbelt); also the belt paths' warm start
   std::vector<BeltFit> belt_fit;                    // (nbelt) where each belt lay when fitted (belt_position.h)
+  std::vector<contact::TabulatedContact::State> spring;  // (nspring) largest deformation, set
+  std::vector<double> spring_free_length;           // (nspring) m, L0, set with the belts (fit_springs)
   contact::ImpactTracker impacts;                   // (ncontact × 1)
   std::vector<airbag::GasBagState> airbag;          // (nairbag) gas and deployment
   std::optional<fe::SeatState> seat;                // the FE seat's displacements and history
@@ -76,6 +79,7 @@ struct State {
   std::vector<contact::Ellipsoid> ellipsoid_W;      // (nellipsoid)
   std::vector<ContactResult> contact_result;        // (ncontact)
   std::vector<AirbagResult> airbag_result;          // (nairbag)
+  std::vector<SpringResult> spring_result;          // (nspring)
   std::vector<restraint::SomtaRestraintOutput> belt_result;  // (nbelt)
   std::vector<restraint::SegmentBelt::State> multi_belt;           // (nmulti_belt)
   std::vector<restraint::SegmentBelt::Output> multi_belt_result;   // (nmulti_belt)

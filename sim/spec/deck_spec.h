@@ -157,6 +157,17 @@ struct PostureSpec {
   std::map<std::string, Eigen::Vector3d> joints;    // joint: angles, rad (hinge in x)
 };
 
+// A point of a segment whose motion a run writes as channels (occupants[i].output_points;
+// sim/solver/output_points.h): <occ>.<name>.position|velocity|accel.{x,y,z}.
+struct OutputPointSpec {
+  std::string name;
+  int segment = 0;                   // index into the occupant model's segments
+  Eigen::Vector3d p_GQ{0, 0, 0};     // m, in the segment frame
+  bool relative_to_sled = true;      // sled: motion relative to S, in S axes; world: in W
+  bool position = true, velocity = true, acceleration = true;
+  int cfc = 0;                       // SAE J211 class the channels are filtered at after the run; 0: as solved
+};
+
 struct OccupantModelSpec {
   std::string name;
   std::string description;
@@ -192,6 +203,7 @@ struct OccupantSpec {
   // Initial joint rates by joint name, rad/s: a hinge's or arc beam's angle rate in x; for 3-DOF
   // joints the child segment's angular velocity relative to its parent, in the child's segment axes.
   std::map<std::string, Eigen::Vector3d> joint_rates;
+  std::vector<OutputPointSpec> output_points;
   std::string seating = "settle";
   double seating_duration = 1.0;     // s
   double seating_residual_speed = 0.002;  // m/s
@@ -461,6 +473,25 @@ struct RequirementSpec {
   std::string key_path;         // "criteria.requirements[0].criterion"
 };
 
+// A discrete nonlinear spring between two points (springs[i]; sim/solver/discrete_spring.h): a
+// body point and another body point or a point of the sled.
+struct SpringEndSpec {
+  std::string body;                  // "sled" or "<occupant>.<segment>"
+  Eigen::Vector3d point{0, 0, 0};    // m, in S (sled) or in the segment frame
+};
+
+struct SpringSpec {
+  std::string name;
+  SpringEndSpec ends[2];
+  bool compression = false;          // false: pulls while longer than its free length; true: pushes while shorter
+  Table1D loading;                   // N against the deformation (m)
+  std::optional<Table1D> unloading;  // N against the deformation (m)
+  double hysteresis_slope = 0.0;     // N/m; 0 with no unloading table: elastic
+  double elastic_limit = 0.0;        // m
+  double damping = 0.0;              // N*s/m, while deformed
+  std::optional<double> free_length; // m; absent: the distance when the pulse starts (after seating)
+};
+
 struct DeckSpec {
   std::filesystem::path path;        // the deck file
   std::string hash;                  // SHA-256 over the deck and every included file
@@ -474,6 +505,7 @@ struct DeckSpec {
   std::vector<ContactSpec> contacts;
   std::vector<BeltSpec> belts;
   std::vector<AirbagSpec> airbags;
+  std::vector<SpringSpec> springs;
   PulseSpec pulse;
   SolverSpec solver;
   OutputSpec output;
