@@ -13,6 +13,7 @@
 
 #include "report/build_common.h"
 #include "report/channel_names.h"
+#include "report/head_path_section.h"
 #include "report/requirements_table.h"
 #include "report/structure_section.h"
 #include "report/test_comparison_section.h"
@@ -528,6 +529,7 @@ Document build_document(const sim::Recording& rec, const ReportOptions& opt) {
   d.sections.push_back(criteria_section(rec, opt));
   d.sections.push_back(time_history_section(rec, opt));
   d.sections.push_back(seat_section(rec, opt));
+  if (Section hp = head_path_section(rec, units_of(rec, opt)); !hp.title.empty()) d.sections.push_back(std::move(hp));
   if (Section st = structure_section(rec, units_of(rec, opt)); !st.title.empty()) d.sections.push_back(std::move(st));
   if (!rec.test_data.empty()) d.sections.push_back(test_comparison_section(rec, units_of(rec, opt)));
   return d;

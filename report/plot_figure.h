@@ -53,10 +53,20 @@ struct ShapeSpec {
   bool label_elements = true;
 };
 
+// A side view at equal scale on both axes (x forward, z up): polylines such as the outline of the
+// seat in front and the head's path and outlines, each with its colour and dash. Series with an
+// empty label are drawn but not listed in the legend (the legend is at the right of the view).
+struct PathSpec {
+  std::string title;
+  std::string x_label;  // "x (forward) [in]"
+  std::string y_label;  // "z (up) [in]"
+  std::vector<Series> lines;
+};
+
 struct Figure {
   std::string id;       // file stem of report_assets/<id>.svg; unique in a report
   std::string caption;  // under the figure
-  std::variant<PlotSpec, ShapeSpec> body;
+  std::variant<PlotSpec, ShapeSpec, PathSpec> body;
   double width = 495.0;   // pt (the A4 text width with 18 mm margins)
   double height = 215.0;  // pt (three figures fit one A4 page)
 };

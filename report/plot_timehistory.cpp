@@ -240,7 +240,8 @@ void draw_plot(Canvas& canvas, double x, double y, double width, double height, 
 
 void draw_figure(Canvas& canvas, double x, double y, const Figure& figure) {
   if (const auto* p = std::get_if<PlotSpec>(&figure.body)) draw_plot(canvas, x, y, figure.width, figure.height, *p);
-  else draw_shape(canvas, x, y, figure.width, figure.height, std::get<ShapeSpec>(figure.body));
+  else if (const auto* sh = std::get_if<ShapeSpec>(&figure.body)) draw_shape(canvas, x, y, figure.width, figure.height, *sh);
+  else draw_path(canvas, x, y, figure.width, figure.height, std::get<PathSpec>(figure.body));
 }
 
 }  // namespace report

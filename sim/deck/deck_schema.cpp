@@ -979,10 +979,48 @@ const Schema& test_data_schema() {
   return s;
 }
 
+// The seat row ahead (SOM-TA 4.1.7, figure 25; docs/seat-in-front.md). Defaults: a transport
+// seat back like the CAMI A83-085 seat's (ASSUMED where the figure is not in the OCR).
+const Schema& seat_in_front_schema() {
+  static const Schema s{"seat_in_front", "The seat backs of the row ahead (SOM-TA 4.1.7, figure 25): per back the "
+                        "top, upper_back, tray_table, lower_back, pan_frame, armrest_left and armrest_right faces, "
+                        "placed at `pitch` ahead of this row's back pivot, each touched by every listed occupant "
+                        "ellipsoid with impact prediction (docs/seat-in-front.md).",
+      {
+          qty("pitch", Q::Length, "Row pitch: from this row's seat-back pivot to the same pivot of the row ahead, "
+              "along x of S.").req().gt0(),
+          vec3("pivot", Q::Length, "This row's seat-back pivot (hinge line) in S; its y is the default back centre.").req(),
+          list_of("backs_y", Kind::Quantity, Q::Length, "Centre y of each seat back ahead (absent: the pivot's y)."),
+          qty("back_angle", Q::Angle, "The back's lean aft of vertical.").def("16 deg"),
+          qty("back_height", Q::Length, "Pivot to the top of the back, along the back.").def("28.5 in").gt0(),
+          qty("back_depth", Q::Length, "Fore-aft thickness of the back at its top (the top face).").def("4 in").gt0(),
+          qty("rear_offset", Q::Length, "Pivot to the back's rear face, normal to the back.").def("2 in").ge0(),
+          qty("width", Q::Length, "Width of each back.").def("17 in").gt0(),
+          qty("tray_bottom", Q::Length, "Lower edge of the stowed tray table, along the back from the pivot.")
+              .def("9 in").ge0(),
+          qty("tray_top", Q::Length, "Upper edge of the stowed tray table, along the back from the pivot.")
+              .def("20 in").gt0(),
+          qty("frame_depth", Q::Length, "Height of the pan frame's rear face below the pivot.").def("5 in").gt0(),
+          qty("armrest_width", Q::Length, "Width of the armrests' rear end faces beside each back.").def("2 in").gt0(),
+          qty("armrest_bottom", Q::Length, "Lower edge of the armrest end faces above the pivot.").def("0 in"),
+          qty("armrest_top", Q::Length, "Upper edge of the armrest end faces above the pivot.").def("9 in"),
+          map("law", law_schema(), "Force law of every surface not in `laws`.").req(),
+          dict("laws", law_schema(), "Force law by part name (top, upper_back, tray_table, lower_back, pan_frame, "
+               "armrest_left, armrest_right)."),
+          list_of("bodies", Kind::String, Q::Dimensionless, "Ellipsoids that may touch the seat in front, as "
+                  "occupant.ellipsoid or occupant.* (absent: every ellipsoid of every occupant)."),
+          qty("break_over_moment", Q::Moment, "Moment about the pivot at which the back (top, upper_back, "
+              "tray_table, lower_back) breaks over forward, a rigid-plastic hinge holding that moment "
+              "(absent: the back never yields).").gt0(),
+      }};
+  return s;
+}
+
 const Schema& environment_schema() {
-  static const Schema s{"environment", "The inertial frame W.",
+  static const Schema s{"environment", "The inertial frame W and the cabin around the seat.",
       {
           qty("gravity", Q::Acceleration, "Gravity, acting along −z of W.").def("1 g").ge0(),
+          map("seat_in_front", seat_in_front_schema(), "The seat row ahead (SOM-TA 4.1.7)."),
       }};
   return s;
 }
@@ -1012,7 +1050,7 @@ const Schema& deck_schema() {
           boolean("confine", "Read files (includes, occupant files, meshes, test data) only from the deck's "
                   "folder tree, by relative paths, as `--confine` does; a deck can only narrow what it may "
                   "read, never widen it.").def("false"),
-          map("environment", environment_schema(), "Gravity."),
+          map("environment", environment_schema(), "Gravity and the seat row ahead."),
           list("occupants", occupant_schema(), "One to three occupants."),
           map("seat", seat_schema(), "The seat."),
           list("surfaces", surface_schema(), "Contact surfaces: cushions, floor, seat in front, meshes."),

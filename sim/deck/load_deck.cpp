@@ -110,6 +110,10 @@ DeckSpec load_deck(const std::filesystem::path& path, const LoadOptions& given) 
   if (deck["seat"].present()) spec.seat = deck::read_seat(deck["seat"]);
   for (const deck::Value& v : deck["surfaces"].items()) spec.surfaces.push_back(deck::read_surface(v));
   for (const deck::Value& v : deck["contacts"].items()) spec.contacts.push_back(deck::read_contact(v, spec.occupants));
+  if (deck["environment"]["seat_in_front"].present()) {
+    spec.seat_in_front = deck::read_seat_in_front(deck["environment"]["seat_in_front"], spec.occupants);
+    spec.places["environment.seat_in_front"] = deck["environment"]["seat_in_front"].where();
+  }
   for (const deck::Value& v : deck["belts"].items()) spec.belts.push_back(deck::read_belt(v));
   for (const deck::Value& v : deck["airbags"].items())
     spec.airbags.push_back(deck::read_airbag(v, spec.occupants, spec.solver.t_end));

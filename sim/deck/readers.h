@@ -21,6 +21,8 @@ AirbagSpec read_airbag(const Value& v, const std::vector<OccupantSpec>& occupant
 // "center.*" -> every ellipsoid of occupant center; "center.head" -> itself, once checked.
 std::vector<std::string> expand_bodies(const Value& list, const std::vector<OccupantSpec>& occupants);
 LawSpec read_law(const Value& v);
+// environment.seat_in_front; `bodies` expanded, defaulting to every ellipsoid of every occupant.
+SeatInFrontSpec read_seat_in_front(const Value& v, const std::vector<OccupantSpec>& occupants);
 PulseSpec read_pulse(const Value& v);
 SolverSpec read_solver(const Value& v);
 OutputSpec read_output(const Value& v, double t_end);

@@ -10,6 +10,7 @@
 #include "sim/solver/criteria_roles.h"
 #include "sim/solver/occupant_builder.h"
 #include "sim/solver/requirements_model.h"
+#include "sim/solver/seat_in_front.h"
 
 namespace sim::solver {
 namespace {
@@ -153,6 +154,45 @@ void add_contacts(const ContactSpec& c, const std::string& deck, Model& m) {
       for (char& ch : short_name) ch = ch == '.' ? '_' : ch;
       add(-1, b, short_name);
     }
+  }
+}
+
+// The seat row ahead: each face a seat_in_front surface on the sled, and a contact of every listed
+// ellipsoid with it, with impact prediction (SOM-TA 4.1.7, 4.4.1). A face's name taken already
+// by a deck surface is refused.
+void add_seat_in_front(const SeatInFrontSpec& spec, const std::string& deck, Model& m) {
+  const int first_break_over = static_cast<int>(m.break_overs.size());
+  if (spec.break_over_moment)  // one hinge a back (seat_in_front_pivot), its surfaces and contacts added below
+    for (int k = 0; k < static_cast<int>(spec.backs_y.size()); ++k) {
+      BreakOverModel b;
+      b.name = "front" + std::to_string(k + 1);
+      b.pivot_F = seat_in_front_pivot(spec, k);
+      b.moment = *spec.break_over_moment;
+      m.break_overs.push_back(std::move(b));
+    }
+  for (const SeatInFrontFace& f : seat_in_front_faces(spec)) {
+    if (find_surface(m, f.surface) >= 0)
+      throw InputError({deck}, "environment.seat_in_front", "the seat in front names its surface '" + f.surface +
+                                                                "', which the deck's surfaces already use");
+    SurfaceSpec surface;
+    surface.name = f.surface;
+    surface.kind = "seat_in_front";
+    surface.corners = {f.p1, f.p2, f.p3};
+    add_surface(surface, m);
+    ContactSpec contact;
+    contact.name = f.surface;
+    contact.bodies = spec.bodies;
+    contact.surface = f.surface;
+    const auto law = spec.laws.find(f.part);
+    contact.law = law != spec.laws.end() ? law->second : spec.law;
+    contact.predict_impact = true;
+    const int first_contact = static_cast<int>(m.contacts.size());
+    add_contacts(contact, deck, m);
+    if (!spec.break_over_moment || !f.on_back) continue;
+    BreakOverModel& b = m.break_overs[first_break_over + f.back];
+    m.surfaces.back().break_over = first_break_over + f.back;
+    b.surfaces.push_back(static_cast<int>(m.surfaces.size()) - 1);
+    for (int i = first_contact; i < static_cast<int>(m.contacts.size()); ++i) b.contacts.push_back(i);
   }
 }
 
@@ -477,6 +517,8 @@ Model build_model(const DeckSpec& deck) {
   for (size_t i = 0; i < deck.surfaces.size(); ++i) building(deck, item("surfaces", i), [&] { add_surface(deck.surfaces[i], m); });
   for (size_t i = 0; i < deck.contacts.size(); ++i)
     building(deck, item("contacts", i), [&] { add_contacts(deck.contacts[i], m.deck_path, m); });
+  if (deck.seat_in_front)
+    building(deck, "environment.seat_in_front", [&] { add_seat_in_front(*deck.seat_in_front, m.deck_path, m); });
   for (size_t i = 0; i < deck.belts.size(); ++i) building(deck, item("belts", i), [&] { add_belt(deck.belts[i], m.deck_path, m); });
   for (size_t i = 0; i < deck.airbags.size(); ++i) building(deck, item("airbags", i), [&] { add_airbag(deck.airbags[i], m); });
   building(deck, "seat", [&] {

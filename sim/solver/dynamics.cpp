@@ -1,5 +1,6 @@
 #include "sim/solver/dynamics.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -16,6 +17,7 @@
 #include "sim/multibody/point_kinematics.h"
 #include "sim/multibody/state_check.h"
 #include "sim/solver/belt_position.h"
+#include "sim/solver/break_over.h"
 #include "sim/solver/multi_belt.h"
 #include "sim/solver/occupant_builder.h"
 
@@ -99,12 +101,63 @@ contact::BodyMotion seat_surface_motion(const Model& m, const State& s, const Su
 
 // ---- stages -----------------------------------------------------------------------------------
 
+void locate_contact(const Model& m, State& s, size_t i);
+void contact_force(const Model& m, State& s, size_t i);
+
 // Surface i in W: carried by its frame, or by the seat nodes under it.
 void place_surface(const Model& m, State& s, size_t i) {
   const SurfaceModel& f = m.surfaces[i];
   const FramePose X = attachment_pose(s, f.attached);
   if (f.quad) s.plane_W[i] = seat_plane_S(m, s, f).transformed(X.R_WF, X.p_WF);
-  else if (f.plane_F) s.plane_W[i] = f.plane_F->transformed(X.R_WF, X.p_WF);
+  else if (f.plane_F && f.break_over >= 0 && s.break_over_angle[f.break_over] != 0.0) {
+    // Turned forward about the pivot line (y of its frame): p ↦ R (p − c) + c, then into W.
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(s.break_over_angle[f.break_over], Vector3d::UnitY()).toRotationMatrix();
+    const Vector3d& c = m.break_overs[f.break_over].pivot_F;
+    s.plane_W[i] = f.plane_F->transformed(R, c - R * c).transformed(X.R_WF, X.p_WF);
+  } else if (f.plane_F) s.plane_W[i] = f.plane_F->transformed(X.R_WF, X.p_WF);
+}
+
+// The moment about seat back k's pivot line (y of its frame, positive turning the top forward) of
+// the forces its contacts put on it (minus those on the occupants), N·m.
+double break_over_moment(const Model& m, const State& s, size_t k) {
+  const BreakOverModel& b = m.break_overs[k];
+  const FramePose X = attachment_pose(s, b.attached);
+  const Vector3d c_W = X.point_W(b.pivot_F), axis_W = X.R_WF * Vector3d::UnitY();
+  double moment = 0.0;
+  for (int i : b.contacts) {
+    const contact::ContactForce& f = s.contact_result[i].force;
+    moment += axis_W.dot((f.p_WC - c_W).cross(-f.f_A_W));
+  }
+  return moment;
+}
+
+// Seat back k at angle phi, the occupants where they are: its surfaces placed, their contacts
+// located and their forces evaluated; the moment about the pivot returned.
+double break_over_moment_at(const Model& m, State& s, size_t k, double phi) {
+  s.break_over_angle[k] = phi;
+  for (int i : m.break_overs[k].surfaces) place_surface(m, s, i);
+  for (int i : m.break_overs[k].contacts) {
+    locate_contact(m, s, i);
+    contact_force(m, s, i);
+  }
+  return break_over_moment(m, s, k);
+}
+
+// The accepted step's end for the seat backs in front that break over: each turned until the
+// moment on it is at most its break-over moment (break_over.h), its contacts left evaluated there.
+void break_backs_over(const Model& m, State& s) {
+  constexpr double kMaxAngle = 1.5;  // rad: about flat on the seat pan ahead
+  // A step's turn is searched within 0.02 rad (200 rad/s at 0.1 ms steps, ten times what a body at
+  // 10 m/s on a 0.5 m lever drives): farther, the turned faces reach bodies elsewhere (the legs
+  // under the back), and the moment is no longer the falling function the search needs.
+  constexpr double kMaxStepTurn = 0.02;  // rad
+  for (size_t k = 0; k < m.break_overs.size(); ++k) {
+    const double phi0 = s.break_over_angle[k];
+    const double phi = break_over_angle(phi0, m.break_overs[k].moment,
+                                        [&](double a) { return break_over_moment_at(m, s, k, a); },
+                                        std::min(kMaxStepTurn, kMaxAngle - phi0));
+    s.break_over_moment[k] = break_over_moment_at(m, s, k, phi);
+  }
 }
 
 // Geometry of contact i: the nearest points of its ellipsoid and the other ellipsoid or surface.
@@ -262,6 +315,7 @@ void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
       }
   }
   for (size_t i = 0; i < m.airbags.size(); ++i) airbag_force(m, s, i);  // gas bags
+  for (size_t k = 0; k < m.break_overs.size(); ++k) s.break_over_moment[k] = break_over_moment(m, s, k);
 }
 
 // Featherstone's ABA on the kinematics fwd_position left in s.data for the same (q, v).
@@ -486,6 +540,7 @@ FramePose attachment_pose(const State& s, Attachment a) {
 
 State::State(const Model& m)
     : impacts(std::max<int>(1, static_cast<int>(m.contacts.size())), 1),
+      break_over_angle(m.break_overs.size(), 0.0),
       data(m.tree),
       plane_W(m.surfaces.size()),
       ellipsoid_W(m.ellipsoids.size()),
@@ -495,7 +550,8 @@ State::State(const Model& m)
       multi_belt_result(m.multi_belts.size()),
       f_ext_W(static_cast<size_t>(m.tree.nbody), mb::Force::Zero()),
       qfrc_joint(mb::VecX::Zero(m.tree.nv)),
-      qdd(mb::VecX::Zero(m.tree.nv)) {}
+      qdd(mb::VecX::Zero(m.tree.nv)),
+      break_over_moment(m.break_overs.size(), 0.0) {}
 
 void evaluate(const Model& m, State& s, double t, const mb::VecX& q, const mb::VecX& v, SledMode mode) {
   fwd_position(m, s, t, q, v, mode);
@@ -573,6 +629,7 @@ void commit_step(const Model& m, State& s, double dt, SledMode mode, std::option
                        r.point.in_range);
     }
   }
+  if (mode == SledMode::Pulse) break_backs_over(m, s);  // not while the occupants settle
   for (size_t i = 0; i < m.belts.size() && s.belts_active; ++i) m.belts[i].restraint.commit(s.belt[i], s.belt_result[i]);
   for (size_t k = 0; k < m.multi_belts.size() && s.belts_active; ++k)
     m.multi_belts[k].belt.commit(s.multi_belt[k], s.multi_belt_result[k], s.mb.t);

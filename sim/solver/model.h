@@ -115,6 +115,19 @@ struct SurfaceModel {
   Eigen::Vector3d p_FM = Eigen::Vector3d::Zero();  // mesh placement in the attachment frame
   double thickness = 0.0;                       // zero-load cushion thickness, m
   double overhang = 0.0;                        // m, the face's reach beyond its corners
+  int break_over = -1;                          // turns with this seat back in front (Model::break_overs), or -1
+};
+
+// A seat back in front that breaks over (break_over.h; seat_in_front.h): its surfaces turn about
+// the line through pivot_F along y of the attachment frame (S) once the moment of their contacts'
+// forces about it exceeds `moment`. Channels seat_in_front.<name>.moment and .angle.
+struct BreakOverModel {
+  std::string name;                             // "front1"
+  Attachment attached;
+  Eigen::Vector3d pivot_F = Eigen::Vector3d::Zero();  // m, in the attachment frame
+  double moment = 0.0;                          // break-over moment M_b, N·m
+  std::vector<int> surfaces;                    // the surfaces that turn
+  std::vector<int> contacts;                    // the contacts on them
 };
 
 using ContactPairVariant =
@@ -209,6 +222,7 @@ struct Model {
   std::vector<BeltModel> belts;
   std::vector<MultiBeltModel> multi_belts;
   std::vector<AirbagModel> airbags;
+  std::vector<BreakOverModel> break_overs;
   std::vector<AnchorLoadPoint> anchors;   // every belt anchor, belts in deck order
   std::optional<SeatCouplingModel> seat;  // the FE seat, when the deck has one
   bool rigid_seat = false;                // the deck's seat is rigid places (planes), not a structure

@@ -147,6 +147,11 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
     add(c.channel + ".gap_rate", "m/s", group, "velocity",
         [k](const Model&, const State& s) { return impact_gap_rate(s.contact_result[k]); });
   }
+  for (size_t k = 0; k < m.break_overs.size(); ++k) {  // seat backs in front that break over (break_over.h)
+    const std::string prefix = "seat_in_front." + m.break_overs[k].name;
+    add(prefix + ".moment", "N*m", "seat_in_front", "moment", [k](const Model&, const State& s) { return s.break_over_moment[k]; });
+    add(prefix + ".angle", "rad", "seat_in_front", "angle", [k](const Model&, const State& s) { return s.break_over_angle[k]; });
+  }
   for (size_t k = 0; k < m.belts.size(); ++k) {
     const BeltModel& b = m.belts[k];
     const std::string prefix = "belt." + b.name;

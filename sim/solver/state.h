@@ -59,6 +59,7 @@ struct State {
   std::vector<BeltFit> belt_fit;                    // (nbelt) where each belt lay when fitted (belt_position.h)
   contact::ImpactTracker impacts;                   // (ncontact × 1)
   std::vector<airbag::GasBagState> airbag;          // (nairbag) gas and deployment
+  std::vector<double> break_over_angle;             // (nbreak_over) rad, forward, never decreasing
   std::optional<fe::SeatState> seat;                // the FE seat's displacements and history
   double seat_stable_dt = 0.0;                      // s, a dynamic seat's stable step (0: not yet formed)
   double seat_stable_dt_time = 0.0;                 // s, run time it was formed at
@@ -84,6 +85,7 @@ struct State {
   mb::VecX qfrc_joint;                              // (nv) joint resistance
   mb::VecX qdd;                                     // (nv)
   double power = 0.0;                               // W, of contacts, belts and joints on the occupants
+  std::vector<double> break_over_moment;            // (nbreak_over) N·m, the contacts' moment about each pivot
 
   // ---- set by the initial seating only ----
   mb::VecX seating_damping;                         // (nv) N·s/m or N·m·s/rad per DOF; empty: none

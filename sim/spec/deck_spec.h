@@ -351,6 +351,29 @@ struct SurfaceSpec {
   std::vector<int> seat_nodes;            // 4 FE node ids carrying the surface (P1..P4), or empty
 };
 
+// SOM-TA's seat-in-front surfaces (4.1.7, figure 25; docs/seat-in-front.md): the row ahead's
+// seat backs, placed by the row pitch from this row's seat-back pivot, each a set of finite planes
+// with force laws, touched by every listed occupant ellipsoid with impact prediction. Lengths m,
+// angles rad, in S (x forward, z up).
+struct SeatInFrontSpec {
+  double pitch = 0.0;                        // row pitch: from this row's back pivot to the next's
+  Eigen::Vector3d pivot{0, 0, 0};            // this row's seat-back pivot (hinge line) in S
+  std::vector<double> backs_y;               // centre y of each seat back in front (empty: pivot y)
+  double back_angle = 0.0;                   // the back's lean aft of vertical
+  double back_height = 0.0;                  // pivot to top, along the back
+  double back_depth = 0.0;                   // fore-aft thickness of the back at its top
+  double rear_offset = 0.0;                  // pivot to the rear face, normal to the back
+  double width = 0.0;                        // of each back
+  double tray_bottom = 0.0, tray_top = 0.0;  // the stowed tray table, along the back from the pivot
+  double frame_depth = 0.0;                  // the pan frame's rear face, down from the pivot
+  double armrest_width = 0.0;                // rear end faces of the armrests beside each back
+  double armrest_bottom = 0.0, armrest_top = 0.0;  // their heights above the pivot
+  LawSpec law;                               // every surface's law ...
+  std::map<std::string, LawSpec> laws;       // ... unless given here by part name
+  std::vector<std::string> bodies;           // occupant.ellipsoid that may touch them
+  std::optional<double> break_over_moment;   // N·m about the pivot; absent: the back never yields
+};
+
 struct ContactSpec {
   std::string name;
   std::vector<std::string> bodies;   // occupant.ellipsoid, expanded (no wildcards)
@@ -474,6 +497,7 @@ struct DeckSpec {
   std::vector<ContactSpec> contacts;
   std::vector<BeltSpec> belts;
   std::vector<AirbagSpec> airbags;
+  std::optional<SeatInFrontSpec> seat_in_front;
   PulseSpec pulse;
   SolverSpec solver;
   OutputSpec output;
