@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "sim/core/units.h"
+#include "sim/criteria/cfc_filter.h"
 #include "sim/criteria/evaluate_criteria.h"
 #include "sim/criteria/hic.h"
 #include "sim/solver/criteria_roles.h"
@@ -35,7 +36,7 @@ environment:
     rear_offset: 0.05
     tray_bottom: 0.23
     tray_top: 0.51
-    law: {type: linear, stiffness: 1e4}
+    law: {type: linear, stiffness: STIFFNESS}
     BREAK
 occupants:
   - name: ball
@@ -54,8 +55,11 @@ output: {channel_interval: 1e-4, print_interval: 0.05, frames: false, animation:
 criteria: {regulation: far25.562}
 )";
 
-std::string deck(const std::string& break_over = "", const std::string& t_end = "0.16") {
+// stiffness: 1e4 N/m for the prediction's bounds; 1e5 N/m stops the head within 34 mm
+// (v √(m/k) at 4.8 m/s), well inside its 0.1 m semi-axis, for the strike's HIC and the break-over.
+std::string deck(const std::string& break_over = "", const std::string& t_end = "0.16", const std::string& stiffness = "1e4") {
   std::string text = kDeck;
+  text.replace(text.find("STIFFNESS"), 9, stiffness);
   text.replace(text.find("BREAK"), 5, break_over);
   text.replace(text.find("T_END"), 5, t_end);
   return text;
@@ -97,8 +101,9 @@ TEST(SeatInFront, PredictsTheBallisticHeadsFirstContactWithTheBackAhead) {
   ASSERT_GT(t_hit, 0.08);
   ASSERT_LT(t_hit, 0.15);
   // It strikes the upper back: the deepest point at the hit lies between the tray's top and the top.
-  const double along = (support_point(sim::SnapEllipsoid{f.head0.semi_axes, f.head0.R_WE, f.centre(t_hit)}, -kN) -
-                        kFacePoint).dot(Vector3d(-std::sin(kBeta), 0, std::cos(kBeta)));
+  sim::SnapEllipsoid at_hit = f.head0;
+  at_hit.p_WE = f.centre(t_hit);
+  const double along = (support_point(at_hit, -kN) - kFacePoint).dot(Vector3d(-std::sin(kBeta), 0, std::cos(kBeta)));
   ASSERT_GT(along, 0.51 + 0.01);
   ASSERT_LT(along, 0.72 - 0.01);
 
@@ -111,16 +116,25 @@ TEST(SeatInFront, PredictsTheBallisticHeadsFirstContactWithTheBackAhead) {
   EXPECT_NEAR(hit.speed, -f.gap_rate(t_hit), 1e-4);
   // Every face of the template is watched: gap channels for each, NaN where the head is beyond a
   // face's edges (the armrest ends, far to the sides, never in range before the strike).
+  // In range (not NaN) once the head's nearest point faces the upper back, up to the hit.
   const sim::Channel& gap = channel(rec, "ball.contact.head_front1_upper_back.gap");
-  for (size_t k = 0; k < rec.time.size() && rec.time[k] < t_hit; ++k)
+  size_t in_range = 0;
+  for (size_t k = 0; k < rec.time.size() && rec.time[k] < t_hit; ++k) {
+    if (std::isnan(gap.values[k])) {
+      ASSERT_EQ(in_range, 0u) << "out of range again at t = " << rec.time[k];
+      continue;
+    }
     ASSERT_NEAR(gap.values[k], f.gap(rec.time[k]), 1e-9) << "t = " << rec.time[k];
+    ++in_range;
+  }
+  EXPECT_GT(in_range, 200u);
   for (const char* part : {"top", "tray_table", "lower_back", "pan_frame", "armrest_left", "armrest_right"})
     EXPECT_NO_THROW(channel(rec, std::string("ball.contact.head_front1_") + part + ".gap")) << part;
   EXPECT_TRUE(std::isnan(channel(rec, "ball.contact.head_front1_armrest_left.gap").values.front()));
 }
 
 TEST(SeatInFront, HicOfTheStrikeIsOverTheHeadContactWithTheTemplate) {
-  const fs::path file = write_text(fresh_dir("seat_in_front_hic") / "deck.yaml", deck());
+  const fs::path file = write_text(fresh_dir("seat_in_front_hic") / "deck.yaml", deck("", "0.2", "1e5"));
   const sim::solver::Model model = sim::solver::build_model(sim::load_deck(file));
   sim::Recording rec = sim::solver::simulate(model);
   sim::evaluate_criteria(rec, sim::solver::criteria_mapping(model), model.rule);
@@ -139,8 +153,10 @@ TEST(SeatInFront, HicOfTheStrikeIsOverTheHeadContactWithTheTemplate) {
   EXPECT_LE(rec.facts.impacts.front().time, rec.time[*first]);
   const size_t i0 = *first - 1, i1 = *last + 1;
   const sim::Channel& a = channel(rec, "ball.head.accel.res");
+  // The head's resultant as the criteria read it: filtered at CFC 1000 (SAE J211), then cut.
+  const std::vector<double> filtered = sim::cfc_filter(a.values, rec.time[1] - rec.time[0], sim::Cfc::k1000);
   const sim::WindowResult expected = sim::hic(std::span(rec.time).subspan(i0, i1 - i0 + 1),
-                                              std::span(a.values).subspan(i0, i1 - i0 + 1));
+                                              std::span(filtered).subspan(i0, i1 - i0 + 1));
   const auto it = std::find_if(rec.criteria.begin(), rec.criteria.end(),
                                [](const sim::CriterionResult& c) { return c.occupant == "ball" && c.id == "hic"; });
   ASSERT_NE(it, rec.criteria.end());
@@ -153,12 +169,12 @@ TEST(SeatInFront, HicOfTheStrikeIsOverTheHeadContactWithTheTemplate) {
 
 // A back that breaks over at 40 N·m: the head's push on the upper back (lever ≈ 0.6 m) reaches it
 // at ≈ 70 N, then the back turns forward holding it: at every accepted state the moment is at most
-// M_b (to the bisection's 1e-9 rad × the contact's stiffness × lever², ~1e-5 N·m), it reaches M_b,
+// M_b (to the bisection's 1e-9 rad × the contact's stiffness × lever², ~4e-5 N·m), it reaches M_b,
 // the angle never decreases. The same strike on a back that does not yield exceeds 40 N·m several
 // times over (so the hold is the hinge's doing).
 TEST(SeatInFront, ABackThatBreaksOverHoldsItsMoment) {
   const double M_b = 40.0;
-  const sim::Recording rec = run_deck_text("seat_in_front_break", deck("break_over_moment: 40", "0.2"));
+  const sim::Recording rec = run_deck_text("seat_in_front_break", deck("break_over_moment: 40", "0.2", "1e5"));
   ASSERT_FALSE(rec.facts.diverged) << rec.facts.divergence_message;
   const sim::Channel& moment = channel(rec, "seat_in_front.front1.moment");
   const sim::Channel& angle = channel(rec, "seat_in_front.front1.angle");
@@ -173,7 +189,7 @@ TEST(SeatInFront, ABackThatBreaksOverHoldsItsMoment) {
   EXPECT_GT(peak, M_b - 1e-4);
   EXPECT_GT(angle.values.back(), 0.01);
 
-  const sim::Recording rigid = run_deck_text("seat_in_front_rigid", deck("", "0.2"));
+  const sim::Recording rigid = run_deck_text("seat_in_front_rigid", deck("", "0.2", "1e5"));
   EXPECT_THROW(channel(rigid, "seat_in_front.front1.moment"), std::runtime_error);  // no hinge, no channel
   double rigid_peak = 0.0;
   const sim::Channel& force = channel(rigid, "ball.contact.head_front1_upper_back.force");
@@ -190,7 +206,7 @@ TEST(SeatInFront, WithoutAPitchIsBadInputNamingTheKey) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("environment.seat_in_front"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("pitch"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("deck.yaml:5"), std::string::npos) << r.output;  // file and line of the map
+  EXPECT_NE(r.output.find("deck.yaml:6:"), std::string::npos) << r.output;  // file and line of the map
 }
 
 }  // namespace
