@@ -22,6 +22,7 @@ struct CriteriaOptions {
   bool json = false;
   bool fail_on_criteria = false;
   std::string units = "SI";
+  std::string decimal;  // a CSV's decimal mark: point | comma; empty: automatic
 };
 
 nlohmann::json to_json(const std::vector<sim::CriterionResult>& results, const sim::TestData& data,
@@ -67,7 +68,7 @@ std::string channels_read(const sim::TestData& data) {
 
 int run_criteria(const CriteriaOptions& o) {
   const sim::Regulation& regulation = sim::find_regulation(o.regulation);
-  const sim::TestData data = sim::read_test_data(o.file);
+  const sim::TestData data = sim::read_test_data(o.file, sim::decimal_mark_from_name(o.decimal));
   const std::vector<sim::CriterionResult> results = sim::criteria_from_test_data(data, regulation);
   // The whole output is formed before any of it is printed. Names come from UTF-8-checked files,
   // but the path (and so the notes) may be any bytes: replace what is not UTF-8 rather than throw.
@@ -77,9 +78,9 @@ int run_criteria(const CriteriaOptions& o) {
   } else {
     text << data.source << " — " << regulation.title << "\n";
     for (const std::string& note : data.notes) text << "note: " << note << "\n";
+    text << channels_read(data);  // what was read and what each channel was taken for, before what came of it
     if (results.empty())
-      text << channels_read(data)
-           << "no criterion can be computed from them: each needs its whole set of inputs (HIC the head's x, y and z "
+      text << "no criterion can be computed from them: each needs its whole set of inputs (HIC the head's x, y and z "
               "accelerations, Nij the upper neck's Fz and My, the lumbar load its Fz, ...; docs/criteria.md)\n";
     else
       text << format_criteria_table(results, o.units == "english" ? sim::UnitSystem::English : sim::UnitSystem::SI);
@@ -94,7 +95,8 @@ int run_criteria(const CriteriaOptions& o) {
 void add_criteria_command(CLI::App& root, const GlobalOptions& /*global*/, int& exit_code) {
   auto options = std::make_shared<CriteriaOptions>();
   CLI::App* cmd = root.add_subcommand("criteria", "Compute injury and load criteria from a CSV or ISO-MME test file");
-  cmd->add_option("FILE", options->file, "test data: .csv, .mme, .chn or an ISO-MME channel file (.001 ...)")
+  cmd->add_option("FILE", options->file, "test data: .csv, .mme, .chn, an ISO-MME channel file (.001 ...) or an ISO-MME "
+                                        "test folder (its .mme with Channel/)")
       ->required();
   cmd->add_option("--regulation", options->regulation,
                   "limits to apply: 14cfr25.562, 14cfr23.562, 14cfr27.562, 14cfr29.562, mil-s-58095a, mil-s-85510, "
@@ -104,6 +106,10 @@ void add_criteria_command(CLI::App& root, const GlobalOptions& /*global*/, int& 
   cmd->add_option("--units", options->units, "display units of the table, as a deck names them: SI (g, kN, mm, ms) or english (g, lbf, in, ms)")
       ->check(CLI::IsMember({"SI", "english"}))
       ->capture_default_str();
+  cmd->add_option("--decimal", options->decimal,
+                  "decimal mark of a CSV file: point or comma (default: point, or comma when cells are separated by ';' "
+                  "and the first decimal number has a comma)")
+      ->check(CLI::IsMember({"point", "comma"}));
   cmd->add_flag("--fail-on-criteria", options->fail_on_criteria, "exit 1 when a criterion exceeds its limit");
   cmd->callback([options, &exit_code] {
     exit_code = guarded([&] { return run_criteria(*options); });

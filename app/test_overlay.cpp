@@ -27,10 +27,10 @@ std::vector<sim::TestChannelMap> mapping_of(const sim::Recording& rec, const std
 }  // namespace
 
 void replace_test_overlays(sim::Recording& rec, const std::string& file, const std::string& map_file) {
-  const std::vector<sim::TestChannelMap> map = map_file.empty() ? mapping_of(rec, file) : sim::load_test_map(map_file);
-  const sim::TestData data = sim::read_test_data(file);
+  const sim::TestMap map = map_file.empty() ? sim::TestMap{mapping_of(rec, file)} : sim::load_test_map(map_file);
+  const sim::TestData data = sim::read_test_data(file, map.decimal);
   rec.test_data.clear();
-  sim::add_test_overlays(data, map, rec);
+  sim::add_test_overlays(data, map.channels, rec);
   sim::rate_overlays(rec);
 }
 

@@ -10,6 +10,12 @@ find_package(ZLIB REQUIRED)                          # assimp needs it and does 
 find_package(TinyGLTF 2.7 REQUIRED)                  # TinyGLTF::TinyGLTF, writes animation.glb (and reads it in the tests)
 find_package(OpenSSL REQUIRED)                       # OpenSSL::Crypto, SHA-256 of the deck for the manifest
 find_package(mstch REQUIRED)                         # mstch::mstch, mustache templates for the HTML report
+# libcsv (libcsv-dev) ships no CMake or pkg-config file: found by header and library.
+find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(LIBCSV_LIBRARY csv REQUIRED)
+add_library(libcsv::libcsv UNKNOWN IMPORTED)        # libcsv::libcsv, splits the cells of CSV test files
+set_target_properties(libcsv::libcsv PROPERTIES IMPORTED_LOCATION "${LIBCSV_LIBRARY}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${LIBCSV_INCLUDE_DIR}")
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png cairo-svg)   # PkgConfig::CAIRO
 if(SEATSIM_WITH_OSMESA)
   pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)     # PkgConfig::OSMESA; optional: without it frames are skipped

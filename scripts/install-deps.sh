@@ -15,6 +15,7 @@ packages=(
   libtinygltf-dev           # animation.glb out (glTF 2 written as built: unit rotations, static pose = first key)
   libpng-dev                # PNG frames
   ffmpeg                    # per-view films: MP4 (libx264) and WebM (libvpx-vp9); ffprobe for their tests
+  libcsv-dev                # cells of CSV test files: RFC 4180 quoting, any separator
   libcairo2-dev             # PDF/SVG report, frame annotations
   libmstch-dev              # mustache templates for the HTML report
   fonts-dejavu-core         # fonts embedded in the PDF and drawn on frames

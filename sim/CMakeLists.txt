@@ -10,7 +10,7 @@ seatsim_module(seatsim_pulse      pulse      DEPS seatsim_core)
 seatsim_module(seatsim_occupant   occupant   DEPS seatsim_core seatsim_multibody seatsim_contact)
 seatsim_module(seatsim_airbag     airbag     DEPS seatsim_core seatsim_contact)
 seatsim_module(seatsim_criteria   criteria   DEPS seatsim_core)
-seatsim_module(seatsim_testdata   testdata   DEPS seatsim_core seatsim_criteria)
+seatsim_module(seatsim_testdata   testdata   DEPS seatsim_core seatsim_criteria libcsv::libcsv)
 seatsim_module(seatsim_solver     solver     DEPS seatsim_core seatsim_spec seatsim_multibody seatsim_fe seatsim_contact
                                                   seatsim_restraint seatsim_pulse seatsim_occupant seatsim_criteria seatsim_airbag
                                                   seatsim_testdata)

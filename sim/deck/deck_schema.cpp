@@ -967,11 +967,18 @@ const Schema& validation_schema() {
   return s;
 }
 
+// The decimal mark of a CSV test file's numbers (sim/core/decimal_mark.h).
+F decimal_key() {
+  return enm("decimal", {"point", "comma"}, "Decimal mark of a CSV test file's numbers (default: point, or comma when "
+             "the cells are separated by ';' and the first decimal number has a comma).");
+}
+
 const Schema& test_data_schema() {
   static const Schema s{"test_data", "Measured data to overlay and rate (ISO/TS 18571).",
       {
           str("file", "CSV file or ISO-MME .mme file, relative to the deck.").req(),
           enm("format", {"csv", "iso-mme"}, "File format (default from the extension)."),
+          decimal_key(),
           list("channels", channel_map_schema(), "Channel mapping.").req(),
           map("validation", validation_schema(), "Thresholds every mapped channel is judged by."),
           cfc_key("Default: the ISO-MME channel's own class where the file gives one, else none."),
@@ -998,6 +1005,7 @@ const Schema& occupant_file_schema() {
 const Schema& test_map_file_schema() {
   static const Schema s{"test_map_file", "A test mapping file (seatsim report OUT --test FILE --map MAPFILE).",
       {list("channels", channel_map_schema(), "Channel mapping, as in test_data[i].channels.").req(),
+       decimal_key(),
        map("validation", validation_schema(), "Thresholds, as in test_data[i].validation."),
        cfc_key("As in test_data[i].cfc.")}};
   return s;

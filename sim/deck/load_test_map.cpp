@@ -6,7 +6,7 @@
 
 namespace sim {
 
-std::vector<TestChannelMap> load_test_map(const std::filesystem::path& path) {
+TestMap load_test_map(const std::filesystem::path& path) {
   deck::LoadContext context;
   std::filesystem::path resolved;
   const YAML::Node root = context.load(path, {}, {path.string(), 0, 0}, "", &resolved);
@@ -15,7 +15,7 @@ std::vector<TestChannelMap> load_test_map(const std::filesystem::path& path) {
                                                         std::string(root.IsNull() ? "an empty file" : "something else"));
   const deck::Value map = deck::Value::root(root, resolved, deck::test_map_file_schema(), UnitSystem::SI, &context);
   deck::validate(map);
-  return deck::read_test_channels(map);
+  return {deck::read_test_channels(map), decimal_mark_from_name(map["decimal"].present() ? map["decimal"].choice() : "")};
 }
 
 }  // namespace sim

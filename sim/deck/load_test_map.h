@@ -5,12 +5,18 @@
 #include <filesystem>
 #include <vector>
 
+#include "sim/core/decimal_mark.h"
 #include "sim/core/test_channel_map.h"
 
 namespace sim {
 
+struct TestMap {
+  std::vector<TestChannelMap> channels;
+  DecimalMark decimal = DecimalMark::automatic;  // `decimal`: how a CSV test file writes its numbers
+};
+
 // Throws sim::InputError (file, line, column, key) when the file cannot be read, is not a
 // mapping, has unknown keys or lacks `channels`.
-std::vector<TestChannelMap> load_test_map(const std::filesystem::path& path);
+TestMap load_test_map(const std::filesystem::path& path);
 
 }  // namespace sim

@@ -145,6 +145,7 @@ TestDataSpec read_test_data(const Value& v) {
   if (!std::filesystem::exists(t.file)) v["file"].fail("cannot find test data file '" + t.file.string() + "'");
   (void)v["file"].named_file(kMaxTestDataBytes);
   t.format = v["format"].present() ? v["format"].choice() : (t.file.extension() == ".mme" ? "iso-mme" : "csv");
+  t.decimal = decimal_mark_from_name(v["decimal"].present() ? v["decimal"].choice() : "");
   t.channels = read_test_channels(v);
   return t;
 }

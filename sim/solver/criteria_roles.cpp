@@ -95,7 +95,7 @@ void check_test_data(const std::vector<TestDataSpec>& specs, const std::string&,
   if (specs.empty()) return;  // every build_model comes here: declare the channels only when needed
   Recording declared;
   const Recorder recorder(m, declared);  // declares every channel the run will have
-  for (const TestDataSpec& spec : specs) check_test_mapping(read_test_data(spec.file.string()), spec.channels, declared);
+  for (const TestDataSpec& spec : specs) check_test_mapping(read_test_data(spec.file.string(), spec.decimal), spec.channels, declared);
 }
 
 namespace {
@@ -117,7 +117,7 @@ Recording as_stored_channels(const Recording& rec) {
 void add_test_data(const std::vector<TestDataSpec>& specs, const std::string&, Recording& rec) {
   if (specs.empty()) return;
   Recording stored = as_stored_channels(rec);
-  for (const TestDataSpec& spec : specs) add_test_overlays(read_test_data(spec.file.string()), spec.channels, stored);
+  for (const TestDataSpec& spec : specs) add_test_overlays(read_test_data(spec.file.string(), spec.decimal), spec.channels, stored);
   rate_overlays(stored);
   rec.test_data = std::move(stored.test_data);
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/decimal_mark.h"
 #include "sim/core/error.h"
 #include "sim/core/test_channel_map.h"
 #include "sim/core/table.h"
@@ -445,6 +446,7 @@ struct OutputSpec {
 struct TestDataSpec {
   std::filesystem::path file;
   std::string format;                // csv | iso-mme
+  DecimalMark decimal = DecimalMark::automatic;  // a CSV's decimal mark
   std::vector<TestChannelMap> channels;
 };
 

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/core/decimal_mark.h"
 #include "sim/core/error.h"
 
 namespace sim {
@@ -48,7 +49,9 @@ void require_in_magnitude_limit(double value, const std::string& si_unit, const 
                                 const std::string& key);
 
 // Reads a CSV (.csv, .txt), an ISO-MME test (.mme), channel list (.chn) or one channel file
-// (.001 ...), chosen by extension (case-insensitive). Throws sim::InputError with file and line.
-TestData read_test_data(const std::string& path);
+// (.001 ...), chosen by extension (case-insensitive), or an ISO-MME test folder (the one .mme in
+// it, with its Channel/); `decimal` is a CSV's decimal mark (ISO-MME
+// files use '.'). Throws sim::InputError with file and line.
+TestData read_test_data(const std::string& path, DecimalMark decimal = DecimalMark::automatic);
 
 }  // namespace sim

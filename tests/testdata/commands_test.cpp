@@ -212,6 +212,20 @@ TEST(CriteriaCommand, AFileThatYieldsNoCriterionListsWhatItRead) {
   EXPECT_NE(r.out.find("no criterion can be computed from them"), std::string::npos) << r.out;
 }
 
+// An ISO-MME test folder is read as its .mme with Channel/, and the table lists every channel read.
+TEST(CriteriaCommand, ReadsAWholeIsoMmeTestFolderAndListsWhatItRead) {
+  const CommandRun r = run({"criteria", kDir + "sled", "--regulation", "14cfr25.562"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("sled.mme"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(read [0-9]+ channel\(s\):)"))) << r.out;
+  EXPECT_NE(r.out.find("-> lumbar force z of 11"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("lumbar_load"), std::string::npos) << r.out;
+  const ScratchDir empty("no_mme");
+  empty.write("readme.txt", "no test here\n");
+  expect_bad_input(run({"criteria", (std::filesystem::path(empty.write("readme.txt", "x")).parent_path()).string()}),
+                   "no_mme", "must hold an ISO-MME test (<test>.mme with Channel/), found no .mme");
+}
+
 TEST(CriteriaCommand, JsonOutput) {
   const CommandRun r = run({"criteria", kDir + "sled/sled.mme", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -233,6 +247,15 @@ TEST(CriteriaCommand, BadInputExitsTwoWithMessage) {
   const CommandRun g = run({"criteria", kDir + "sled/sled.mme", "--regulation", "part99"});
   EXPECT_EQ(g.exit_code, 2);
   EXPECT_NE(g.err.find("unknown regulation"), std::string::npos);
+}
+
+// A lab file with its time in ms and no unit: exit 2, the message names the column and asks for the unit.
+TEST(CriteriaCommand, ATimeColumnWithoutUnitAtAnImplausibleRateExitsTwoNamingIt) {
+  const ScratchDir d("no_time_unit");
+  const std::string csv = d.write("lab.csv", "Zeit;11HEAD0000H3ACXA [g]\n0;1,5\n0,1;2\n0,2;2,5\n");
+  expect_bad_input(run({"criteria", csv}), csv + ":1:1: Zeit: the time column has no unit", "give its unit, 'name [ms]'");
+  // --decimal point refuses the decimal commas instead of guessing.
+  expect_bad_input(run({"criteria", csv, "--decimal", "point"}), csv + ":2:2", "'1,5' is not a number (read with a decimal point)");
 }
 
 TEST(CorrelateCommand, RatesCurvePair) {

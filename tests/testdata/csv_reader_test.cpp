@@ -105,6 +105,84 @@ TEST(CsvReader, ValuesBeyondTheMagnitudeLimitAreErrors) {
   EXPECT_EQ(csv_error("time [s], a [N]\n0, 1e99\n0.1, 2\n"), "no error");
 }
 
+// The dialects of lab exports, each the same three samples at 10 kHz: head 1.5, 2.25, -0.5 g;
+// belt 2, 3, 4.5 kN.
+const char* const kPlainDialect = "time [s], Head x [g], Belt [kN]\n0, 1.5, 2\n0.0001, 2.25, 3\n0.0002, -0.5, 4.5\n";
+
+void expect_same_numbers(const TestData& d, const std::string& head_name) {
+  const TestData ref = [] {
+    const ScratchFile f("plain.csv", kPlainDialect);
+    return read_csv(f.path());
+  }();
+  ASSERT_EQ(d.signals.size(), 2u);
+  EXPECT_EQ(d.signals[0].name, head_name);
+  EXPECT_EQ(d.signals[1].name, "Belt");
+  for (size_t c = 0; c < 2; ++c) {
+    EXPECT_EQ(d.signals[c].unit, ref.signals[c].unit);
+    ASSERT_EQ(d.signals[c].values.size(), 3u);
+    for (size_t k = 0; k < 3; ++k) {
+      EXPECT_DOUBLE_EQ(d.signals[c].values[k], ref.signals[c].values[k]) << c << " " << k;
+      EXPECT_NEAR(d.signals[c].time[k], ref.signals[c].time[k], 1e-18) << c << " " << k;  // 0.1e-3 vs 0.0001
+    }
+  }
+  EXPECT_DOUBLE_EQ(d.signals[0].values[1], 2.25 * kStandardGravity);
+  EXPECT_DOUBLE_EQ(d.signals[1].values[2], 4500.0);
+}
+
+TEST(CsvReader, QuotedHeaderWithACommaIsOneCell) {
+  const ScratchFile f("quoted.csv", "\"Time [s]\",\"Head, x [g]\",\"Belt [kN]\"\r\n\"0\",1.5,2\r\n0.0001,\"2.25\",3\r\n"
+                                    "0.0002,-0.5,4.5\r\n");
+  expect_same_numbers(read_csv(f.path()), "Head, x");
+}
+
+TEST(CsvReader, SemicolonsWithDecimalCommasAreDetected) {
+  const ScratchFile f("semicolon.csv", "Time [s];Head, x [g];Belt [kN]\n0;1,5;2\n0,0001;2,25;3\n0,0002;-0,5;4,5\n");
+  expect_same_numbers(read_csv(f.path()), "Head, x");
+  // Asked for: the same; with ',' separators the cells are quoted.
+  expect_same_numbers(read_csv(f.path(), DecimalMark::comma), "Head, x");
+  const ScratchFile q("quoted_comma.csv", "\"Time [s]\",\"Head x [g]\",Belt [kN]\n0,\"1,5\",2\n\"0,0001\",\"2,25\",3\n"
+                                          "\"0,0002\",\"-0,5\",\"4,5\"\n");
+  expect_same_numbers(read_csv(q.path(), DecimalMark::comma), "Head x");
+  // Semicolons with decimal points stay points.
+  const ScratchFile p("semicolon_point.csv", "Time [s];Head x [g];Belt [kN]\n0;1.5;2\n0.0001;2.25;3\n0.0002;-0.5;4.5\n");
+  expect_same_numbers(read_csv(p.path()), "Head x");
+}
+
+TEST(CsvReader, TimeInMillisecondsFromTheHeaderOrAUnitsRow) {
+  const ScratchFile ms("ms.csv", "Time [ms];Head x [g];Belt [kN]\n0;1,5;2\n0,1;2,25;3\n0,2;-0,5;4,5\n");
+  expect_same_numbers(read_csv(ms.path()), "Head x");
+  const ScratchFile row("units_row.csv", "Time,Head x,Belt\nms,g,kN\n0,1.5,2\n0.1,2.25,3\n0.2,-0.5,4.5\n");
+  expect_same_numbers(read_csv(row.path()), "Head x");
+  const ScratchFile bracketed("units_row_brackets.csv", "Time;Head x;Belt\n[ms];[g];[kN]\n0;1,5;2\n0,1;2,25;3\n0,2;-0,5;4,5\n");
+  expect_same_numbers(read_csv(bracketed.path()), "Head x");
+  const ScratchFile parens("parens.csv", "Time (ms),Head x (g),Belt (kN)\n0,1.5,2\n0.1,2.25,3\n0.2,-0.5,4.5\n");
+  expect_same_numbers(read_csv(parens.path()), "Head x");
+  // Parentheses that hold no unit are part of the name.
+  const ScratchFile name("paren_name.csv", "time [s], Belt (left) [N]\n0, 1\n0.0001, 2\n");
+  EXPECT_EQ(read_csv(name.path()).signals[0].name, "Belt (left)");
+}
+
+// A time column in ms without a unit was read as seconds and failed later with "CFC 1000 needs a
+// sample rate above 8479.59 Hz, got 10 Hz". It asks for the unit, naming the column.
+TEST(CsvReader, TimeWithoutAUnitAtAnImplausibleRateAsksForTheUnit) {
+  EXPECT_EQ(csv_error("Time;Head x [g]\n0;1\n0,1;2\n0,2;3\n"),
+            ":1:1: Time: the time column has no unit; read as seconds its 3 samples come at 10 Hz, slower than any "
+            "crash test is recorded (at least 1000 Hz): give its unit, 'name [ms]' or 'name [s]' in the header or a units row");
+  // Seconds at 10 kHz without a unit are read as before.
+  const ScratchFile s("seconds.csv", "Time, Head x [g]\n0, 1\n0.0001, 2\n");
+  EXPECT_DOUBLE_EQ(read_csv(s.path()).signals[0].time[1], 1e-4);
+}
+
+TEST(CsvReader, DialectErrorsPoint) {
+  EXPECT_EQ(csv_error("time [s], a [N]\n0, 1\"2\n"), ":2:5: misplaced quote: a '\"' inside an unquoted cell or text after a closing quote");
+  EXPECT_EQ(csv_error("time [s], \"a [N]\n0, 1\n"), ":1:16: a quoted cell is not closed on its line (a cell cannot span lines)");
+  // A file that has decided on its decimal comma does not read 1.5 too.
+  EXPECT_EQ(csv_error("time [s];a [N]\n0;1,5\n0,0001;1.5\n"), ":3:2: a: '1.5' is not a number (read with a decimal comma)");
+  EXPECT_EQ(csv_error("time [s],a [N]\n0,1\n0.0001,1,5\n"), ":3: expected 2 cells, found 3");
+  EXPECT_EQ(csv_error("Time;a\nms;N;g\n0;1\n"), ":2: the units row has 3 cells, the header 2");
+  EXPECT_EQ(csv_error("Time;a\nms;parsec\n0;1\n"), ":2:2: a: unknown unit 'parsec'");
+}
+
 TEST(CsvReader, IrregularRealDataIsReadButCannotBeFiltered) {
   // mcycle: row, time in ms, head acceleration in g; times repeat (several readings per time).
   const TestData d = read_csv(kDir + "mcycle.csv");
