@@ -24,6 +24,7 @@ void add_criteria_command(CLI::App& root, const GlobalOptions& global, int& exit
 void add_correlate_command(CLI::App& root, const GlobalOptions& global, int& exit_code);
 void add_schema_command(CLI::App& root, const GlobalOptions& global, int& exit_code);
 void add_study_command(CLI::App& root, const GlobalOptions& global, int& exit_code);
+void add_export_command(CLI::App& root, const GlobalOptions& global, int& exit_code);
 
 // Runs `body`, turning the errors every command can meet into messages and exit codes:
 // sim::InputError -> 2, sim::DivergenceError -> 3, anything else -> 2 with "error: ...".

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   app::add_correlate_command(root, global, exit_code);
   app::add_schema_command(root, global, exit_code);
   app::add_study_command(root, global, exit_code);
+  app::add_export_command(root, global, exit_code);
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
