@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "app/output_folder.h"
 #include "sim/core/error.h"
 #include "sim/io/recording_io.h"
 #include "sim/testdata/isomme_export.h"
@@ -83,6 +84,7 @@ void add_export_command(CLI::App& root, const GlobalOptions& global, int& exit_c
   cmd->callback([args, &global, &exit_code] {
     exit_code = guarded([&] {
       require_free(args->iso_mme);
+      OutputFolder::require_finished(args->out);  // not a run that was killed half-way
       const sim::Recording rec = sim::read_recording(args->out);
       const sim::IsoMmeExport e = sim::isomme_from_recording(rec, test_name_of(args->out), args->out);
       if (e.test.channels.empty())
