@@ -36,6 +36,11 @@ void check_references(const Value& deck, const DeckSpec& spec) {
   check_unique(deck["surfaces"], spec.surfaces, "surface");
   check_unique(deck["belts"], spec.belts, "belt");
   check_unique(deck["airbags"], spec.airbags, "airbag");
+  check_unique(deck["wsu_airbags"], spec.wsu_airbags, "airbag");
+  for (size_t i = 0; i < spec.wsu_airbags.size(); ++i)  // one channel group airbag.<name>.* per bag
+    for (const AirbagSpec& a : spec.airbags)
+      if (a.name == spec.wsu_airbags[i].name)
+        deck["wsu_airbags"].items()[i]["name"].fail("airbag name '" + a.name + "' is also in airbags");
   if (!spec.pulse.standard && spec.pulse.acceleration.empty() && spec.pulse.v0_S.norm() == 0.0 &&
       spec.pulse.attitude_rate0.norm() == 0.0 && spec.occupants.empty() && spec.seat.type.empty())
     deck["pulse"].fail("nothing to simulate: no occupant, no seat and no motion");

@@ -707,6 +707,50 @@ const Schema& belt_schema() {
 // ---------------------------------------------------------------------------------------------
 // Airbags (sim/airbag, docs/airbag.md).
 
+// The Wayne State bag of the HSRI supplement: Table 1's cards under SI names (symbols in brackets).
+const Schema& wsu_airbag_schema() {
+  static const Schema s{"wsu_airbag", "The Wayne State airbag of the HSRI 3-D CVS supplement (1977, §2): a "
+                        "membrane bag on a collapsing steering column (driver: a sphere) or instrument panel "
+                        "(passenger: a cylinder), fixed in the sled frame S (docs/airbag.md).",
+      {
+          str("name", "Bag name (channels airbag.<name>.*).").req().ident(),
+          enm("variant", {"driver", "passenger"}, "driver: sphere on a column (NFLAG 1); passenger: cylinder on "
+              "a panel (NFLAG 2).").def("driver"),
+          vec3("center", Q::Length, "The bag's centre (X_A, Y_A, Z_A) in S.").req(),
+          vec3("axis", Q::Dimensionless, "Unit direction in S from the occupant toward the bag: the report's "
+               "vehicle x, along which the torso's travel, rebound and the airbag plane are taken.").def("[1, 0, 0]"),
+          str("torso", "The ellipsoid (occupant.ellipsoid) whose centre is the torso c.g. X_T.").req(),
+          list_of("bodies", Kind::String, Q::Dimensionless, "Ellipsoids (occupant.ellipsoid) of the contact test "
+                  "(2.2) that the airbag plane pushes (2.6); TNE is their number.").req(),
+          qty("gas_density", Q::Density, "Initial gas density [rho0].").req().gt0(),
+          qty("initial_radius", Q::Length, "Initial radius of the bag [R0].").req().gt0(),
+          qty("initial_pressure", Q::Stress, "Initial gauge pressure [P0].").def("0 Pa").ge0(),
+          qty("membrane_thickness", Q::Length, "Thickness of the membrane [h].").req().gt0(),
+          qty("membrane_modulus", Q::Stress, "Young's modulus of the membrane [E].").req().gt0(),
+          qty("rebound_modulus", Q::Stress, "Young's modulus of the membrane on the rebound [ECON].").req().gt0(),
+          enm("modulus_switch", {"rebound", "collapse"}, "When E becomes ECON: at rebound (Table 1) or when the "
+              "column starts to collapse (§2.5's text).").def("rebound"),
+          qty("inflation_start", Q::Time, "Time the bag starts to inflate [TBEG] (before solver.t_end).").req().ge0(),
+          qty("inflation_end", Q::Time, "Time the bag stops inflating [TIEG].").req().ge0(),
+          qty("inflow", Q::MassFlow, "Inflow mass rate from TBEG to TIEG [C].").req().ge0(),
+          number("k", "Ratio of specific heats c_p/c_v of the gas [k].").def("1.4").range(1.0, 2.0),
+          qty("torso_half_depth", Q::Length, "Half the depth of the torso [C_T]: the force's onset travel.").req().gt0(),
+          qty("torso_width", Q::Length, "passenger: width of the torso [lambda].").gt0(),
+          qty("length", Q::Length, "passenger: length of the cylinder [L].").gt0(),
+          qty("bottomed_stiffness", Q::LinearStiffness, "Stiffness of the bottomed-out bag [k_B].").req().ge0(),
+          qty("max_collapse", Q::Length, "Maximum collapse of the column or panel [CDMAX].").req().ge0(),
+          qty("collapse_force", Q::Force, "Collapse load of the column or panel [FMAX].").req().gt0(),
+          qty("force_tolerance", Q::Force, "Convergence criterion of the bag-column force balance [FOREPS].").req().gt0(),
+          qty("vent_pressure", Q::Stress, "Gauge pressure at which the vent opens [P_v].").def("0 Pa").ge0(),
+          qty("vent_area", Q::Area, "Vent hole area [A].").req().ge0(),
+          number("discharge", "Discharge coefficient of the vent [B].").req().range(0.0, 1.0),
+          qty("full_force_deflection", Q::Length, "Deflection of the airbag plane at which an ellipsoid feels "
+              "its full share of the force [delta_eff].").req().gt0(),
+          qty("atmosphere", Q::Stress, "Absolute pressure of one atmosphere.").def("101325 Pa").gt0(),
+      }};
+  return s;
+}
+
 const Schema& airbag_deploy_schema() {
   static const Schema s{"airbag_deploy", "When the bag deploys: at a fixed time, or when a crash sensor "
                         "reads the sled's acceleration (give one).",
@@ -1019,6 +1063,7 @@ const Schema& deck_schema() {
           list("contacts", contact_schema(), "Contact pairs and their force laws."),
           list("belts", belt_schema(), "Restraints."),
           list("airbags", airbag_schema(), "Gas bags (docs/airbag.md)."),
+          list("wsu_airbags", wsu_airbag_schema(), "Wayne State airbags of the HSRI supplement (docs/airbag.md)."),
           map("pulse", pulse_schema(), "Crash pulse.").req(),
           map("solver", solver_schema(), "Integration settings.").req(),
           map("output", output_schema(), "Outputs."),

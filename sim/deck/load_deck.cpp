@@ -113,7 +113,9 @@ DeckSpec load_deck(const std::filesystem::path& path, const LoadOptions& given) 
   for (const deck::Value& v : deck["belts"].items()) spec.belts.push_back(deck::read_belt(v));
   for (const deck::Value& v : deck["airbags"].items())
     spec.airbags.push_back(deck::read_airbag(v, spec.occupants, spec.solver.t_end));
-  for (const char* key : {"pulse", "seat", "occupants", "surfaces", "contacts", "belts", "airbags"}) {
+  for (const deck::Value& v : deck["wsu_airbags"].items())
+    spec.wsu_airbags.push_back(deck::read_wsu_airbag(v, spec.occupants, spec.solver.t_end));
+  for (const char* key : {"pulse", "seat", "occupants", "surfaces", "contacts", "belts", "airbags", "wsu_airbags"}) {
     const deck::Value section = deck[key];
     if (!section.present()) continue;
     spec.places[key] = section.where();

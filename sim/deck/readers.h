@@ -18,6 +18,8 @@ ContactSpec read_contact(const Value& v, const std::vector<OccupantSpec>& occupa
 BeltSpec read_belt(const Value& v);
 // An airbags[i] item; t_end: the run's end, which a fixed deployment must precede.
 AirbagSpec read_airbag(const Value& v, const std::vector<OccupantSpec>& occupants, double t_end);
+// A wsu_airbags[i] item; t_end: the run's end, which the inflation must start before.
+WsuAirbagSpec read_wsu_airbag(const Value& v, const std::vector<OccupantSpec>& occupants, double t_end);
 // "center.*" -> every ellipsoid of occupant center; "center.head" -> itself, once checked.
 std::vector<std::string> expand_bodies(const Value& list, const std::vector<OccupantSpec>& occupants);
 LawSpec read_law(const Value& v);

@@ -338,6 +338,45 @@ void add_airbag(const AirbagSpec& a, Model& m) {
   m.airbags.push_back(std::move(out));
 }
 
+// The HSRI supplement's bag (wsu_bag.h): Table 1's values, its torso and its ellipsoids.
+void add_wsu_airbag(const WsuAirbagSpec& a, Model& m) {
+  WsuAirbagModel out;
+  out.name = a.name;
+  out.p_SA = a.center;
+  airbag::WsuAirbagParams& p = out.params;
+  airbag::WsuBagParams& b = p.bag;
+  b.variant = a.variant == "passenger" ? airbag::WsuVariant::Passenger : airbag::WsuVariant::Driver;
+  b.rho0 = a.gas_density;
+  b.R0 = a.initial_radius;
+  b.P0 = a.initial_pressure;
+  b.h = a.membrane_thickness;
+  b.E = a.membrane_modulus;
+  b.t_begin = a.inflation_start;
+  b.inflow = a.inflow;
+  b.t_inflow_end = a.inflation_end;
+  b.k = a.k;
+  b.length = a.length;
+  b.vent_pressure = a.vent_pressure;
+  b.vent_area = a.vent_area;
+  b.discharge = a.discharge;
+  b.p_atm = a.atmosphere;
+  p.rebound_modulus = a.rebound_modulus;
+  p.modulus_switch = a.modulus_switch == "collapse" ? airbag::WsuModulusSwitch::AtCollapse : airbag::WsuModulusSwitch::AtRebound;
+  p.torso_half_depth = a.torso_half_depth;
+  p.torso_width = a.torso_width;
+  p.bottomed_stiffness = a.bottomed_stiffness;
+  p.max_collapse = a.max_collapse;
+  p.collapse_force = a.collapse_force;
+  p.force_tolerance = a.force_tolerance;
+  p.axis = a.axis;
+  p.validate();  // what the reader did not check is reported at the bag
+  out.torso = find_ellipsoid(m, a.torso);
+  if (out.torso < 0) throw std::invalid_argument("torso: no ellipsoid '" + a.torso + "'");
+  for (const std::string& body : a.bodies) out.ellipsoids.push_back(find_ellipsoid(m, body));
+  out.full_force_deflection = a.full_force_deflection;
+  m.wsu_airbags.push_back(std::move(out));
+}
+
 pulse::PulseStandard standard_of(const std::string& name) {
   using S = pulse::PulseStandard;
   static const std::pair<const char*, S> table[] = {
@@ -479,6 +518,8 @@ Model build_model(const DeckSpec& deck) {
     building(deck, item("contacts", i), [&] { add_contacts(deck.contacts[i], m.deck_path, m); });
   for (size_t i = 0; i < deck.belts.size(); ++i) building(deck, item("belts", i), [&] { add_belt(deck.belts[i], m.deck_path, m); });
   for (size_t i = 0; i < deck.airbags.size(); ++i) building(deck, item("airbags", i), [&] { add_airbag(deck.airbags[i], m); });
+  for (size_t i = 0; i < deck.wsu_airbags.size(); ++i)
+    building(deck, item("wsu_airbags", i), [&] { add_wsu_airbag(deck.wsu_airbags[i], m); });
   building(deck, "seat", [&] {
     if (m.seat) m.seat->load_dofs = seat_load_dofs(m);
   });

@@ -18,6 +18,7 @@
 #include "sim/solver/belt_position.h"
 #include "sim/solver/multi_belt.h"
 #include "sim/solver/occupant_builder.h"
+#include "sim/solver/wsu_airbag_run.h"
 
 namespace sim::solver {
 namespace {
@@ -212,6 +213,7 @@ void fwd_position(const Model& m, State& s, double t, const mb::VecX& q, const m
   }
   for (size_t i = 0; i < m.contacts.size(); ++i) locate_contact(m, s, i);
   for (size_t i = 0; i < m.airbags.size(); ++i) locate_airbag(m, s, i);
+  for (size_t i = 0; i < m.wsu_airbags.size(); ++i) locate_wsu_airbag(m, s, i);
 }
 
 void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
@@ -262,6 +264,7 @@ void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
       }
   }
   for (size_t i = 0; i < m.airbags.size(); ++i) airbag_force(m, s, i);  // gas bags
+  for (size_t i = 0; i < m.wsu_airbags.size(); ++i) wsu_airbag_force(m, s, i);  // Wayne State bags
 }
 
 // Featherstone's ABA on the kinematics fwd_position left in s.data for the same (q, v).
@@ -491,11 +494,14 @@ State::State(const Model& m)
       ellipsoid_W(m.ellipsoids.size()),
       contact_result(m.contacts.size()),
       airbag_result(m.airbags.size()),
+      wsu_airbag_result(m.wsu_airbags.size()),
       belt_result(m.belts.size()),
       multi_belt_result(m.multi_belts.size()),
       f_ext_W(static_cast<size_t>(m.tree.nbody), mb::Force::Zero()),
       qfrc_joint(mb::VecX::Zero(m.tree.nv)),
-      qdd(mb::VecX::Zero(m.tree.nv)) {}
+      qdd(mb::VecX::Zero(m.tree.nv)) {
+  initial_wsu_airbags(m, *this);  // a State is never without its bags' states
+}
 
 void evaluate(const Model& m, State& s, double t, const mb::VecX& q, const mb::VecX& v, SledMode mode) {
   fwd_position(m, s, t, q, v, mode);
@@ -580,6 +586,11 @@ void commit_step(const Model& m, State& s, double dt, SledMode mode, std::option
     for (size_t i = 0; i < m.airbags.size(); ++i) {
       commit_airbag(m, s, i, dt);
       locate_airbag(m, s, i);  // the new gas at this state: the seat's solve below re-forms the forces from it
+    }
+  if (mode == SledMode::Pulse)
+    for (size_t i = 0; i < m.wsu_airbags.size(); ++i) {
+      commit_wsu_airbag(m, s, i, dt);
+      locate_wsu_airbag(m, s, i);
     }
   if (m.seat && m.seat->dynamic && mode == SledMode::Pulse) advance_seat(m, s);
   else if (m.seat) solve_seat(m, s, mode);

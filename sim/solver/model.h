@@ -28,6 +28,7 @@
 #include "sim/pulse/crash_pulse.h"
 #include "sim/restraint/belt_zone.h"
 #include "sim/restraint/segment_belt.h"
+#include "sim/solver/wsu_airbag_model.h"
 #include "sim/restraint/somta_restraint.h"
 #include "sim/solver/joint_resistance_model.h"
 #include "sim/solver/seat_coupling.h"
@@ -209,6 +210,7 @@ struct Model {
   std::vector<BeltModel> belts;
   std::vector<MultiBeltModel> multi_belts;
   std::vector<AirbagModel> airbags;
+  std::vector<WsuAirbagModel> wsu_airbags;  // the HSRI supplement's Wayne State bags
   std::vector<AnchorLoadPoint> anchors;   // every belt anchor, belts in deck order
   std::optional<SeatCouplingModel> seat;  // the FE seat, when the deck has one
   bool rigid_seat = false;                // the deck's seat is rigid places (planes), not a structure

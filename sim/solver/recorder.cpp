@@ -75,6 +75,32 @@ void add_airbag_channels(const Model& m, size_t k, const Add& add) {
   add(c + ".heat_lost", "J", group, "energy", [k](const Model&, const State& s) { return s.airbag[k].heat_lost; });
 }
 
+// The Wayne State bag's airbag.<name>.*: its state at the last accepted step (radius until contact,
+// half gap A1, flat length H, gauge pressure, volume, gas mass, mean flows of the step, column
+// travel and α), F_T and what the airbag plane passed to the occupant at the evaluation.
+template <class Add>
+void add_wsu_airbag_channels(const Model& m, size_t k, const Add& add) {
+  const std::string c = "airbag." + m.wsu_airbags[k].name, group = "airbag_" + m.wsu_airbags[k].name;
+  using airbag::WsuBagState;
+  const auto bag = [k](const State& s) -> const WsuBagState& { return s.wsu_airbag[k]; };
+  const auto params = [k](const Model& m) -> const airbag::WsuAirbagParams& { return m.wsu_airbags[k].params; };
+  add(c + ".radius", "m", group, "length", [bag](const Model&, const State& s) { return airbag::wsu_radius(bag(s)); });
+  add(c + ".half_gap", "m", group, "length", [bag](const Model&, const State& s) {
+    return bag(s).t_contact < 0.0 ? bag(s).free.R : bag(s).A1;  // A1 = R until contact
+  });
+  add(c + ".flat_length", "m", group, "length", [bag](const Model&, const State& s) { return bag(s).contacted.H; });
+  add(c + ".pressure", "Pa", group, "stress", [bag](const Model&, const State& s) { return airbag::wsu_gauge_pressure(bag(s)); });
+  add(c + ".volume", "m^3", group, "volume",
+      [bag, params](const Model& m, const State& s) { return airbag::wsu_volume(params(m), bag(s)); });
+  add(c + ".mass", "kg", group, "mass", [bag, params](const Model& m, const State& s) { return airbag::wsu_mass(params(m), bag(s)); });
+  add(c + ".inflow", "kg/s", group, "mass flow", [bag](const Model&, const State& s) { return bag(s).inflow; });
+  add(c + ".outflow", "kg/s", group, "mass flow", [bag](const Model&, const State& s) { return bag(s).outflow; });
+  add(c + ".bag_force", "N", group, "force", [k](const Model&, const State& s) { return s.wsu_airbag_result[k].bag_force; });
+  add(c + ".force", "N", group, "force", [k](const Model&, const State& s) { return s.wsu_airbag_result[k].force; });
+  add(c + ".column_travel", "m", group, "length", [bag](const Model&, const State& s) { return bag(s).travel; });
+  add(c + ".alpha", "1", group, "dimensionless", [bag](const Model&, const State& s) { return bag(s).alpha; });
+}
+
 }  // namespace
 
 Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
@@ -133,6 +159,7 @@ Recorder::Recorder(const Model& m, Recording& r) : recording_(r) {
     }
   }
   for (size_t k = 0; k < m.airbags.size(); ++k) add_airbag_channels(m, k, add);
+  for (size_t k = 0; k < m.wsu_airbags.size(); ++k) add_wsu_airbag_channels(m, k, add);
   for (size_t k = 0; k < m.contacts.size(); ++k) {
     const ContactModel& c = m.contacts[k];
     const std::string group = m.occupants[m.ellipsoids[c.ellipsoid].occupant].name + "_contacts";
@@ -321,6 +348,13 @@ void Recorder::snapshot(const Model& m, const State& s) {
       if (!r.f_W[i].isZero())
         snap.forces.push_back({"airbag." + m.airbags[k].name + "/" + m.ellipsoids[m.airbags[k].ellipsoids[i]].name,
                                r.contact[i].point.p_WC(), r.f_W[i]});
+  }
+  for (size_t k = 0; k < m.wsu_airbags.size(); ++k) {  // the airbag plane's pushes
+    const WsuAirbagResult& r = s.wsu_airbag_result[k];
+    for (size_t i = 0; i < r.f_W.size(); ++i)
+      if (!r.f_W[i].isZero())
+        snap.forces.push_back({"airbag." + m.wsu_airbags[k].name + "/" + m.ellipsoids[m.wsu_airbags[k].ellipsoids[i]].name,
+                               r.p_W[i], r.f_W[i]});
   }
   recording_.snapshots.push_back(std::move(snap));
 }

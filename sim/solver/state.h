@@ -59,6 +59,7 @@ struct State {
   std::vector<BeltFit> belt_fit;                    // (nbelt) where each belt lay when fitted (belt_position.h)
   contact::ImpactTracker impacts;                   // (ncontact × 1)
   std::vector<airbag::GasBagState> airbag;          // (nairbag) gas and deployment
+  std::vector<airbag::WsuBagState> wsu_airbag;      // (nwsu_airbag) the Wayne State bags
   std::optional<fe::SeatState> seat;                // the FE seat's displacements and history
   double seat_stable_dt = 0.0;                      // s, a dynamic seat's stable step (0: not yet formed)
   double seat_stable_dt_time = 0.0;                 // s, run time it was formed at
@@ -76,6 +77,7 @@ struct State {
   std::vector<contact::Ellipsoid> ellipsoid_W;      // (nellipsoid)
   std::vector<ContactResult> contact_result;        // (ncontact)
   std::vector<AirbagResult> airbag_result;          // (nairbag)
+  std::vector<WsuAirbagResult> wsu_airbag_result;   // (nwsu_airbag)
   std::vector<restraint::SomtaRestraintOutput> belt_result;  // (nbelt)
   std::vector<restraint::SegmentBelt::State> multi_belt;           // (nmulti_belt)
   std::vector<restraint::SegmentBelt::Output> multi_belt_result;   // (nmulti_belt)

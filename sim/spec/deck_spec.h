@@ -415,6 +415,33 @@ struct AirbagSpec {
   double heat_transfer = 0.0;                     // W/(m²·K)
 };
 
+// A Wayne State airbag of the HSRI supplement (sim/airbag/wsu_bag.h, docs/airbag.md): Table 1's
+// quantities, SI.
+struct WsuAirbagSpec {
+  std::string name;
+  std::string variant = "driver";                 // driver (NFLAG 1) | passenger (NFLAG 2)
+  Eigen::Vector3d center{0, 0, 0};                // m, X_A, Y_A, Z_A in S
+  Eigen::Vector3d axis{1, 0, 0};                  // unit, from the occupant toward the bag, in S
+  std::string torso;                              // occupant.ellipsoid whose centre is X_T
+  std::vector<std::string> bodies;                // occupant.ellipsoid, expanded
+  double gas_density = 0.0;                       // kg/m³, ρ0
+  double initial_radius = 0.0;                    // m, R0
+  double initial_pressure = 0.0;                  // Pa gauge, P0
+  double membrane_thickness = 0.0, membrane_modulus = 0.0, rebound_modulus = 0.0;  // m, Pa, Pa: h, E, ECON
+  std::string modulus_switch = "rebound";         // rebound | collapse
+  double inflation_start = 0.0, inflation_end = 0.0;  // s, TBEG, TIEG
+  double inflow = 0.0;                            // kg/s, C
+  double k = 1.4;
+  double torso_width = 0.0, torso_half_depth = 0.0;  // m, λ, C_T
+  double length = 0.0;                            // m, L (passenger)
+  double bottomed_stiffness = 0.0;                // N/m, k_B
+  double max_collapse = 0.0;                      // m, CDMAX
+  double vent_pressure = 0.0, vent_area = 0.0, discharge = 0.0;  // Pa, m², -: P_v, A, B
+  double collapse_force = 0.0, force_tolerance = 0.0;  // N: FMAX, FOREPS
+  double full_force_deflection = 0.0;             // m, δ_eff
+  double atmosphere = 101325.0;                   // Pa
+};
+
 struct PulseSpec {
   double yaw = 0, pitch = 0, roll = 0;              // rad
   Eigen::Vector3d v0_S{0, 0, 0};                    // m/s
@@ -474,6 +501,7 @@ struct DeckSpec {
   std::vector<ContactSpec> contacts;
   std::vector<BeltSpec> belts;
   std::vector<AirbagSpec> airbags;
+  std::vector<WsuAirbagSpec> wsu_airbags;
   PulseSpec pulse;
   SolverSpec solver;
   OutputSpec output;
