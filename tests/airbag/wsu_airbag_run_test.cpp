@@ -140,3 +140,24 @@ TEST(WsuAirbagRun, BallIsStoppedByTheBag) {
 }
 
 }  // namespace
+
+namespace {
+
+// The passenger variant (cylinder of length L on a collapsing panel) in a run: the same state
+// machine with the cylinder's geometry, G2 = λ and D4 = hE (A10).
+TEST(WsuAirbagRun, BallIsStoppedByThePassengerBag) {
+  std::string d = ball_deck();
+  d.replace(d.find("    center:"), 0, "    variant: passenger\n    length: 0.4\n    torso_width: 0.3\n");
+  d.replace(d.find("membrane_modulus: 1.13e7"), 24, "membrane_modulus: 4e7");
+  d.replace(d.find("rebound_modulus: 2.26e7"), 23, "rebound_modulus: 8e7");
+  const sim::Recording r = run_deck_text("wsu_ball_passenger", d);
+  ASSERT_FALSE(r.facts.diverged) << r.facts.divergence_message;
+  EXPECT_GT(max_abs(channel(r, "airbag.bag.force")), 100.0);
+  EXPECT_GT(max_abs(channel(r, "airbag.bag.flat_length")), 0.01);
+  // Before contact the volume is the cylinder's, π L R².
+  const auto &R = channel(r, "airbag.bag.radius").values, &V = channel(r, "airbag.bag.volume").values;
+  const auto& H = channel(r, "airbag.bag.flat_length").values;
+  for (size_t k = 0; k < R.size() && H[k] == 0.0; ++k) ASSERT_NEAR(V[k], 3.14159265358979 * 0.4 * R[k] * R[k], 1e-12) << k;
+}
+
+}  // namespace
