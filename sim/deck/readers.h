@@ -20,6 +20,8 @@ BeltSpec read_belt(const Value& v);
 AirbagSpec read_airbag(const Value& v, const std::vector<OccupantSpec>& occupants, double t_end);
 // A springs[i] item, its ends checked against the occupants' segments.
 SpringSpec read_spring(const Value& v, const std::vector<OccupantSpec>& occupants);
+// A wsu_airbags[i] item; t_end: the run's end, which the inflation must start before.
+WsuAirbagSpec read_wsu_airbag(const Value& v, const std::vector<OccupantSpec>& occupants, double t_end);
 // "center.*" -> every ellipsoid of occupant center; "center.head" -> itself, once checked.
 std::vector<std::string> expand_bodies(const Value& list, const std::vector<OccupantSpec>& occupants);
 LawSpec read_law(const Value& v);
