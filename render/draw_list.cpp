@@ -109,6 +109,23 @@ void add_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::
   add_ellipsoid_rows(batch, p, R, semi_axes, colour, stacks, stacks, slices);
 }
 
+void add_clipped_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                           const Eigen::Vector3d& semi_axes, const std::vector<ClipPlane>& planes, Rgba colour,
+                           int stacks, int slices) {
+  const size_t first = batch.vertices.size();
+  add_ellipsoid(batch, p, R, semi_axes, colour, stacks, slices);
+  for (size_t i = first; i < batch.vertices.size(); ++i) {
+    Vertex& v = batch.vertices[i];
+    Eigen::Vector3d x(v.p[0], v.p[1], v.p[2]);
+    for (const ClipPlane& plane : planes) {
+      const double beyond = plane.n.dot(x) - plane.offset;
+      if (!(beyond > 0.0)) continue;
+      x -= beyond * plane.n;
+      v = make_vertex(x, plane.n, colour);
+    }
+  }
+}
+
 void add_ellipsoid_fitted(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
                           const Eigen::Vector3d& semi_axes, Rgba colour, int stacks, double equator_radius_px,
                           int min_slices, int max_slices) {

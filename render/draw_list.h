@@ -57,6 +57,22 @@ void add_ellipsoid_fitted(TriangleBatch& batch, const Eigen::Vector3d& p, const 
                           const Eigen::Vector3d& semi_axes, Rgba colour, int stacks, double equator_radius_px,
                           int min_slices, int max_slices);
 
+// A half-space kept by add_clipped_ellipsoid: n·x ≤ offset (n unit, m).
+struct ClipPlane {
+  Eigen::Vector3d n = Eigen::Vector3d::UnitX();
+  double offset = 0.0;
+};
+
+// add_ellipsoid's ellipsoid flattened by each plane: a vertex beyond a plane is moved onto it along
+// its normal (and takes the plane's normal). For one plane that is exact up to the tessellation:
+// the part of a convex body beyond a plane projects onto the plane inside the body's section by
+// it, so the flattened face is the section and the outline stops at the plane. Planes are applied
+// in order; a later one may move a vertex back past an earlier one by the second order of their
+// angle (ASSUMED good enough for a picture).
+void add_clipped_ellipsoid(TriangleBatch& batch, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                           const Eigen::Vector3d& semi_axes, const std::vector<ClipPlane>& planes, Rgba colour,
+                           int stacks, int slices);
+
 // A tube of `radius` along the polyline (rotation-minimising frames), with round joints at its
 // ends so that consecutive beam elements meet without gaps: a half-sphere beyond each end (the
 // tube itself holds the other half when its end segment is at least `radius` long; a shorter

@@ -105,6 +105,19 @@ void add_ellipsoids(Export& x, int root) {
   }
 }
 
+// A node per gas bag: a translucent unit sphere growing and moving with the bag.
+void add_airbags(Export& x, int root) {
+  const std::vector<sim::SnapAirbag>& first = x.rec.snapshots[x.keys.front()].airbags;
+  if (first.empty()) return;
+  const int group = add_group(x, "airbags", root);
+  TriangleBatch sphere;
+  add_ellipsoid(sphere, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Ones(), kAirbagColour,
+                kSphereStacks, kSphereSlices);
+  const int mesh = x.gltf.add_mesh("airbag", {x.gltf.triangles(sphere, x.gltf.add_material("airbag", kAirbagColour))});
+  for (size_t i = 0; i < first.size(); ++i)
+    add_posed_node(x, "airbag_" + first[i].name, mesh, group, pose_track(x, &sim::Snapshot::airbags, i, airbag_pose), true);
+}
+
 // A node per contact surface: its quad in the quad's own frame, moving as the quad does.
 void add_surfaces(Export& x, int root) {
   const std::vector<sim::SnapSurface>& first = x.rec.snapshots[x.keys.front()].surfaces;
@@ -194,6 +207,7 @@ GltfSummary write_gltf_animation(const sim::Recording& rec, const std::filesyste
   ++x.nodes;
   add_ellipsoids(x, r);
   add_surfaces(x, r);
+  add_airbags(x, r);
   add_meshes(x, r);
   add_lines(x, "seat_beams", polylines(x, &sim::Snapshot::beams, &sim::SnapBeam::centerline_W), kUnratedBeamColour, r);
   add_lines(x, "belts", polylines(x, &sim::Snapshot::belts, &sim::SnapBelt::path_W), colour_map(0.0), r);

@@ -30,8 +30,11 @@ bool same_part(const sim::SnapSurface& a, const sim::SnapSurface& b) { return a.
 bool same_part(const sim::SnapMesh& a, const sim::SnapMesh& b) { return a.mesh == b.mesh; }
 bool same_part(const sim::SnapBeam& a, const sim::SnapBeam& b) { return a.element == b.element; }
 bool same_part(const sim::SnapBelt& a, const sim::SnapBelt& b) { return a.name == b.name; }
+bool same_part(const sim::SnapAirbag& a, const sim::SnapAirbag& b) { return a.name == b.name; }
 
 Pose ellipsoid_pose(const sim::SnapEllipsoid& e) { return {e.p_WE, unit_quaternion(e.R_WE), e.semi_axes}; }
+
+Pose airbag_pose(const sim::SnapAirbag& a) { return {a.p_WO, unit_quaternion(a.R_WB), a.scale * a.semi_axes}; }
 
 Pose mesh_pose(const sim::SnapMesh& m) { return {m.p_WM, unit_quaternion(m.R_WM), Eigen::Vector3d::Ones()}; }
 

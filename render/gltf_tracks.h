@@ -18,6 +18,7 @@ bool same_part(const sim::SnapSurface& a, const sim::SnapSurface& b);
 bool same_part(const sim::SnapMesh& a, const sim::SnapMesh& b);
 bool same_part(const sim::SnapBeam& a, const sim::SnapBeam& b);
 bool same_part(const sim::SnapBelt& a, const sim::SnapBelt& b);
+bool same_part(const sim::SnapAirbag& a, const sim::SnapAirbag& b);
 
 // Part `i` of the first key's snapshot at every key: the part at the same place in that key's
 // snapshot when it is the same part, else the last one found (a part a snapshot lacks holds).
@@ -42,6 +43,9 @@ struct Pose {
 };
 Pose ellipsoid_pose(const sim::SnapEllipsoid& e);  // of the unit sphere
 Pose mesh_pose(const sim::SnapMesh& m);            // of the mesh's own frame M
+// Of the unit sphere, scaled by the unfolding (0 while folded: the node is then a point). The
+// contact planes' flattening is not keyed (a node's pose cannot carry it; the frames show it).
+Pose airbag_pose(const sim::SnapAirbag& a);
 // A frame of the quad: origin at corner 1 (where its edges meet), x along corner 0, z its normal.
 // A rigid quad keeps its corners in this frame, so its node moves as the quad does.
 Pose surface_pose(const sim::SnapSurface& s);

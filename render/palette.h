@@ -14,6 +14,8 @@ inline constexpr Rgba kArrowColour{200, 30, 160, 255};
 inline constexpr Rgba kRuptureColour{60, 20, 20, 255};       // a ruptured beam: near black, off the colour map
 inline constexpr Rgba kUnratedBeamColour{160, 160, 160, 255};  // stress / Fty without an Fty: grey
 inline constexpr Rgba kRuptureInk{190, 20, 20, 255};           // the frames' notice of a rupture
+// A gas bag: translucent nylon gold, so the occupant inside it shows through (drawn both faces).
+inline constexpr Rgba kAirbagColour{225, 170, 40, 80};
 
 Rgba region_colour(sim::BodyRegion region);
 const char* region_name(sim::BodyRegion region);

@@ -110,6 +110,18 @@ void add_surroundings(DrawList& list, const sim::Snapshot& snap, const sim::Scen
   }
 }
 
+// The bags, translucent: unfolded to their snapshot's scale, flattened by their contact planes.
+void add_airbags(DrawList& list, const sim::Snapshot& snap, const Camera* camera) {
+  for (const sim::SnapAirbag& bag : snap.airbags) {
+    if (!(bag.scale > 0.0)) continue;  // folded: nothing to see
+    const Eigen::Vector3d semi_axes = bag.scale * bag.semi_axes;
+    const int slices = slices_for(camera, bag.p_WO, semi_axes.maxCoeff(), 16, 64, 32);
+    std::vector<ClipPlane> planes;
+    for (const sim::SnapAirbagPlane& p : bag.planes) planes.push_back({p.n_W, p.offset});
+    add_clipped_ellipsoid(list.translucent, bag.p_WO, bag.R_WB, semi_axes, planes, kAirbagColour, slices / 2, slices);
+  }
+}
+
 void add_force_arrows(DrawList& list, const sim::Snapshot& snap, const EventScales& scales, const SceneStyle& style) {
   if (!(scales.max_contact_force > 0.0)) return;
   const double metres_per_newton = style.longest_arrow / scales.max_contact_force;
@@ -130,6 +142,7 @@ DrawList build_draw_list(const sim::Snapshot& snap, const sim::SceneInfo& scene,
   add_belts(list, snap, scales);
   add_beams(list, snap, scales, camera);
   add_surroundings(list, snap, scene);
+  add_airbags(list, snap, camera);
   if (style.force_arrows) add_force_arrows(list, snap, scales, style);
   return list;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Snapshot -> DrawList: occupant ellipsoids in region colours, joint hints, belts as ribbons and
-// beams as tubes coloured on the event's scales, translucent surfaces and meshes, force arrows.
+// beams as tubes coloured on the event's scales, translucent surfaces, meshes and gas bags, force
+// arrows.
 #include "render/camera.h"
 #include "render/draw_list.h"
 #include "render/event_scales.h"

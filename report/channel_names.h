@@ -30,7 +30,7 @@ struct Topic {
 };
 
 // The panels in report order. Component channels end in .x/.y/.z, a resultant in .res.
-inline constexpr std::array<Topic, 16> kTopics{{
+inline constexpr std::array<Topic, 18> kTopics{{
     {"head_accel", "Head acceleration, {occ}", true, "", "acceleration", "{occ}.head.accel.*", true},
     {"chest_accel", "Chest acceleration, {occ}", true, "", "acceleration", "{occ}.chest.accel.*", true},
     {"pelvis_accel", "Pelvis acceleration, {occ}", true, "", "acceleration", "{occ}.pelvis.accel.*", true},
@@ -48,6 +48,8 @@ inline constexpr std::array<Topic, 16> kTopics{{
     {"airbag_pressure", "Airbag pressure (gauge)", false, "", "stress", "airbag.*.pressure", false},
     {"airbag_volume", "Airbag volume", false, "", "volume", "airbag.*.volume", false},
     {"airbag_force", "Airbag force on the occupants", false, "", "force", "airbag.*.force", false},
+    {"airbag_mass", "Airbag gas mass", false, "", "mass", "airbag.*.mass", false},
+    {"airbag_flow", "Airbag gas inflow (inflator) and outflow (vents, fabric)", false, "", "mass flow", "airbag.*flow", false},
 }};
 
 // At most this many curves on one panel; more are split over panels "(1 of 2)".

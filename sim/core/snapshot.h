@@ -78,6 +78,23 @@ struct SnapForce {
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  // force on the occupant, N
 };
 
+// A gas bag as drawn (docs/airbag.md, "In the frames"): the ellipsoid x = p_WO + R_WB·diag(s·semi_axes)·u
+// grown from its mount, p_WO here being the drawn centre p_WM + s·(p_WO,full − p_WM), cut by each
+// contact plane {x : n·x ≤ offset} (n from the bag into the occupant, at the base of the cap the
+// occupant takes from the full bag). s is the unfolding: (V_gas/V_full)^(1/3) while slack, 1 taut.
+struct SnapAirbagPlane {
+  Eigen::Vector3d n_W = Eigen::Vector3d::UnitX();  // unit, out of the bag
+  double offset = 0.0;                              // m: the plane is n·x = offset
+};
+struct SnapAirbag {
+  std::string name;
+  Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();        // drawn centre, m
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();    // axes
+  Eigen::Vector3d semi_axes = Eigen::Vector3d::Zero();   // fully unfolded, m
+  double scale = 0.0;                                    // unfolding, 0 (folded) .. 1 (taut)
+  std::vector<SnapAirbagPlane> planes;                   // the contact faces
+};
+
 struct Snapshot {
   double time = 0.0;                                  // s
   Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();  // sled attitude
@@ -89,6 +106,7 @@ struct Snapshot {
   std::vector<SnapSurface> surfaces;
   std::vector<SnapMesh> meshes;
   std::vector<SnapForce> forces;
+  std::vector<SnapAirbag> airbags;
 };
 
 }  // namespace sim

@@ -99,6 +99,21 @@ void check_references(const Value& deck, const DeckSpec& spec) {
     for (const auto& [name, anchor] : b.anchors) check_attachment(belts[i]["anchors"], anchor.attached_to, spec.seat);
   }
 
+  const std::vector<Value> airbags = deck["airbags"].items();
+  for (size_t i = 0; i < spec.airbags.size(); ++i) {
+    const std::string& to = spec.airbags[i].attached_to;
+    if (to.rfind("belt:", 0) != 0) continue;
+    const std::string belt = to.substr(5);
+    std::string known;
+    bool found = false;
+    for (const BeltSpec& b : spec.belts) {  // a multi belt has no lap line
+      if (b.type == "multi") continue;
+      found |= b.name == belt;
+      known += (known.empty() ? "" : ", ") + b.name;
+    }
+    if (!found) airbags[i]["attached_to"].fail("no belt '" + belt + "' (belts: " + (known.empty() ? "none" : known) + ")");
+  }
+
   std::set<int> places;
   for (size_t i = 0; i < spec.occupants.size(); ++i)
     if (!places.insert(spec.occupants[i].place).second)

@@ -763,7 +763,9 @@ const Schema& airbag_schema() {
           vec3("semi_axes", Q::Length, "ellipsoid: semi-axes of the fully unfolded bag along the axes of S (of W "
                "when attached to the ground)."),
           vec3("center", Q::Length, "Centre of the unfolded bag, in S (or W when attached to the ground).").req(),
-          str("attached_to", "sled or ground.").def("sled"),
+          str("attached_to", "sled, ground or belt:<belt name>: riding the middle of that belt's lap line, "
+              "center and semi_axes then in the belt's frame (x forward, y along the lap belt, z up; docs/airbag.md).").def("sled"),
+          boolean("enabled", "false: the bag is left out of the run (a run without it, by --set).").def("true"),
           list_of("bodies", Kind::String, Q::Dimensionless, "Ellipsoids it can touch, as occupant.ellipsoid; "
                   "occupant.* for all of an occupant's.").req(),
           map("deploy", airbag_deploy_schema(), "When it deploys.").req(),

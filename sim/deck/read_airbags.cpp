@@ -71,7 +71,9 @@ AirbagSpec read_airbag(const Value& v, const std::vector<OccupantSpec>& occupant
   read_shape(v, a);
   a.p_FO = v["center"].vec3();
   a.attached_to = v["attached_to"].text();
-  if (a.attached_to != "sled" && a.attached_to != "ground") v["attached_to"].fail("expected sled or ground, found '" + a.attached_to + "'");
+  if (a.attached_to != "sled" && a.attached_to != "ground" && a.attached_to.rfind("belt:", 0) != 0)
+    v["attached_to"].fail("expected sled, ground or belt:<belt name>, found '" + a.attached_to + "'");
+  a.enabled = v["enabled"].flag();
   a.bodies = expand_bodies(v["bodies"], occupants);
   read_deploy(v["deploy"], t_end, a);
   read_inflator(v["inflator"], a);

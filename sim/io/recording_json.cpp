@@ -102,6 +102,14 @@ json to_json(const Snapshot& s) {
   for (const SnapMesh& m : s.meshes) j["meshes"].push_back({{"mesh", m.mesh}, {"R_WM", mat(m.R_WM)}, {"p_WM", vec(m.p_WM)}});
   j["forces"] = json::array();
   for (const SnapForce& f : s.forces) j["forces"].push_back({{"label", f.label}, {"p_W", vec(f.p_W)}, {"f_W", vec(f.f_W)}});
+  if (s.airbags.empty()) return j;  // a run without bags writes what it wrote before them
+  j["airbags"] = json::array();
+  for (const SnapAirbag& a : s.airbags) {
+    json planes = json::array();
+    for (const SnapAirbagPlane& p : a.planes) planes.push_back({{"n_W", vec(p.n_W)}, {"offset", p.offset}});
+    j["airbags"].push_back({{"name", a.name}, {"p_WO", vec(a.p_WO)}, {"R_WB", mat(a.R_WB)}, {"semi_axes", vec(a.semi_axes)},
+                            {"scale", a.scale}, {"planes", planes}});
+  }
   return j;
 }
 
@@ -136,6 +144,12 @@ Snapshot snapshot_from_json(const json& j) {
   }
   for (const json& m : j.at("meshes")) s.meshes.push_back({m.at("mesh"), mat(m.at("R_WM")), vec(m.at("p_WM"))});
   for (const json& f : j.at("forces")) s.forces.push_back({f.at("label"), vec(f.at("p_W")), vec(f.at("f_W"))});
+  if (!j.contains("airbags")) return s;
+  for (const json& a : j.at("airbags")) {
+    SnapAirbag bag{a.at("name"), vec(a.at("p_WO")), mat(a.at("R_WB")), vec(a.at("semi_axes")), a.at("scale"), {}};
+    for (const json& p : a.at("planes")) bag.planes.push_back({vec(p.at("n_W")), p.at("offset")});
+    s.airbags.push_back(bag);
+  }
   return s;
 }
 

@@ -320,6 +320,8 @@ void add_airbag(const AirbagSpec& a, Model& m) {
   AirbagModel out;
   out.name = a.name;
   out.attached.to = a.attached_to == "ground" ? Attachment::To::Ground : Attachment::To::Sled;
+  for (size_t b = 0; b < m.belts.size(); ++b)  // the deck's references checked it names a lap-carrying belt
+    if (a.attached_to == "belt:" + m.belts[b].name) out.belt = static_cast<int>(b);
   out.p_FO = a.p_FO;
   out.shape.semi_axes = a.semi_axes;
   airbag::GasBagParams& g = out.gas;
@@ -478,7 +480,8 @@ Model build_model(const DeckSpec& deck) {
   for (size_t i = 0; i < deck.contacts.size(); ++i)
     building(deck, item("contacts", i), [&] { add_contacts(deck.contacts[i], m.deck_path, m); });
   for (size_t i = 0; i < deck.belts.size(); ++i) building(deck, item("belts", i), [&] { add_belt(deck.belts[i], m.deck_path, m); });
-  for (size_t i = 0; i < deck.airbags.size(); ++i) building(deck, item("airbags", i), [&] { add_airbag(deck.airbags[i], m); });
+  for (size_t i = 0; i < deck.airbags.size(); ++i)
+    if (deck.airbags[i].enabled) building(deck, item("airbags", i), [&] { add_airbag(deck.airbags[i], m); });
   building(deck, "seat", [&] {
     if (m.seat) m.seat->load_dofs = seat_load_dofs(m);
   });

@@ -15,6 +15,7 @@
 #include "sim/multibody/kinematics.h"
 #include "sim/multibody/point_kinematics.h"
 #include "sim/multibody/state_check.h"
+#include "sim/solver/airbag_mount.h"
 #include "sim/solver/belt_position.h"
 #include "sim/solver/multi_belt.h"
 #include "sim/solver/occupant_builder.h"
@@ -151,7 +152,9 @@ void contact_force(const Model& m, State& s, size_t i) {
 void locate_airbag(const Model& m, State& s, size_t i) {
   const AirbagModel& a = m.airbags[i];
   AirbagResult& r = s.airbag_result[i];
-  const FramePose X = attachment_pose(s, a.attached);
+  const FramePose X = airbag_frame(s, a);
+  r.p_WM = X.p_WF;
+  r.R_WB = X.R_WF;
   r.p_WO = X.point_W(a.p_FO);
   r.contact.resize(a.ellipsoids.size());
   double taken = 0.0;

@@ -177,6 +177,7 @@ struct MultiBeltModel {
 struct AirbagModel {
   std::string name;             // "driver"; channels airbag.<name>.*
   Attachment attached;
+  int belt = -1;                // index into Model::belts: riding its lap line (airbag_mount.h), else `attached`
   Eigen::Vector3d p_FO = Eigen::Vector3d::Zero();  // centre of the unfolded bag in its frame, m
   airbag::BagShape shape;       // axes along its frame's
   airbag::GasBagParams gas;

@@ -1,5 +1,7 @@
 #include "sim/solver/recorder.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "sim/fe/queries.h"
@@ -250,6 +252,30 @@ void Recorder::sample(const Model& m, const State& s) {
   for (size_t i = 0; i < readers_.size(); ++i) recording_.channels[i].values.push_back(readers_[i](m, s));
 }
 
+namespace {
+
+// Bag k as drawn (snapshot.h): unfolded from its mount by the cube root of the share of its free
+// volume the gas fills (1 once taut), cut by the base of each cap an occupant takes; the base
+// passes through the occupant's deepest point in the bag, p_WA (bag_geometry.h; the pair's A is the
+// occupant).
+SnapAirbag snap_airbag(const Model& m, const State& s, size_t k) {
+  const AirbagResult& r = s.airbag_result[k];
+  SnapAirbag out;
+  out.name = m.airbags[k].name;
+  out.R_WB = r.R_WB;
+  out.semi_axes = m.airbags[k].shape.semi_axes;
+  out.scale = s.airbag[k].deployed && r.free_volume > 0.0 ? std::min(1.0, std::cbrt(r.gas.volume / r.free_volume)) : 0.0;
+  // A belt's bag unfolds out of the belt; one on the sled or the ground where it stands (its
+  // frame's origin is no point of the bag's housing).
+  const Eigen::Vector3d mount = m.airbags[k].belt >= 0 ? r.p_WM : r.p_WO;
+  out.p_WO = mount + out.scale * (r.p_WO - mount);
+  for (const airbag::BagContact& c : r.contact)
+    if (c.touching()) out.planes.push_back({c.point.n_W, c.point.n_W.dot(c.point.p_WA)});
+  return out;
+}
+
+}  // namespace
+
 void Recorder::snapshot(const Model& m, const State& s) {
   Snapshot snap;
   snap.time = s.mb.t;
@@ -322,6 +348,7 @@ void Recorder::snapshot(const Model& m, const State& s) {
         snap.forces.push_back({"airbag." + m.airbags[k].name + "/" + m.ellipsoids[m.airbags[k].ellipsoids[i]].name,
                                r.contact[i].point.p_WC(), r.f_W[i]});
   }
+  for (size_t k = 0; k < m.airbags.size(); ++k) snap.airbags.push_back(snap_airbag(m, s, k));
   recording_.snapshots.push_back(std::move(snap));
 }
 

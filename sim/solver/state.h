@@ -24,6 +24,8 @@ using ContactStateVariant =
 // What one evaluation found for a gas bag: its contacts, free volume, gas and force.
 struct AirbagResult {
   Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();  // centre of the unfolded bag, m
+  Eigen::Vector3d p_WM = Eigen::Vector3d::Zero();  // its mount (the frame's origin), m: it unfolds from there
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();  // its axes
   std::vector<airbag::BagContact> contact;         // (its ellipsoids)
   std::vector<Eigen::Vector3d> f_W;                // (its ellipsoids) N, on each ellipsoid
   double free_volume = 0.0;                        // m³, full volume less the occupants' caps

@@ -395,7 +395,8 @@ struct AirbagSpec {
   std::string shape = "sphere";                   // sphere | ellipsoid
   Eigen::Vector3d semi_axes{0, 0, 0};             // m, fully unfolded, along its frame's axes
   Eigen::Vector3d p_FO{0, 0, 0};                  // m, centre in its frame (S or W)
-  std::string attached_to = "sled";               // sled | ground
+  std::string attached_to = "sled";               // sled | ground | belt:<belt name> (its lap line)
+  bool enabled = true;                            // false: left out of the model (a run without it)
   std::vector<std::string> bodies;                // occupant.ellipsoid it can touch, expanded
   std::optional<double> deploy_time;              // s
   std::optional<double> deploy_acceleration;      // m/s², |sled acceleration| that fires it

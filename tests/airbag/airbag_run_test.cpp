@@ -179,7 +179,8 @@ TEST(AirbagRun, ReportHasTheAirbagPanels) {
   const ExeResult r = run_seatsim("run \"" + file.string() + "\" -o \"" + (dir / "out").string() + "\"", dir / "log.txt");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string html = read_text(dir / "out" / "report.html");
-  for (const char* title : {"Airbag pressure (gauge)", "Airbag volume", "Airbag force on the occupants"})
+  for (const char* title : {"Airbag pressure (gauge)", "Airbag volume", "Airbag force on the occupants", "Airbag gas mass",
+                            "Airbag gas inflow (inflator) and outflow (vents, fabric)"})
     EXPECT_NE(html.find(title), std::string::npos) << title;
   const std::string csv = read_text(dir / "out" / "channels" / "airbag_bag.csv");
   EXPECT_NE(csv.find("airbag.bag.pressure [Pa]"), std::string::npos);
@@ -214,6 +215,9 @@ TEST(AirbagRun, BadInputExitsTwoNamingTheKey) {
       {"deploy_late", replace("{time: 0.002}", "{time: 0.1}"), "deploy.time"},
       {"deploy_none", replace("{time: 0.002}", "{delay: 0.001}"), "deploy"},
       {"k_one", replace("    heat_transfer: 20\n", "    heat_transfer: 20\n    gas: {k: 1.0}\n"), "k"},
+      // A bag on a belt the deck does not have (the ball has no belts).
+      {"belt_missing", replace("    attached_to: ground\n", "    attached_to: belt:lap\n"), "attached_to"},
+      {"attached_unknown", replace("    attached_to: ground\n", "    attached_to: seat\n"), "attached_to"},
   };
   for (const BadBag& c : cases) {
     const fs::path dir = fresh_dir(std::string("airbag_bad_") + c.name);
