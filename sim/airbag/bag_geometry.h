@@ -43,7 +43,15 @@ struct BagContact {
   bool touching() const { return point.touching(); }
 };
 
-// The bag (axes R_WB, centre p_WO) against ellipsoid e.
+// The area of e's shadow on a plane of normal n: π·|(bc·m_x, ac·m_y, ab·m_z)|, m = R_WEᵀ n.
+double shadow_area(const contact::Ellipsoid& e, const Eigen::Vector3d& n_W);
+
+// The bag (axes R_WB, centre p_WO) against ellipsoid e. The flat face is the cap's base only while
+// that is smaller than e's shadow along n (a body as wide as the bag, a plate): a small body deep
+// in a large bag (a head in a lap-belt bag) cannot be pushed on over more than its own shadow
+// A_e. ASSUMED: past the depth δ* at which the base reaches A_e, the face stays A_e and the
+// volume taken grows as the prism A_e·(δ − δ*), so that A = dV_cap/dδ still holds (the force stays
+// conservative). δ* = h·(1 − sqrt(1 − A_e/A_max)), A_max = π·abc/h the widest section.
 BagContact bag_contact(const BagShape& bag, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& p_WO,
                        const contact::Ellipsoid& e);
 

@@ -45,7 +45,8 @@ TEST(BagShape, ContactWithASphericalBodyPenetratesByTheOverlap) {
   ASSERT_TRUE(c.touching());
   EXPECT_NEAR(c.point.penetration, 0.05, 1e-12);
   EXPECT_NEAR(c.point.n_W.x(), 1.0, 1e-12);  // from the bag into the body
-  EXPECT_NEAR(c.area, kPi * 0.05 * (0.6 - 0.05), 1e-12);
+  // The cap's base π·0.05·0.55 = 0.086 m² is wider than the ball's shadow: the face is the shadow.
+  EXPECT_NEAR(c.area, kPi * 0.01, 1e-12);
   const contact::Ellipsoid apart{Eigen::Vector3d::Constant(0.1), Eigen::Matrix3d::Identity(), {0.45, 0, 0}};
   EXPECT_FALSE(bag_contact(bag, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), apart).touching());
   // An ellipsoid bag turned by 90° about z: its 0.4 m axis along y; a ball on the y axis.
@@ -55,8 +56,33 @@ TEST(BagShape, ContactWithASphericalBodyPenetratesByTheOverlap) {
   const BagContact s = bag_contact(long_bag, R, Eigen::Vector3d::Zero(), side);
   ASSERT_TRUE(s.touching());
   EXPECT_NEAR(s.point.penetration, 0.05, 1e-9);
-  EXPECT_NEAR(s.cap_volume, kPi * 0.25 * 0.2 * 0.0025 * (1.2 - 0.05) / (3 * 0.16), 1e-9);
+  // Its section along y reaches the ball's shadow π·0.01 at δ* = 0.4·(1 − sqrt(1 − 0.01/0.05)):
+  // the closed-form cap up to δ*, the shadow's prism after.
+  const double d_star = 0.4 * (1.0 - std::sqrt(0.8)), u = d_star / 0.4;
+  EXPECT_NEAR(s.cap_volume, kPi * 0.4 * 0.25 * 0.2 * u * u * (3.0 - u) / 3.0 + kPi * 0.01 * (0.05 - d_star), 1e-9);
 }
 
 }  // namespace
 }  // namespace sim::airbag
+
+// A ball of radius 0.1 m deep in a bag of radius 0.3 m: the face is the cap's base until that is
+// the ball's shadow π·0.1² (δ* = 0.3·(1 − sqrt(1 − 0.01/0.09)) = 0.01716 m), then stays it; the
+// volume taken has that face as its derivative on both sides of δ* (central differences).
+TEST(BagShape, FaceIsBoundedByTheBodysShadow) {
+  sim::airbag::BagShape bag;
+  bag.semi_axes = Eigen::Vector3d::Constant(0.3);
+  auto at = [&](double delta) {
+    const sim::contact::Ellipsoid ball{Eigen::Vector3d::Constant(0.1), Eigen::Matrix3d::Identity(),
+                                       Eigen::Vector3d(0.4 - delta, 0, 0)};
+    return sim::airbag::bag_contact(bag, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), ball);
+  };
+  const double shadow = sim::kPi * 0.01, d_star = 0.3 * (1.0 - std::sqrt(1.0 - 0.01 / 0.09));
+  EXPECT_NEAR(at(0.01).area, sim::kPi * (2 * 0.3 * 0.01 - 0.01 * 0.01), 1e-9);  // before δ*: the cap
+  EXPECT_NEAR(at(d_star + 1e-4).area, shadow, 1e-9);
+  EXPECT_NEAR(at(0.15).area, shadow, 1e-9);
+  EXPECT_NEAR(at(0.15).cap_volume, sim::kPi * d_star * d_star * (0.9 - d_star) / 3.0 + shadow * (0.15 - d_star), 1e-9);
+  for (const double delta : {0.01, d_star - 1e-3, d_star + 1e-3, 0.08, 0.15}) {
+    const double h = 1e-6;
+    EXPECT_NEAR((at(delta + h).cap_volume - at(delta - h).cap_volume) / (2 * h), at(delta).area, 1e-7) << delta;
+  }
+}

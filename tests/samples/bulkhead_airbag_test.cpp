@@ -67,27 +67,31 @@ TEST(BulkheadAirbag, BeltBagRidesItsBeltSegment) {
   EXPECT_GT(travel, 0.02);    // and the belt, with it, moved relative to the sled
 }
 
-double summary_hic(const std::string& summary) {
-  const std::smatch m = [&] {
-    std::smatch found;
-    std::regex_search(summary, found, std::regex("\"hic\":\\s*([0-9.eE+-]+)"));
-    return found;
-  }();
-  if (m.empty()) throw std::runtime_error("no hic in summary.json: " + summary.substr(0, 400));
+// A criterion's value in summary.json's first occupant.
+double criterion(const std::string& summary, const std::string& id) {
+  std::smatch m;
+  if (!std::regex_search(summary, m, std::regex("\"id\":\\s*\"" + id + "\"[^}]*?\"value\":\\s*([0-9.eE+-]+)")))
+    throw std::runtime_error("no " + id + " in summary.json");
   return std::stod(m[1]);
 }
 
-// The bag keeps the head off the bulkhead: HIC with it is lower than without (--set
-// airbags.0.enabled=false).
+// The bag keeps the head off the bulkhead and lowers HIC against the run without it (--set
+// airbags.0.enabled=false). HIC15 and HIC36 are compared: the same windows in both runs. The
+// 25.562 "hic" is not: it is taken over the head's contact with the bulkhead when there is one
+// (the run without the bag) and over the whole record when there is none (with it).
 TEST(BulkheadAirbag, BagLowersTheHicAgainstTheBulkhead) {
   const auto with = run_deck(sample_deck("bulkhead-airbag-belt"), kNoFiles);
   const auto without = run_deck(sample_deck("bulkhead-airbag-belt"), std::string(kNoFiles) + " --set airbags.0.enabled=false");
   ASSERT_LE(with.result.exit_code, 1) << with.result.output;
   ASSERT_LE(without.result.exit_code, 1) << without.result.output;
-  const double hic_with = summary_hic(with.summary), hic_without = summary_hic(without.summary);
-  RecordProperty("hic_with_bag", std::to_string(hic_with));
-  RecordProperty("hic_without_bag", std::to_string(hic_without));
-  EXPECT_LT(hic_with, hic_without);
+  for (const char* id : {"hic15", "hic36"}) {
+    const double a = criterion(with.summary, id), b = criterion(without.summary, id);
+    RecordProperty(std::string(id) + "_with_bag", std::to_string(a));
+    RecordProperty(std::string(id) + "_without_bag", std::to_string(b));
+    EXPECT_LT(a, 0.8 * b) << id << " with the bag " << a << ", without " << b;
+  }
+  EXPECT_NE(with.summary.find("no head contact"), std::string::npos);       // the bag kept it off the bulkhead
+  EXPECT_NE(without.summary.find("over the head contact"), std::string::npos);  // which the head hit without it
 }
 
 }  // namespace
