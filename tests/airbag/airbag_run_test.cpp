@@ -80,6 +80,9 @@ TEST(AirbagRun, WorkOnTheOccupantIsWhatTheGasGaveUp) { expect_first_law(run_deck
 TEST(AirbagRun, WorkOnTheOccupantIsWhatTheGasGaveUpInAnEllipsoidalBag) {
   std::string d = deck();
   d.replace(d.find("    radius: 0.3\n"), 16, "    shape: ellipsoid\n    semi_axes: [0.25, 0.35, 0.3]\n");
+  // The face bounded by the ball's shadow (bag_geometry.h) lets the ball in deeper than the plane
+  // cut did: it leaves the 0.25 m-deep bag after 0.09 s.
+  d.replace(d.find("t_end: 0.09"), 11, "t_end: 0.16");
   expect_first_law(run_deck_text("airbag_energy_ellipsoid", d));
 }
 
