@@ -30,7 +30,7 @@ struct Topic {
 };
 
 // The panels in report order. Component channels end in .x/.y/.z, a resultant in .res.
-inline constexpr std::array<Topic, 20> kTopics{{
+inline constexpr std::array<Topic, 22> kTopics{{
     {"head_accel", "Head acceleration, {occ}", true, "", "acceleration", "{occ}.head.accel.*", true},
     {"chest_accel", "Chest acceleration, {occ}", true, "", "acceleration", "{occ}.chest.accel.*", true},
     {"pelvis_accel", "Pelvis acceleration, {occ}", true, "", "acceleration", "{occ}.pelvis.accel.*", true},
@@ -53,6 +53,8 @@ inline constexpr std::array<Topic, 20> kTopics{{
     {"point_position", "Body-point positions, {occ}", true, "{occ}_points", "length", "*", false},
     {"point_velocity", "Body-point velocities, {occ}", true, "{occ}_points", "velocity", "*", false},
     {"point_accel", "Body-point accelerations (kinematic), {occ}", true, "{occ}_points", "acceleration", "*", false},
+    {"airbag_mass", "Airbag gas mass", false, "", "mass", "airbag.*.mass", false},
+    {"airbag_flow", "Airbag gas inflow (inflator) and outflow (vents, fabric)", false, "", "mass flow", "airbag.*flow", false},
 }};
 
 // At most this many curves on one panel; more are split over panels "(1 of 2)".

@@ -379,6 +379,8 @@ void add_airbag(const AirbagSpec& a, Model& m) {
   AirbagModel out;
   out.name = a.name;
   out.attached.to = a.attached_to == "ground" ? Attachment::To::Ground : Attachment::To::Sled;
+  for (size_t b = 0; b < m.belts.size(); ++b)  // the deck's references checked it names a lap-carrying belt
+    if (a.attached_to == "belt:" + m.belts[b].name) out.belt = static_cast<int>(b);
   out.p_FO = a.p_FO;
   out.shape.semi_axes = a.semi_axes;
   airbag::GasBagParams& g = out.gas;
@@ -578,7 +580,8 @@ Model build_model(const DeckSpec& deck) {
   if (deck.seat_in_front)
     building(deck, "environment.seat_in_front", [&] { add_seat_in_front(*deck.seat_in_front, m.deck_path, m); });
   for (size_t i = 0; i < deck.belts.size(); ++i) building(deck, item("belts", i), [&] { add_belt(deck.belts[i], m.deck_path, m); });
-  for (size_t i = 0; i < deck.airbags.size(); ++i) building(deck, item("airbags", i), [&] { add_airbag(deck.airbags[i], m); });
+  for (size_t i = 0; i < deck.airbags.size(); ++i)
+    if (deck.airbags[i].enabled) building(deck, item("airbags", i), [&] { add_airbag(deck.airbags[i], m); });
   for (size_t i = 0; i < deck.springs.size(); ++i) building(deck, item("springs", i), [&] { add_spring(deck.springs[i], m); });
   for (size_t i = 0; i < deck.wsu_airbags.size(); ++i)
     building(deck, item("wsu_airbags", i), [&] { add_wsu_airbag(deck.wsu_airbags[i], m); });
