@@ -7,7 +7,7 @@
 
 #include "report/display_units.h"
 #include "report/plot_draw.h"
-#include "report/plot_ticks.h"
+#include "report/plot_equal_scale.h"
 
 namespace report {
 namespace {
@@ -37,47 +37,14 @@ void draw_shape(Canvas& canvas, double x, double y, double width, double height,
         xlo = std::min(xlo, p.x()), xhi = std::max(xhi, p.x());
         ylo = std::min(ylo, p.y()), yhi = std::max(yhi, p.y());
       }
-  if (!(xlo <= xhi)) xlo = 0.0, xhi = 1.0, ylo = 0.0, yhi = 1.0;
-
   canvas.set_color(kInk);
   canvas.text(x + 2.0, y + 12.0, shape.title, 9.5, Align::Left, true);
   const double bar_w = 60.0;
-  const double left = x + 48.0, right = x + width - bar_w - 10.0, top = y + 24.0, bottom = y + height - 30.0;
-  // Equal scale: widen the tighter range so that both span the box in the same proportion.
-  const double span = std::max((xhi - xlo) / (right - left), (yhi - ylo) / (bottom - top)) * 1.08;
-  const double cx = 0.5 * (xlo + xhi), cy = 0.5 * (ylo + yhi);
-  const Ticks xt = nice_ticks(cx - 0.5 * span * (right - left), cx + 0.5 * span * (right - left), 7);
-  const Ticks yt = nice_ticks(cy - 0.5 * span * (bottom - top), cy + 0.5 * span * (bottom - top), 5);
-  // One scale from the wider of the tick ranges keeps the aspect ratio exact.
-  const double scale = std::min((right - left) / (xt.hi - xt.lo), (bottom - top) / (yt.hi - yt.lo));
-  const double x0 = left + 0.5 * ((right - left) - scale * (xt.hi - xt.lo));
-  const double y0 = bottom - 0.5 * ((bottom - top) - scale * (yt.hi - yt.lo));
-  auto X = [&](double v) { return x0 + (v - xt.lo) * scale; };
-  auto Y = [&](double v) { return y0 - (v - yt.lo) * scale; };
-
-  cairo_set_line_width(cr, 0.5);
-  for (size_t i = 0; i < xt.values.size(); ++i) {
-    canvas.set_color({0.88, 0.88, 0.88});
-    cairo_move_to(cr, X(xt.values[i]), Y(yt.lo));
-    cairo_line_to(cr, X(xt.values[i]), Y(yt.hi));
-    cairo_stroke(cr);
-    canvas.set_color(kInk);
-    canvas.text(X(xt.values[i]), Y(yt.lo) + 10.0, xt.labels[i], 7.5, Align::Center);
-  }
-  for (size_t i = 0; i < yt.values.size(); ++i) {
-    canvas.set_color({0.88, 0.88, 0.88});
-    cairo_move_to(cr, X(xt.lo), Y(yt.values[i]));
-    cairo_line_to(cr, X(xt.hi), Y(yt.values[i]));
-    cairo_stroke(cr);
-    canvas.set_color(kInk);
-    canvas.text(X(xt.lo) - 4.0, Y(yt.values[i]) + 2.7, yt.labels[i], 7.5, Align::Right);
-  }
-  canvas.set_color(kInk);
-  cairo_set_line_width(cr, 0.8);
-  cairo_rectangle(cr, X(xt.lo), Y(yt.hi), (xt.hi - xt.lo) * scale, (yt.hi - yt.lo) * scale);
-  cairo_stroke(cr);
-  canvas.text(0.5 * (X(xt.lo) + X(xt.hi)), Y(yt.lo) + 21.0, shape.x_label, 8.0, Align::Center);
-  canvas.text(x + 10.0, 0.5 * (Y(yt.lo) + Y(yt.hi)), shape.y_label, 8.0, Align::Center, false, true);
+  const double top = y + 24.0, bottom = y + height - 30.0;
+  const EqualScaleAxes axes = draw_equal_scale_axes(canvas, {xlo, xhi, ylo, yhi}, x + 48.0, x + width - bar_w - 10.0, top,
+                                                    bottom, shape.x_label, shape.y_label, x + 10.0);
+  auto X = [&](double v) { return axes.X(v); };
+  auto Y = [&](double v) { return axes.Y(v); };
 
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   auto stroke_beam = [&](const ShapeBeam& b) {
