@@ -29,8 +29,8 @@ surfaces:
   - {name: seat_back, kind: cushion, corners: [[-0.393, 0.500, 0.500], [-0.393, -0.500, 0.500], [-0.096, -0.500, -0.125]]}
   # ASSUMED: the bulkhead a flat wall 0.80 m ahead of the H-point (a bulkhead row's 32-35 in pitch
   # less the seat's depth behind the H-point), 1 m wide, from the floor to 1.2 m above the H-point,
-  # facing aft.
-  - {name: bulkhead, kind: seat_in_front, corners: [[0.80, -0.500, -0.254], [0.80, 0.500, -0.254], [0.80, 0.500, 1.2]]}
+  # facing aft: its normal (P2 - P1) x (P3 - P2) is -x, toward the passenger.
+  - {name: bulkhead, kind: seat_in_front, corners: [[0.80, 0.500, -0.254], [0.80, -0.500, -0.254], [0.80, -0.500, 1.2]]}
 contacts:
   - name: seat_cushion_lower_torso
     bodies: [passenger.lower_torso]
@@ -61,7 +61,7 @@ contacts:
   # then mostly the panel's); friction 0.5.
   - name: bulkhead_head
     bodies: [passenger.head, passenger.chin, passenger.upper_torso, passenger.knee_left, passenger.knee_right,
-             passenger.lower_leg_left, passenger.lower_leg_right]
+             passenger.lower_leg_left, passenger.lower_leg_right, passenger.foot_left, passenger.foot_right]
     surface: bulkhead
     law: {type: linear, stiffness: 300000, damping: 600}
     friction: {coefficient: 0.5, slip_speed: 0.3048}

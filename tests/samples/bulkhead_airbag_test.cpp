@@ -75,23 +75,22 @@ double criterion(const std::string& summary, const std::string& id) {
   return std::stod(m[1]);
 }
 
-// The bag keeps the head off the bulkhead and lowers HIC against the run without it (--set
-// airbags.0.enabled=false). HIC15 and HIC36 are compared: the same windows in both runs. The
-// 25.562 "hic" is not: it is taken over the head's contact with the bulkhead when there is one
-// (the run without the bag) and over the whole record when there is none (with it).
+// The bag lowers HIC against the run without it (--set airbags.0.enabled=false). The head reaches
+// the bulkhead in both runs, so the 25.562 "hic" is taken over the head's contact in both, and
+// HIC15 and HIC36 over the same windows.
 TEST(BulkheadAirbag, BagLowersTheHicAgainstTheBulkhead) {
   const auto with = run_deck(sample_deck("bulkhead-airbag-belt"), kNoFiles);
   const auto without = run_deck(sample_deck("bulkhead-airbag-belt"), std::string(kNoFiles) + " --set airbags.0.enabled=false");
   ASSERT_LE(with.result.exit_code, 1) << with.result.output;
   ASSERT_LE(without.result.exit_code, 1) << without.result.output;
-  for (const char* id : {"hic15", "hic36"}) {
+  for (const char* id : {"hic", "hic15", "hic36"}) {
     const double a = criterion(with.summary, id), b = criterion(without.summary, id);
     RecordProperty(std::string(id) + "_with_bag", std::to_string(a));
     RecordProperty(std::string(id) + "_without_bag", std::to_string(b));
-    EXPECT_LT(a, 0.8 * b) << id << " with the bag " << a << ", without " << b;
+    EXPECT_LT(a, 0.5 * b) << id << " with the bag " << a << ", without " << b;
   }
-  EXPECT_NE(with.summary.find("no head contact"), std::string::npos);       // the bag kept it off the bulkhead
-  EXPECT_NE(without.summary.find("over the head contact"), std::string::npos);  // which the head hit without it
+  EXPECT_NE(with.summary.find("over the head contact"), std::string::npos);
+  EXPECT_NE(without.summary.find("over the head contact"), std::string::npos);
 }
 
 }  // namespace
