@@ -5,9 +5,12 @@
 #include "app/command.h"
 #include "app/confine_options.h"
 #include "app/model_summary.h"
+#include "app/outputs.h"
 #include "app/set_option.h"
 #include "sim/deck/load_deck.h"
 #include "sim/solver/build_model.h"
+#include "sim/solver/dynamics.h"
+#include "sim/solver/surface_facing.h"
 
 namespace app {
 
@@ -29,6 +32,8 @@ void add_check_command(CLI::App& root, const GlobalOptions&, int& exit_code) {
       const sim::DeckSpec spec = sim::load_deck(a->deck, options);
       const sim::solver::Model model = sim::solver::build_model(spec);  // throws InputError as `run` would
       std::cout << model_summary(spec) << run_cost_summary(spec, model);
+      // What the placement alone shows is wrong with the model (before any seating).
+      print_warnings(sim::solver::surfaces_facing_away(model, sim::solver::initial_state(model)));
       return kExitOk;
     });
   });

@@ -17,6 +17,7 @@
 #include "sim/solver/seat_pan.h"
 #include "sim/solver/seating.h"
 #include "sim/solver/static_collapse.h"
+#include "sim/solver/surface_facing.h"
 
 namespace sim::solver {
 namespace {
@@ -237,6 +238,7 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
     record_structure(m, s, rec);
     return rec;
   }
+  rec.warnings = surfaces_facing_away(m, s);  // first: they say the model is not what was meant
   const double dt_sample = m.output.channel_interval;
   const long nsample = std::lround(std::floor(m.solver.t_end / dt_sample + 1e-9));
   const long print_every = std::max(1L, std::lround(m.output.print_interval / dt_sample));
