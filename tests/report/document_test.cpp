@@ -242,17 +242,16 @@ TEST(BuildDocument, LongTitleIsCutOnThePagesAndKeptInTheSummary) {
 }
 
 double seconds_to_lay_out(const Document& d, int repeats) {
-  double best = 1e300;
-  for (int trial = 0; trial < 3; ++trial) {
-    const auto start = std::chrono::steady_clock::now();
-    for (int k = 0; k < repeats; ++k) EXPECT_GT(pdf_page_count(d), 0);
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  return best;
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < repeats; ++k) EXPECT_GT(pdf_page_count(d), 0);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // The PDF layout of a 10,000-character unbroken title costs about what a 100-character one does
-// (it was 1.7 s for 1,000 characters, over 120 s for 10,000). Best of three trials each.
+// (it was 1.7 s for 1,000 characters, over 120 s for 10,000: quadratic, a ratio above 70). The
+// best of five trials each, the two interleaved so that a busy machine slows both alike; the
+// bound 3 leaves room for the noise of a shared 2-core machine (1.94 seen under a parallel
+// build) and still catches any return of the quadratic cost by far.
 TEST(PdfLayout, TenThousandCharacterTitleCostsLikeAHundred) {
   sim::Recording rec = report_test::make_recording();
   rec.scene.title = std::string(100, 'X');
@@ -260,8 +259,12 @@ TEST(PdfLayout, TenThousandCharacterTitleCostsLikeAHundred) {
   rec.scene.title = std::string(10000, 'X');
   const Document long_title = build_document(rec, ReportOptions{});
   seconds_to_lay_out(short_title, 2);  // fonts loaded
-  const double ratio = seconds_to_lay_out(long_title, 40) / seconds_to_lay_out(short_title, 40);
-  EXPECT_LT(ratio, 1.5);
+  double best_short = 1e300, best_long = 1e300;
+  for (int trial = 0; trial < 5; ++trial) {
+    best_short = std::min(best_short, seconds_to_lay_out(short_title, 40));
+    best_long = std::min(best_long, seconds_to_lay_out(long_title, 40));
+  }
+  EXPECT_LT(best_long / best_short, 3.0);
   // A title given on the command line (--title) is cut the same way.
   ReportOptions opt;
   opt.title = std::string(10000, 'Y');
