@@ -36,14 +36,15 @@ fs::path deck_with(const std::string& name, const std::vector<std::pair<std::str
 
 // `seatsim check` and `seatsim run` both refuse the deck with exit 2 and a message matching
 // `pattern`, quickly, and run writes nothing: its OUT is not even created.
-void expect_refused(const fs::path& dir, const std::string& pattern) {
+// `hang_limit` (s) tells a hang from a slow refusal; it is not a speed requirement.
+void expect_refused(const fs::path& dir, const std::string& pattern, double hang_limit = 20.0) {
   SCOPED_TRACE(dir.string());
-  const cli_test::Result check = cli_test::run({"check", (dir / "deck.yaml").string()}, 20.0);
+  const cli_test::Result check = cli_test::run({"check", (dir / "deck.yaml").string()}, hang_limit);
   EXPECT_FALSE(check.timed_out) << "check hung";
   EXPECT_EQ(check.exit_code, 2) << check.err;
   EXPECT_TRUE(std::regex_search(check.err, std::regex(pattern))) << "check said: " << check.err;
   const fs::path out = dir / "out";
-  const cli_test::Result run = cli_test::run({"run", (dir / "deck.yaml").string(), "-o", out.string(), "-q"}, 20.0);
+  const cli_test::Result run = cli_test::run({"run", (dir / "deck.yaml").string(), "-o", out.string(), "-q"}, hang_limit);
   EXPECT_FALSE(run.timed_out) << "run hung";
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_TRUE(std::regex_search(run.err, std::regex(pattern))) << "run said: " << run.err;
@@ -167,8 +168,10 @@ TEST(BadTestFiles, AFifoOrADeviceIsRefusedWithoutBlocking) {
 TEST(BadDecks, AHundredThousandViews) {
   std::string views = "  views:\n";
   for (int i = 0; i < 100000; ++i) views += "    - {name: v" + std::to_string(i) + "}\n";
+  // Parsing the 100,000-entry YAML takes 2-3 s in Release and several times that under the
+  // sanitizers on a loaded machine (it passed the 20 s guard alone but not always beside a build).
   expect_refused(deck_with("views", {{"  views:\n    - {name: side, preset: left}\n", views}}),
-                 R"(output\.views\[32\]: expected at most 32 views, found 100000)");
+                 R"(output\.views\[32\]: expected at most 32 views, found 100000)", 120.0);
 }
 
 TEST(BadDecks, AChannelIntervalThatWouldNeverEnd) {
