@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "sim/core/number_text.h"
 #include "sim/solver/run_cost.h"
 
 namespace app {
@@ -44,6 +45,26 @@ void summarise_initial_motion(std::ostringstream& out, const sim::OccupantSpec& 
                 : shown(it->second, sim::Quantity::AngularVelocity, units) + " in " + s.name + "'s axes")
         << "\n";
   }
+}
+
+// Gas bags (general and Wayne State) and discrete springs, one line each.
+void summarise_inflatables_and_springs(std::ostream& out, const sim::DeckSpec& d) {
+  if (!d.airbags.empty() || !d.wsu_airbags.empty()) out << "airbags: " << d.airbags.size() + d.wsu_airbags.size() << "\n";
+  for (const sim::AirbagSpec& a : d.airbags) {
+    out << "  " << a.name << " (" << a.shape << ", on " << a.attached_to << ", " << a.bodies.size() << " ellipsoid(s), ";
+    if (a.deploy_time) out << "deploys at " << *a.deploy_time << " s";
+    else if (a.deploy_acceleration)
+      out << "fires at " << sim::number_text(*a.deploy_acceleration / sim::kStandardGravity, 4) << " g + " << a.deploy_delay << " s";
+    out << (a.enabled ? "" : ", disabled: left out of the run") << ")\n";
+  }
+  for (const sim::WsuAirbagSpec& a : d.wsu_airbags)
+    out << "  " << a.name << " (Wayne State " << a.variant << " bag, R0 " << shown(a.initial_radius, sim::Quantity::Length, d.units)
+        << ", " << a.bodies.size() << " ellipsoid(s))\n";
+  if (!d.springs.empty()) out << "springs: " << d.springs.size() << "\n";
+  for (const sim::SpringSpec& k : d.springs)
+    out << "  " << k.name << " (" << (k.compression ? "compression" : "tension") << ", " << k.ends[0].body << " to "
+        << k.ends[1].body << ", " << k.loading.size() << "-point table" << (k.hysteresis_slope > 0.0 ? ", hysteresis" : "")
+        << ")\n";
 }
 
 void summarise_pulse(std::ostringstream& out, const sim::DeckSpec& d) {
@@ -119,6 +140,7 @@ std::string model_summary(const sim::DeckSpec& d) {
   for (const sim::BeltSpec& b : d.belts)
     out << "  " << b.name << " (" << b.type << ") on " << b.occupant << ", " << b.anchors.size() << " anchors, slack "
         << shown(b.slack, sim::Quantity::Length, d.units) << (b.retractor ? ", retractor" : "") << "\n";
+  summarise_inflatables_and_springs(out, d);
   summarise_pulse(out, d);
   out << "solver:  " << d.solver.integrator << ", t_end " << d.solver.t_end << " s, dt " << d.solver.dt << " s\n";
   const long prints = std::lround(std::floor(d.solver.t_end / d.output.print_interval + 1e-9)) + 1;

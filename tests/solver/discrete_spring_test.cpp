@@ -112,6 +112,15 @@ TEST(DiscreteSpring, TheThreeSlopeWebbingLawStopsAMassWhereItsWorkEqualsTheKinet
   EXPECT_LT(max_abs(channel(r, "energy.balance_error")), 1e-6 * 360.0) << "the spring's work is in the balance";
 }
 
+TEST(DiscreteSpring, CheckListsTheSpringWithItsEnds) {
+  const fs::path dir = fresh_dir("spring_check");
+  const fs::path deck = write_text(dir / "deck.yaml", tethered_block("2", "[-0.2, 0.1, 0.5]", std::string(kLinear) + "\n    hysteresis_slope: 4000"));
+  const ExeResult r = run_seatsim("check \"" + deck.string() + "\"", dir / "check.log");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("springs: 1\n  tether (tension, sled to occ.block, 2-point table, hysteresis)"), std::string::npos)
+      << r.output;
+}
+
 // The error load_deck gives for the tethered block with its spring's keys {law} and its body end
 // {body} instead of occ.block.
 std::string refusal(const std::string& name, const std::string& law, const std::string& body = "occ.block") {
