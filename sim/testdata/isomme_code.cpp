@@ -1,20 +1,13 @@
 #include "sim/testdata/isomme_code.h"
 
 #include <cstdio>
-#include <sstream>
 #include <vector>
+
+#include "sim/core/dotted_name.h"
 
 namespace sim {
 
 namespace {
-
-std::vector<std::string> split_dots(const std::string& s) {
-  std::vector<std::string> out;
-  std::string part;
-  std::istringstream in(s);
-  while (std::getline(in, part, '.')) out.push_back(part);
-  return out;
-}
 
 std::optional<char> direction(const std::string& axis) {
   if (axis == "x") return 'X';

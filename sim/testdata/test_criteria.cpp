@@ -1,8 +1,8 @@
 #include "sim/testdata/test_criteria.h"
 
-#include <sstream>
 #include <stdexcept>
 
+#include "sim/core/dotted_name.h"
 #include "sim/core/recording.h"
 #include "sim/criteria/evaluate_criteria.h"
 #include "sim/testdata/overlay.h"
@@ -42,14 +42,6 @@ std::optional<ChannelRole> role_from_isomme_code(const std::string& code) {
   else if (main == "SEAT" && dim == "AC") r.body = Body::SeatPan;
   else return std::nullopt;
   return r;
-}
-
-std::vector<std::string> split_dots(const std::string& s) {
-  std::vector<std::string> out;
-  std::string part;
-  std::istringstream in(s);
-  while (std::getline(in, part, '.')) out.push_back(part);
-  return out;
 }
 
 std::optional<ChannelRole> role_from_dotted(const std::string& name) {
