@@ -7,6 +7,7 @@
 #include <regex>
 
 #include "../solver/solver_test_util.h"
+#include "bad_bag_cases.h"
 
 namespace {
 
@@ -190,21 +191,10 @@ TEST(AirbagRun, ReportHasTheAirbagPanels) {
 }
 
 // Bad airbag input: exit 2, the message naming the key.
-struct BadBag {
-  const char* name;
-  std::string deck;
-  const char* key;  // what the message must name
-};
-
 TEST(AirbagRun, BadInputExitsTwoNamingTheKey) {
   const std::string good = deck();
-  auto replace = [&](const std::string& from, const std::string& to) {
-    const size_t at = good.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    std::string d = good;
-    return d.replace(at, from.size(), to);
-  };
-  const BadBag cases[] = {
+  auto replace = [&](const std::string& from, const std::string& to) { return airbag_test::replaced(good, from, to); };
+  const std::vector<airbag_test::BadBag> cases = {
       {"no_volume", replace("    radius: 0.3\n", ""), "radius"},
       {"ellipsoid_no_axes", replace("    radius: 0.3\n", "    shape: ellipsoid\n"), "semi_axes"},
       {"ellipsoid_with_radius", replace("    radius: 0.3\n", "    shape: ellipsoid\n    semi_axes: [0.3, 0.3, 0.2]\n    radius: 0.3\n"),
@@ -222,14 +212,7 @@ TEST(AirbagRun, BadInputExitsTwoNamingTheKey) {
       {"belt_missing", replace("    attached_to: ground\n", "    attached_to: belt:lap\n"), "attached_to"},
       {"attached_unknown", replace("    attached_to: ground\n", "    attached_to: seat\n"), "attached_to"},
   };
-  for (const BadBag& c : cases) {
-    const fs::path dir = fresh_dir(std::string("airbag_bad_") + c.name);
-    const fs::path file = write_text(dir / "deck.yaml", c.deck);
-    const ExeResult r = run_seatsim("check \"" + file.string() + "\"", dir / "log.txt");
-    EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.output;
-    EXPECT_NE(r.output.find(c.key), std::string::npos) << c.name << ": " << r.output;
-    EXPECT_NE(r.output.find("deck.yaml:"), std::string::npos) << c.name << ": " << r.output;  // file and line
-  }
+  airbag_test::expect_each_refused(cases, "airbag_bad_");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "../solver/solver_test_util.h"
+#include "bad_bag_cases.h"
 
 namespace {
 
@@ -97,21 +98,10 @@ criteria: {regulation: none}
 )";
 }
 
-struct BadBag {
-  const char* name;
-  std::string deck;
-  const char* key;  // what the message must name
-};
-
 TEST(WsuAirbagRun, BadInputExitsTwoNamingTheKey) {
   const std::string good = ball_deck();
-  auto replace = [&](const std::string& from, const std::string& to) {
-    const size_t at = good.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    std::string d = good;
-    return d.replace(at, from.size(), to);
-  };
-  const BadBag cases[] = {
+  auto replace = [&](const std::string& from, const std::string& to) { return airbag_test::replaced(good, from, to); };
+  const std::vector<airbag_test::BadBag> cases = {
       {"no_volume", replace("    initial_radius: 0.14\n", ""), "initial_radius"},
       {"no_inflow", replace("    inflow: 3.0\n", "    inflow: 0\n"), "inflow"},
       {"inflation_late", replace("    inflation_start: 0.002\n", "    inflation_start: 0.1\n"), "inflation_start"},
@@ -121,14 +111,7 @@ TEST(WsuAirbagRun, BadInputExitsTwoNamingTheKey) {
       {"torso_not_a_body", replace("    torso: occ.ball\n", "    torso: occ.head\n"), "torso"},
       {"vent_too_large", replace("    vent_area: 2e-3\n", "    vent_area: 0.07\n"), "vent_area"},
   };
-  for (const BadBag& c : cases) {
-    const fs::path dir = fresh_dir(std::string("wsu_bad_") + c.name);
-    const fs::path file = write_text(dir / "deck.yaml", c.deck);
-    const ExeResult r = run_seatsim("check \"" + file.string() + "\"", dir / "log.txt");
-    EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.output;
-    EXPECT_NE(r.output.find(c.key), std::string::npos) << c.name << ": " << r.output;
-    EXPECT_NE(r.output.find("deck.yaml:"), std::string::npos) << c.name << ": " << r.output;  // file and line
-  }
+  airbag_test::expect_each_refused(cases, "wsu_bad_");
 }
 
 // The good ball deck runs: the bag inflates, the ball meets it and is pushed back.
