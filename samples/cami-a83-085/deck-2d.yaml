@@ -110,15 +110,11 @@ surfaces:
   - name: floor
     kind: floor
     corners: [[-10, -40, 0], [60, -40, 0], [60, 40, 0]]
-  # ASSUMED: deck.yaml's footrest (SOM-TA's optional footrest surface, FF of figure 11, standing
-  # for the row-ahead's baggage bar: a 45 deg plate rising aft from the floor, 4 in high, facing
-  # aft; not described for A83-085), moved forward with the heels so the feet start as far from it
-  # as deck.yaml's do (1.07 in): deck.yaml's plate meets the floor at x = 33 in with the feet at
-  # 27.43 in; here the feet are at 32.0 in, so the plate meets the floor at 37.4 in. (Left at
-  # 33 in it would hold the feet 0.6 in inside it.)
-  - name: footrest
-    kind: footrest
-    corners: [[37.4, -40, 0], [37.4, 40, 0], [33.4, 40, 4]]
+  # No footrest: SOM-TA's footrest surface is optional and A83-085 describes none. An ASSUMED
+  # aft-facing plate at x = 37.4 in (the row-ahead's baggage bar) was here with its corners in the
+  # order that turned it forward, so it never touched the feet; turned to face them it held the
+  # feet and the chests no longer reached the knees, SOM-TA's one kinematic fact (0.20 s;
+  # docs/validation.md, section 1.2). The feet stand and slide on the floor.
 
 contacts:
   # Seat pan cushion: SOM-TA eq. 40 F = A(e^(b d) - 1) with damping C = (C0/(A b)) A b e^(b d)
@@ -165,10 +161,6 @@ contacts:
     surface: floor
     law: &floor_law {type: linear, stiffness: 2000, damping: 4}
     friction: {coefficient: 0.5, slip_speed: 12}
-  - name: footrest
-    bodies: [aisle.foot_left, aisle.foot_right, center.foot_left, center.foot_right, window.foot_left, window.foot_right]
-    surface: footrest
-    law: *floor_law
   # Chest-knee contact (SOM-TA 5.3: exponential law with a viscous damper; its coefficients are
   # not in the OCR). ASSUMED: A = 20 lbf, b = 1.5 /in (300 lbf at 1.7 in, 1,800 lbf at 3 in),
   # C0 = 2 lbf*s/in. The thighs are included so the chest cannot pass through them above the

@@ -95,12 +95,11 @@ surfaces:
   - name: floor
     kind: floor
     corners: [[-10, -40, 0], [60, -40, 0], [60, 40, 0]]
-  # ASSUMED: a footrest (SOM-TA's optional footrest surface, FF of figure 11) standing for the
-  # row-ahead's baggage bar: a 45 deg plate from the floor at x = 33 in, 4 in high, facing aft.
-  # Not described for A83-085; it stops the feet sliding more than about 4 in under 9 g.
-  - name: footrest
-    kind: footrest
-    corners: [[33, -40, 0], [33, 40, 0], [29, 40, 4]]
+  # No footrest: SOM-TA's footrest surface is optional and A83-085 describes none. An ASSUMED
+  # aft-facing plate at x = 33 in (the row-ahead's baggage bar) was here with its corners in the
+  # order that turned it forward, so it never touched the feet; turned to face them it held the
+  # feet and the chests no longer reached the knees, SOM-TA's one kinematic fact (0.20 s;
+  # docs/validation.md, section 1.2). The feet stand and slide on the floor.
 
 contacts:
   # Seat pan cushion: SOM-TA eq. 40 F = A(e^(b d) - 1) with damping C = (C0/(A b)) A b e^(b d)
@@ -147,10 +146,6 @@ contacts:
     surface: floor
     law: &floor_law {type: linear, stiffness: 2000, damping: 4}
     friction: {coefficient: 0.5, slip_speed: 12}
-  - name: footrest
-    bodies: [aisle.foot_left, aisle.foot_right, center.foot_left, center.foot_right, window.foot_left, window.foot_right]
-    surface: footrest
-    law: *floor_law
   # Chest-knee contact (SOM-TA 5.3: exponential law with a viscous damper; its coefficients are
   # not in the OCR). ASSUMED: A = 20 lbf, b = 1.5 /in (300 lbf at 1.7 in, 1,800 lbf at 3 in),
   # C0 = 2 lbf*s/in. The thighs are included so the chest cannot pass through them above the
@@ -168,6 +163,24 @@ contacts:
   - name: chest_knee_window
     bodies: [window.upper_torso]
     other: [window.knee_left, window.knee_right, window.thigh_left, window.thigh_right]
+    law: *chest_knee
+    predict_impact: true
+  # Head-legs contact (not in SOM-TA, which has chest-knee only): a lap-belted occupant jackknifes
+  # and the head reaches the knees and shins; without it the head passes through the legs and only
+  # the neck stops it. ASSUMED: the chest-knee law (the knee flesh is the soft side).
+  - name: head_legs_aisle
+    bodies: [aisle.head]
+    other: [aisle.knee_left, aisle.knee_right, aisle.thigh_left, aisle.thigh_right, aisle.lower_leg_left, aisle.lower_leg_right]
+    law: *chest_knee
+    predict_impact: true
+  - name: head_legs_center
+    bodies: [center.head]
+    other: [center.knee_left, center.knee_right, center.thigh_left, center.thigh_right, center.lower_leg_left, center.lower_leg_right]
+    law: *chest_knee
+    predict_impact: true
+  - name: head_legs_window
+    bodies: [window.head]
+    other: [window.knee_left, window.knee_right, window.thigh_left, window.thigh_right, window.lower_leg_left, window.lower_leg_right]
     law: *chest_knee
     predict_impact: true
 

@@ -73,7 +73,7 @@ surfaces:
     corners: [[-10, -40, 0], [60, -40, 0], [60, 40, 0]]
   - name: footrest
     kind: footrest
-    corners: [[33, -40, 0], [33, 40, 0], [29, 40, 4]]
+    corners: [[33, 40, 0], [33, -40, 0], [29, -40, 4]]
 
 contacts:
   # The laws of ../far25-562-test2 (SOM-TA eqs. 40-44 cushions, ASSUMED floor and chest-knee).
@@ -98,7 +98,15 @@ contacts:
   - name: chest_knee
     bodies: [passenger.upper_torso]
     other: [passenger.knee_left, passenger.knee_right, passenger.thigh_left, passenger.thigh_right]
-    law: {type: exponential, A: 20, b: 1.5, C0: 2}
+    law: &chest_knee {type: exponential, A: 20, b: 1.5, C0: 2}
+    predict_impact: true
+  # Head-legs contact (not in SOM-TA, which has chest-knee only): a lap-belted occupant jackknifes
+  # and the head reaches the knees and shins; without it the head passes through the legs and only
+  # the neck stops it. ASSUMED: the chest-knee law (the knee flesh is the soft side).
+  - name: head_legs
+    bodies: [passenger.head]
+    other: [passenger.knee_left, passenger.knee_right, passenger.thigh_left, passenger.thigh_right, passenger.lower_leg_left, passenger.lower_leg_right]
+    law: *chest_knee
     predict_impact: true
 
 belts:

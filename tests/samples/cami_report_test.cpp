@@ -73,7 +73,7 @@ TEST_F(CamiReport, PdfHasTheExpectedSections) {
                         "Margins of safety per beam element, worst first",
                         "Attachment loads (seat axes)", "NOT ASSESSED", "WARNING: element 19 (2024-T3 Al, declared elastic)",
                         "Impact prediction: first contacts",
-                        "chest_knee_window", "Page 1 of"})
+                        "head_legs_center", "Page 1 of"})
     EXPECT_NE(t.find(s), std::string::npos) << s;
   // Frames were rendered (OSMesa is a build dependency): no "skipped" note, one sheet per view.
   EXPECT_EQ(t.find("Frames skipped"), std::string::npos);
@@ -262,24 +262,17 @@ TEST_F(CamiReport, ElasticSeatPastYieldIsNotAssessedAndWarned) {
     }
     if (id == "25.562(c)(7)" || id == "seat.belt_anchors") EXPECT_TRUE(v["pass"].is_null()) << id;
   }
-  // 21 members past yield, and the footrest, which faces away from the feet: the deck's corners
-  // turn its normal forward (sim/solver/surface_facing.h); correcting it moves the validation
-  // figures and is left to their review (issue 22).
+  // 21 members past yield, and nothing else: every surface faces its occupants.
   size_t members = 0;
-  bool footrest = false;
-  for (const nlohmann::json& w : s["warnings"]) {
-    members += w["id"] == "seat.elastic_past_yield";
-    footrest |= w["id"] == "surface.faces_away" && w["where"] == "surface footrest";
-  }
+  for (const nlohmann::json& w : s["warnings"]) members += w["id"] == "seat.elastic_past_yield";
   EXPECT_EQ(members, 21u);
-  EXPECT_TRUE(footrest);
-  ASSERT_EQ(s["warnings"].size(), 22u);
+  ASSERT_EQ(s["warnings"].size(), 21u);
   double worst = 0.0;
   std::string where;
   for (const nlohmann::json& w : s["warnings"])
     if (w["ratio"].get<double>() > worst) worst = w["ratio"], where = w["where"];
   EXPECT_EQ(where, "element 19");
-  EXPECT_NEAR(worst, 4.25, 0.01);
+  EXPECT_NEAR(worst, 3.98, 0.01);
   // The stress-ratio figure draws the last shape only: its legend names no initial shape.
   const std::string svg = read_file(run_->dir / "report_assets" / "seat_stress_ratio.svg");
   EXPECT_NE(svg.find("Peak |σ| / yield [%]"), std::string::npos);

@@ -34,8 +34,8 @@ TEST(FeSampleDecks, CamiA83085Checks) {
   expect_cami_seat(r.output);
   expect_three_part572_occupants(r.output);
   expect_contains(r.output, "units:   english");
-  // Six cushions on the seat nodes, floor, footrest.
-  expect_contains(r.output, "surfaces: 8");
+  // Six cushions on the seat nodes and the floor (no footrest: samples/cami-a83-085/deck.yaml).
+  expect_contains(r.output, "surfaces: 7");
   // The 16-point table as decoded: 15 legible points, peak 9.9 g at 0.0667 s.
   expect_contains(r.output, "x: 15 points over 0.264 s, peak -9.9 g at 0.0667 s");
   expect_contains(r.output, "solver:  bs3, t_end 0.3 s");

@@ -29,6 +29,9 @@ void expect_check_passes(const std::vector<fs::path>& decks, const std::string& 
     // The summary names the deck and describes the pulse (app/model_summary.cpp).
     EXPECT_NE(r.output.find("title:"), std::string::npos) << deck << "\n" << r.output;
     EXPECT_NE(r.output.find("pulse:"), std::string::npos) << deck << "\n" << r.output;
+    // A shipped deck's surfaces face their occupants (sim/solver/surface_facing.h): a reversed
+    // plane pushes on nobody, and the results hide it.
+    EXPECT_EQ(r.output.find("faces away"), std::string::npos) << deck << "\n" << r.output;
   }
 }
 
@@ -36,6 +39,12 @@ TEST(CheckSamples, EverySampleDeckChecks) {
   const std::vector<fs::path> decks = decks_below(fs::path(SEATSIM_SOURCE_DIR) / "samples");
   if (decks.empty()) GTEST_SKIP() << "no samples/ folder with decks in this tree";
   expect_check_passes(decks, "samples");
+}
+
+TEST(CheckSamples, EveryValidationDeckChecks) {
+  const std::vector<fs::path> decks = decks_below(fs::path(SEATSIM_SOURCE_DIR) / "validation");
+  if (decks.empty()) GTEST_SKIP() << "no validation/ folder with decks in this tree";
+  expect_check_passes(decks, "validation");
 }
 
 TEST(CheckSamples, EverySolverTestDeckChecks) {
