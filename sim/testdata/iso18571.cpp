@@ -7,7 +7,9 @@
 #include <utility>
 #include <vector>
 
+#include "sim/testdata/banded_dtw.h"
 #include "sim/testdata/overlay.h"
+#include "sim/testdata/pearson_shift.h"
 
 namespace sim {
 
@@ -34,109 +36,24 @@ double corridor_score(Curve t, Curve c, const Iso18571Options& o) {
   return sum / static_cast<double>(t.size());
 }
 
-double pearson(Curve x, Curve y) {
-  const double n = static_cast<double>(x.size());
-  double mx = 0.0, my = 0.0;
-  for (size_t k = 0; k < x.size(); ++k) { mx += x[k]; my += y[k]; }
-  mx /= n;
-  my /= n;
-  double sxy = 0.0, sxx = 0.0, syy = 0.0;
-  for (size_t k = 0; k < x.size(); ++k) {
-    const double dx = x[k] - mx, dy = y[k] - my;
-    sxy += dx * dy;
-    sxx += dx * dx;
-    syy += dy * dy;
-  }
-  if (sxx <= 0.0 || syy <= 0.0) return std::numeric_limits<double>::quiet_NaN();  // constant part
-  return sxy / std::sqrt(sxx * syy);
-}
-
 struct Shift {
-  long samples = 0;  // > 0: C moved left (C leads), < 0: moved right
+  long samples = 0;  // > 0: C moved left (it lagged T), < 0: moved right
   std::vector<double> t, c;  // the overlapping parts
 };
 
 Shift best_shift(Curve t, Curve c, const Iso18571Options& o) {
-  const size_t n = t.size();
-  const size_t max_shift = static_cast<size_t>(std::floor(static_cast<double>(n) * o.max_shift));
-  double best = pearson(t, c);
-  if (std::isnan(best)) best = -std::numeric_limits<double>::infinity();
-  long chosen = 0;
-  for (size_t s = 1; s <= max_shift && s < n - 1; ++s) {
-    const double left = pearson(t.subspan(0, n - s), c.subspan(s));  // left first (ISO: ρ_L preferred)
-    if (left > best) { best = left; chosen = static_cast<long>(s); }
-    const double right = pearson(t.subspan(s), c.subspan(0, n - s));
-    if (right > best) { best = right; chosen = -static_cast<long>(s); }
-  }
+  const size_t max_shift = static_cast<size_t>(std::floor(static_cast<double>(t.size()) * o.max_shift));
   Shift r;
-  r.samples = chosen;
-  const size_t s = static_cast<size_t>(std::labs(chosen));
-  if (chosen >= 0) {
-    r.t.assign(t.begin(), t.end() - static_cast<std::ptrdiff_t>(s));
-    r.c.assign(c.begin() + static_cast<std::ptrdiff_t>(s), c.end());
+  r.samples = best_pearson_shift(t, c, max_shift);
+  const auto s = static_cast<std::ptrdiff_t>(std::labs(r.samples));
+  if (r.samples >= 0) {
+    r.t.assign(t.begin(), t.end() - s);
+    r.c.assign(c.begin() + s, c.end());
   } else {
-    r.t.assign(t.begin() + static_cast<std::ptrdiff_t>(s), t.end());
-    r.c.assign(c.begin(), c.end() - static_cast<std::ptrdiff_t>(s));
+    r.t.assign(t.begin() + s, t.end());
+    r.c.assign(c.begin(), c.end() - s);
   }
   return r;
-}
-
-// DTW with a Sakoe-Chiba band; returns ε_M = Σ|C_w − T_w| / Σ|T_w| along the optimal path.
-//
-// The forward pass keeps two rows of accumulated cost and, per band cell, which predecessor it
-// took (1 byte): the same choice the backtrack over the full cost matrix made (ties to (i−1, j),
-// then (i, j−1), then the diagonal), in n·(2r + 1) bytes instead of as many doubles. The path
-// stays inside the matrix and the band by construction: row 0 only steps left, column 0 only up.
-double warped_magnitude_error(const std::vector<double>& c, const std::vector<double>& t, double band) {
-  enum : unsigned char { kStart, kUp, kLeft, kDiagonal };
-  const size_t n = c.size();
-  const long radius = std::max<long>(0, static_cast<long>(std::ceil(band * static_cast<double>(n))) - 1);
-  const long width = 2 * radius + 1;
-  const long m = static_cast<long>(n);
-  const double inf = std::numeric_limits<double>::infinity();
-  // Row i holds columns i − radius .. i + radius at positions 0 .. width − 1.
-  std::vector<double> previous(static_cast<size_t>(width), inf), current(static_cast<size_t>(width), inf);
-  std::vector<unsigned char> step(n * static_cast<size_t>(width), kStart);
-  for (long i = 0; i < m; ++i) {
-    std::fill(current.begin(), current.end(), inf);
-    for (long j = std::max(0L, i - radius); j <= std::min(m - 1, i + radius); ++j) {
-      const long k = j - i + radius;
-      const double d = c[static_cast<size_t>(i)] - t[static_cast<size_t>(j)];
-      const double cost = d * d;
-      if (i == 0 && j == 0) {
-        current[static_cast<size_t>(k)] = cost;
-        continue;
-      }
-      // (i−1, j) is position k + 1 of the previous row, (i, j−1) position k − 1 of this one,
-      // (i−1, j−1) position k of the previous row.
-      const double up = (i > 0 && k + 1 < width) ? previous[static_cast<size_t>(k + 1)] : inf;
-      const double lt = (j > 0 && k > 0) ? current[static_cast<size_t>(k - 1)] : inf;
-      const double dg = (i > 0 && j > 0) ? previous[static_cast<size_t>(k)] : inf;
-      unsigned char choice;
-      double best;
-      if (i == 0) choice = kLeft, best = lt;
-      else if (j == 0) choice = kUp, best = up;
-      else if (up <= lt && up <= dg) choice = kUp, best = up;
-      else if (lt <= dg) choice = kLeft, best = lt;
-      else choice = kDiagonal, best = dg;
-      current[static_cast<size_t>(k)] = cost + best;
-      step[static_cast<size_t>(i * width + k)] = choice;
-    }
-    std::swap(previous, current);
-  }
-  double num = 0.0, den = 0.0;
-  long i = m - 1, j = m - 1;
-  while (true) {
-    num += std::abs(c[static_cast<size_t>(i)] - t[static_cast<size_t>(j)]);
-    den += std::abs(t[static_cast<size_t>(j)]);
-    if (i == 0 && j == 0) break;
-    const unsigned char choice = step[static_cast<size_t>(i * width + (j - i + radius))];
-    if (choice == kUp) --i;
-    else if (choice == kLeft) --j;
-    else --i, --j;
-  }
-  if (den == 0.0) return num == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
-  return num / den;
 }
 
 // Central differences (one-sided at the ends), then the 9-point moving average with 1, 3, 5, 7
