@@ -56,7 +56,7 @@ bool same_folder(const std::string& a, const std::string& b) {
 
 void add_compare_command(CLI::App& root, const GlobalOptions& global, int& exit_code) {
   struct Args {
-    std::string a, b, out, label_a = "A", label_b = "B";
+    std::string a, b, out, label_a = "A", label_b = "B", test, map;
     bool force = false;
   };
   auto args = std::make_shared<Args>();
@@ -67,13 +67,20 @@ void add_compare_command(CLI::App& root, const GlobalOptions& global, int& exit_
   cmd->add_option("--label-a", args->label_a, "Legend label of run A");
   cmd->add_option("--label-b", args->label_b, "Legend label of run B");
   cmd->add_flag("--force", args->force, "Write into a folder that holds files seatsim did not write (they are kept)");
+  cmd->add_option("--test", args->test, "Test file (CSV or ISO-MME) to overlay on both runs and rate each against "
+                                        "(the runs' own folders are not changed)");
+  cmd->add_option("--map", args->map, "Test mapping file (YAML: channels: [{test: ..., sim: ...}]); "
+                                      "default: each run's own test mapping")->needs("--test");
   cmd->callback([args, &global, &exit_code] {
     exit_code = guarded([&] {
       for (const std::string& run : {args->a, args->b})
         if (same_folder(run, args->out))
           throw sim::InputError({args->out}, "-o", "is the folder of a compared run (" + run +
                                                        "); the comparison goes into a folder of its own");
-      const sim::Recording a = sim::read_recording(args->a), b = sim::read_recording(args->b);
+      sim::Recording a = sim::read_recording(args->a), b = sim::read_recording(args->b);
+      // In memory only: the comparison rates both runs against the test and leaves their folders as they are.
+      if (!args->test.empty())
+        for (sim::Recording* rec : {&a, &b}) replace_test_overlays(*rec, args->test, args->map);
       report::ReportOptions o;
       o.minimum_pulse = minimum_pulse(a);  // run A's standard (the comparison plots along its direction)
       const OutputFolder folder = OutputFolder::claim(args->out, args->force);

@@ -5,6 +5,7 @@
 
 #include "report/build_common.h"
 #include "report/build_report.h"
+#include "report/comparison_test_section.h"
 #include "sim/core/display_text.h"
 
 namespace report {
@@ -132,6 +133,8 @@ Document build_comparison_document(const sim::Recording& a, const sim::Recording
   if (!pulse.blocks.empty()) d.sections.push_back(pulse);
   d.sections.push_back(criteria_compare_section(a, b, labels, units));
   d.sections.push_back(overlay_section(a, b, labels, units));
+  Section test = comparison_test_section(a, b, labels, units);
+  if (!test.blocks.empty()) d.sections.push_back(std::move(test));
   return d;
 }
 

@@ -223,17 +223,19 @@ void lay_table(Layout& L, const Table& t) {
     rows.push_back(lay_row(L.measure(), texts, st, w, false));
     styles.push_back(st);
   }
-  const double caption_h = 15.0;
   bool first_part = true;
   size_t i = 0;
   do {
+    // A caption wider than the text column wraps instead of running off the page.
+    const std::vector<std::string> caption = L.measure().wrap(t.caption + (first_part ? "" : " (continued)"), kTextWidth, 8.6, true);
+    const double caption_h = 4.0 + 11.0 * static_cast<double>(caption.size());
     const double first_row = i < rows.size() ? rows[i].height : 0.0;
     L.ensure(caption_h + head.height + first_row);
     const double y0 = L.y();
-    const std::string caption = t.caption + (first_part ? "" : " (continued)");
     L.place(caption_h, [=](Canvas& c) {
       c.set_color(kInk);
-      c.text(kMarginX, y0 + 10.0, caption, 8.6, Align::Left, true);
+      for (size_t k = 0; k < caption.size(); ++k)
+        c.text(kMarginX, y0 + 10.0 + 11.0 * static_cast<double>(k), caption[k], 8.6, Align::Left, true);
     });
     const double yh = L.y();
     L.place(head.height, [=, &t](Canvas& c) { draw_row(c, head, header_styles, t, w, yh, true, false); });

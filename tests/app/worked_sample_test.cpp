@@ -55,3 +55,45 @@ TEST(WorkedSample, ReportComparesEveryMappedChannelAndTheCsvRatesAsTheIsoMme) {
 }
 
 }  // namespace
+
+namespace {
+
+// `compare A B --test FILE`: both runs rated against the test in one report, the run the test
+// supports named per channel, and the runs' own folders left as they were. The synthetic test is
+// a run with the seat friction 0.50 (samples/test-comparison-ford-sled/README.md), so B, run with
+// 0.50, must come out closer than A (the deck's 0.62) or even, on every channel.
+TEST(WorkedSample, CompareRatesBothRunsAgainstTheTestAndNamesTheCloser) {
+  const fs::path dir = cli_test::fresh_dir("worked-sample-compare");
+  const fs::path a = dir / "a", b = dir / "b", ab = dir / "ab";
+  const std::string deck = (kSample / "deck.yaml").string();
+  ASSERT_EQ(cli_test::run({"run", deck, "-o", a.string(), "-q", "--no-frames"}, 120.0).exit_code, 0);
+  ASSERT_EQ(cli_test::run({"run", deck, "-o", b.string(), "-q", "--no-frames", "--set", "contacts.0.friction.coefficient=0.5"}, 120.0)
+                .exit_code,
+            0);
+  const std::string a_recording = read_text(a / "recording.json");
+  const std::string test = (kSample / "test" / "ford-mid-synthetic.mme").string();
+  const cli_test::Result r = cli_test::run(
+      {"compare", a.string(), b.string(), "-o", ab.string(), "--label-a", "mu 0.62", "--label-b", "mu 0.50", "--test", test, "-q"}, 120.0);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string report = pdf_text(ab / "report.pdf");
+  EXPECT_NE(report.find("Test comparison, mu 0.62 and mu 0.50 against the test"), std::string::npos);
+  const std::string html = read_text(ab / "report.html");
+  for (const char* channel : kChannels) {
+    // The table row: channel ... closer run, read from the HTML where each row is one <tr>.
+    const size_t row = html.find(">" + std::string(channel) + "</td>", html.find("Test comparison, mu 0.62"));
+    ASSERT_NE(row, std::string::npos) << channel;
+    const std::string tr = html.substr(row, html.find("</tr>", row) - row);
+    EXPECT_TRUE(tr.find(">mu 0.50</td>") != std::string::npos || tr.find(">even</td>") != std::string::npos) << tr;
+    EXPECT_EQ(tr.find(">mu 0.62</td>"), std::string::npos) << tr;
+  }
+  EXPECT_EQ(read_text(a / "recording.json"), a_recording);  // the compared run is not rewritten
+  // A run without a mapping of its own needs --map.
+  const fs::path bare = dir / "bare";
+  ASSERT_EQ(cli_test::run({"run", deck, "-o", bare.string(), "-q", "--no-frames", "--no-report", "--set", "test_data=[]"}, 120.0).exit_code, 0);
+  const cli_test::Result no_map = cli_test::run({"compare", a.string(), bare.string(), "-o", (dir / "x").string(), "--test", test, "-q"}, 60.0);
+  EXPECT_EQ(no_map.exit_code, 2);
+  EXPECT_NE(no_map.err.find("--map"), std::string::npos) << no_map.err;
+  EXPECT_FALSE(fs::exists(dir / "x" / "report.pdf"));
+}
+
+}  // namespace

@@ -210,6 +210,34 @@ TEST(PdfTables, LongTableSplitsWithRepeatedHeader) {
   }
 }
 
+// A table caption wider than the text column wraps onto more lines inside the margins.
+TEST(PdfTables, LongCaptionWrapsInsideTheMargins) {
+  const sim::Recording rec = report_test::make_recording({.test_data = false, .snapshots = 3});
+  Document doc = build_document(rec, ReportOptions{});
+  Table t;
+  std::string caption;
+  for (int k = 1; k <= 40; ++k) caption += "caption" + std::to_string(k) + " ";
+  t.caption = caption + "lastword";
+  t.header = {"A", "B"};
+  t.widths = {1.0, 1.0};
+  t.numeric = {false, true};
+  t.rows.push_back({{"x"}, {"1"}});
+  t.row_fail.push_back(false);
+  doc.sections.front().blocks.push_back(t);
+  const auto dir = report_test::fresh_dir("long_caption");
+  write_pdf(doc, dir / "caption.pdf");
+  const std::string boxes = report_test::run("pdftotext -bbox " + (dir / "caption.pdf").string() + " - 2>/dev/null");
+  EXPECT_NE(boxes.find(">lastword<"), std::string::npos);
+  EXPECT_NE(boxes.find(">caption40<"), std::string::npos);
+  const std::regex word_re(R"re(xMin="([\d.]+)" yMin="[\d.]+" xMax="([\d.]+)" yMax="[\d.]+">(caption\d+|lastword)</word>)re");
+  size_t words = 0;
+  for (auto it = std::sregex_iterator(boxes.begin(), boxes.end(), word_re); it != std::sregex_iterator(); ++it) {
+    ++words;
+    EXPECT_LE(std::stod((*it)[2]), kPageWidth - kMarginX + 1.0) << (*it)[3];
+  }
+  EXPECT_EQ(words, 41u);
+}
+
 // An overlay that could not be rated shows "not rated" and the reason, never a number.
 TEST(BuildDocument, UnratedOverlaySaysWhy) {
   sim::Recording rec = report_test::make_recording();
