@@ -18,6 +18,7 @@ std::vector<sim::TestChannelMap> mapping_of(const sim::Recording& rec, const std
     map.push_back({o.test_channel, o.sim_channel, "--test (the run's test channel " + std::to_string(i) + ")", {file}, {file},
                    o.thresholds});
     if (o.cfc_source == "deck") map.back().cfc = o.cfc.value_or(0);  // the class the run's mapping named
+    map.back().cross_plot = o.cross_plot;
   }
   if (map.empty())
     throw sim::InputError({file}, "--map", "expected a mapping file: the run has no test overlay whose mapping could be reused");

@@ -176,6 +176,12 @@ Series to_series(const Curve& c, sim::UnitSystem units, Rgb color, Dash dash, st
   return s;
 }
 
+std::string channel_quantity(const sim::Recording& rec, std::string_view channel) {
+  for (const sim::Channel& c : rec.channels)
+    if (c.name == channel) return c.quantity;
+  return "";
+}
+
 std::string axis_label(std::string_view quantity, std::string_view si_unit, sim::UnitSystem units) {
   const DisplayUnit du = display_unit(si_unit, units);
   const std::string q = quantity.empty() ? "Value" : capitalize(quantity);

@@ -42,6 +42,9 @@ std::vector<const sim::Channel*> unplotted_channels(const sim::Recording& rec, c
 // Series of a curve in display units (time in ms).
 Series to_series(const Curve& c, sim::UnitSystem units, Rgb color, Dash dash, std::string label);
 
+// The quantity a channel of `rec` records ("acceleration", "force"); "" when there is none so named.
+std::string channel_quantity(const sim::Recording& rec, std::string_view channel);
+
 // "Acceleration [g]" for a quantity ("acceleration") and SI unit.
 std::string axis_label(std::string_view quantity, std::string_view si_unit, sim::UnitSystem units);
 

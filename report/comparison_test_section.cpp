@@ -77,16 +77,9 @@ std::optional<Curve> rated_curve(const sim::Recording& rec, const sim::TestOverl
   return Curve{o->sim_channel, o->unit, rec.time, o->sim_values};
 }
 
-// The quantity the simulated channel records ("acceleration", "force"), for the axis label.
-std::string quantity_of(const sim::Recording& rec, const std::string& channel) {
-  for (const sim::Channel& c : rec.channels)
-    if (c.name == channel) return c.quantity;
-  return "";
-}
-
 Figure pair_figure(const sim::Recording& a, const sim::Recording& b, const sim::TestOverlay& pair,
                    const std::array<std::string, 2>& labels, sim::UnitSystem units) {
-  PlotSpec plot{pair.sim_channel, "Time [ms]", axis_label(quantity_of(a, pair.sim_channel), pair.unit, units), {}, true};
+  PlotSpec plot{pair.sim_channel, "Time [ms]", axis_label(channel_quantity(a, pair.sim_channel), pair.unit, units), {}, true};
   Series test = to_series({pair.test_channel, pair.unit, pair.time, pair.values}, units, {0.1, 0.1, 0.1}, Dash::Dotted,
                           "test " + pair.test_channel);
   test.width = 1.6;

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "report/build_common.h"
+#include "report/cross_plot.h"
 #include "report/display_units.h"
 #include "report/test_comparison_json.h"
 
@@ -149,6 +150,9 @@ Section test_comparison_section(const sim::Recording& rec, sim::UnitSystem units
                                "SG: Sprague–Geers magnitude M, phase P, combined C; peak difference (sim − test) / |test|; "
                                "corridor deviation: max |sim − test| / |test peak|.", Style::Note});
   if (const std::string f = failed_checks(rec); !f.empty()) s.blocks.push_back(Paragraph{"Not passed: " + f + ".", Style::Note});
+  for (const sim::TestOverlay& o : rec.test_data)
+    if (o.cross_plot)
+      if (std::optional<Figure> f = cross_plot_figure(rec, o, units)) s.blocks.push_back(std::move(*f));
   return s;
 }
 

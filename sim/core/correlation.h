@@ -85,6 +85,7 @@ struct TestOverlay {
   std::optional<int> cfc;
   std::string cfc_source = "none named";
   std::vector<double> sim_values;  // the simulated channel as compared (at cfc), on the run's time base; filled when rated
+  bool cross_plot = false;         // the mapping asked for a cross plot (simulation against test) in the report
 };
 
 // The verdict of a run's test comparison: "fail" when a channel failed, else "incomplete" when

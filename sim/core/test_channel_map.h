@@ -20,6 +20,7 @@ struct TestChannelMap {
   // The SAE J211 class the mapping names for both curves: 60, 180, 600, 1000; 0: unfiltered.
   // Unset: none named (the test file's own class when it gives one, else unfiltered).
   std::optional<int> cfc;
+  bool cross_plot = false;  // the report adds a cross plot (simulation against test) of the channel
 };
 
 }  // namespace sim

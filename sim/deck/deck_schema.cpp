@@ -1007,6 +1007,8 @@ const Schema& channel_map_schema() {
           str("test", "Test channel: ISO-MME code or CSV column name.").req(),
           str("sim", "Simulated channel name.").req(),
           cfc_key("The class for this channel (default: the entry's cfc)."),
+          boolean("cross_plot", "The report adds a cross plot of the channel: the simulated value against the test's at "
+                  "each common time, with the line of equality (docs/test-comparison.md).").def("false"),
       }};
   return s;
 }

@@ -185,6 +185,7 @@ std::vector<TestChannelMap> read_test_channels(const Value& v) {
   for (const Value& c : v["channels"].items()) {
     channels.push_back({c["test"].text(), c["sim"].text(), c.path(), c["test"].where(), c["sim"].where(), thresholds});
     channels.back().cfc = c["cfc"].present() ? cfc_of(c["cfc"]) : entry_cfc;
+    channels.back().cross_plot = c["cross_plot"].flag();
   }
   return channels;
 }

@@ -459,6 +459,7 @@ json to_json(const TestOverlay& t) {
   j["checks"] = json::array();
   for (const ValidationCheck& c : t.checks) j["checks"].push_back(to_json(c));
   j["verdict"] = t.verdict;
+  if (t.cross_plot) j["cross_plot"] = true;
   return j;
 }
 
@@ -497,6 +498,7 @@ TestOverlay overlay_from_json(const json& j) {
                                            std::nullopt, std::nullopt};
   for (const json& c : j.value("checks", json::array())) t.checks.push_back(check_from_json(c));
   t.verdict = j.value("verdict", std::string("reported"));
+  t.cross_plot = j.value("cross_plot", false);
   return t;
 }
 

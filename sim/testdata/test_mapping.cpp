@@ -68,6 +68,7 @@ void add_test_overlays(const TestData& data, std::span<const TestChannelMap> map
     rec.test_data.back().cfc_source = who;
     rec.test_data.back().source = file;
     rec.test_data.back().thresholds = m.thresholds;
+    rec.test_data.back().cross_plot = m.cross_plot;
     rec.test_data.back().source_sha256 = hash;
   }
 }

@@ -97,3 +97,39 @@ TEST(WorkedSample, CompareRatesBothRunsAgainstTheTestAndNamesTheCloser) {
 }
 
 }  // namespace
+
+namespace {
+
+// `cross_plot: true` on a mapped channel adds its cross plot (simulation against test, with the
+// line of equality) to the report, and only for that channel; the choice is kept in
+// recording.json, so a later `report OUT` draws it again.
+TEST(WorkedSample, CrossPlotWhereTheMappingAsksForIt) {
+  const fs::path dir = cli_test::fresh_dir("worked-sample-cross");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(cli_test::run({"run", (kSample / "deck.yaml").string(), "-o", out.string(), "-q", "--no-frames"}, 120.0).exit_code, 0);
+  const auto cross_plots = [&] {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(out / "report_assets"))
+      if (e.path().filename().string().rfind("cross_", 0) == 0) names.push_back(e.path().filename().string());
+    return names;
+  };
+  EXPECT_TRUE(cross_plots().empty());
+  std::string map = read_text(kSample / "map-csv.yaml");
+  const std::string chest = "sim: driver.chest.accel.x}";
+  ASSERT_NE(map.find(chest), std::string::npos);
+  map.replace(map.find(chest), chest.size(), "sim: driver.chest.accel.x, cross_plot: true}");
+  const fs::path map_file = dir / "map-cross.yaml";
+  std::ofstream(map_file) << map;
+  const std::string csv = (kSample / "test" / "ford-mid-synthetic.csv").string();
+  ASSERT_EQ(cli_test::run({"report", out.string(), "--test", csv, "--map", map_file.string(), "-q"}, 60.0).exit_code, 0);
+  ASSERT_EQ(cross_plots().size(), 1u);
+  const std::string svg = read_text(out / "report_assets" / cross_plots().front());
+  EXPECT_NE(svg.find("line of equality"), std::string::npos);
+  EXPECT_NE(svg.find("driver.chest.accel.x"), std::string::npos);
+  EXPECT_NE(pdf_text(out / "report.pdf").find("Cross plot of driver.chest.accel.x"), std::string::npos);
+  fs::remove_all(out / "report_assets");
+  ASSERT_EQ(cli_test::run({"report", out.string(), "-q"}, 60.0).exit_code, 0);
+  EXPECT_EQ(cross_plots().size(), 1u);
+}
+
+}  // namespace
