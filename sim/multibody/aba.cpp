@@ -78,6 +78,12 @@ VecX aba(const Tree& tree, const VecX& q, const VecX& v, const VecX& tau, const 
 }
 
 VecX aba_from_kinematics(const Tree& tree, const VecX& tau, const BodyForces& f_ext_W, TreeData& d) {
+  VecX qdd;
+  aba_from_kinematics(tree, tau, f_ext_W, d, qdd);
+  return qdd;
+}
+
+void aba_from_kinematics(const Tree& tree, const VecX& tau, const BodyForces& f_ext_W, TreeData& d, VecX& qdd) {
   if (tau.size() != tree.nv) throw std::invalid_argument("aba: tau has the wrong size");
   if (!f_ext_W.empty() && static_cast<int>(f_ext_W.size()) != tree.nbody)
     throw std::invalid_argument("aba: f_ext_W must have nbody entries or none");
@@ -109,7 +115,7 @@ VecX aba_from_kinematics(const Tree& tree, const VecX& tau, const BodyForces& f_
   }
   // Pass 3 (outward): a'_i = ᶦX_λ a_λ + c_i; q̈_i = D⁻¹(u − Uᵀ a'_i); a_i = a'_i + S q̈_i.
   const Motion a0(Vec3::Zero(), Vec3(-tree.gravity_W));
-  VecX qdd(tree.nv);
+  qdd.resize(tree.nv);
   for (int i = 0; i < tree.nbody; ++i) {
     const int lambda = tree.body_parent[i];
     Motion a = d.X_PB[i].apply_transpose(lambda < 0 ? a0 : d.a[lambda]) + d.c[i];
@@ -122,7 +128,6 @@ VecX aba_from_kinematics(const Tree& tree, const VecX& tau, const BodyForces& f_
     d.a[i] = a;
     d.A_WB[i] = a - d.X_WB[i].apply_transpose(a0);  // kinematic acceleration, as forward_acceleration gives
   }
-  return qdd;
 }
 
 }  // namespace sim::mb

@@ -13,5 +13,8 @@ VecX aba(const Tree& tree, const VecX& q, const VecX& v, const VecX& tau, const 
 // The same with d already holding forward_kinematics at (q, v), as after a caller's own
 // position and force stages: passes 1–3 without computing the kinematics again.
 VecX aba_from_kinematics(const Tree& tree, const VecX& tau, const BodyForces& f_ext_W, TreeData& d);
+// The same into qdd (resized to nv), which allocates nothing once qdd has its size: for the
+// solver's evaluations, one per RK4 stage.
+void aba_from_kinematics(const Tree& tree, const VecX& tau, const BodyForces& f_ext_W, TreeData& d, VecX& qdd);
 
 }  // namespace sim::mb
