@@ -44,6 +44,16 @@ pulse::SledKinematics sled_at(const Model& m, double t, SledMode mode) {
   return k;
 }
 
+// s.sled at time t: formed again only for another time or mode than it holds (the pulse's tables
+// and the attitude's trigonometry cost about a tenth of a free-flight evaluation).
+void place_sled(const Model& m, State& s, double t, SledMode mode) {
+  const bool frozen = mode == SledMode::Frozen;
+  if (s.sled_time == t && s.sled_frozen == frozen) return;
+  s.sled = sled_at(m, t, mode);
+  s.sled_time = t;
+  s.sled_frozen = frozen;
+}
+
 contact::BodyMotion body_motion(const State& s, int b) {
   return {s.data.X_WB[b].p(), mb::v_WBo_W(s.data, b), mb::w_WB_W(s.data, b)};
 }
@@ -280,7 +290,7 @@ void fit_springs(const Model& m, State& s) {
 
 void fwd_position(const Model& m, State& s, double t, const mb::VecX& q, const mb::VecX& v, SledMode mode) {
   mb::forward_kinematics(m.tree, q, v, s.data);                    // poses and velocities of the bodies
-  s.sled = sled_at(m, t, mode);                                    // the sled frame S in W
+  place_sled(m, s, t, mode);                                       // the sled frame S in W
   for (size_t i = 0; i < m.surfaces.size(); ++i) place_surface(m, s, i);
   for (size_t i = 0; i < m.ellipsoids.size(); ++i) {               // contact ellipsoids in W
     const EllipsoidModel& e = m.ellipsoids[i];
@@ -346,7 +356,10 @@ void fwd_force(const Model& m, State& s, const mb::VecX& q, const mb::VecX& v) {
 }
 
 // Featherstone's ABA on the kinematics fwd_position left in s.data for the same (q, v).
-void fwd_acceleration(const Model& m, State& s) { s.qdd = mb::aba_from_kinematics(m.tree, s.qfrc_joint, s.f_ext_W, s.data); }
+void fwd_acceleration(const Model& m, State& s) {
+  mb::aba_from_kinematics(m.tree, s.qfrc_joint, s.f_ext_W, s.data, s.qdd);
+  ++s.evaluations;
+}
 
 // Which part of the cushion reactions a seat load holds: all of it, or the elastic part alone.
 enum class CushionPart { Total, Elastic };
@@ -647,10 +660,10 @@ void equilibrate_seat(const Model& m, State& s) {
 
 namespace {
 
-// accept_step after its evaluation: the history committed at the evaluated state, the seat's
-// step, the external work, and the workspace left as the next step's first evaluation needs it.
+// The history committed at the state whose positions and forces the workspace holds, the seat's
+// step, the external work, and the workspace left as the next step's first evaluation needs it,
+// accelerations included.
 void commit_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
-  mb::check_acceleration(m.tree, s.mb.t, s.qdd);
   for (size_t i = 0; i < m.resistances.size(); ++i) commit_joint_resistance(m.tree, s.data, m.resistances[i], s.resistance[i], s.mb.q);
   for (size_t i = 0; i < m.contacts.size(); ++i) {
     const ContactResult& r = s.contact_result[i];
@@ -683,24 +696,30 @@ void commit_step(const Model& m, State& s, double dt, SledMode mode, std::option
   if (mode == SledMode::Pulse) update_envelope(m, s, s.mb.t, s.structure);
   s.work_external += work ? *work : 0.5 * (s.power_prev + s.power) * dt;
   s.power_prev = s.power;
-  // The committed history changes the forces at this very state: leave the workspace as the next
-  // step's first evaluation needs it (the integrator may take s.qdd instead of evaluating again).
-  if (m.seat)
-    fwd_acceleration(m, s);  // solve_seat left positions and forces at s.mb
-  else
-    evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
+  // The committed history changes the forces at this very state, not its positions (the commit
+  // placed again what it moved: the seat backs, the bags): the forces and accelerations are
+  // formed again, and the workspace is the evaluation at s.mb that the integrator takes for the
+  // next step's first stage (solve_seat has formed the forces itself).
+  if (!m.seat) fwd_force(m, s, s.mb.q, s.mb.v);
+  fwd_acceleration(m, s);
 }
 
 }  // namespace
 
+// The commit needs the accepted state's positions and forces with the history as it stood, not
+// its accelerations: those are formed once, after the commit, and checked there (the ones the
+// next step integrates). One ABA a step fewer (issue 23).
 void accept_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
   mb::check_state(m.tree, s.mb);
-  evaluate(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
+  fwd_position(m, s, s.mb.t, s.mb.q, s.mb.v, mode);
+  fwd_force(m, s, s.mb.q, s.mb.v);
   commit_step(m, s, dt, mode, work);
+  mb::check_acceleration(m.tree, s.mb.t, s.qdd);
 }
 
 void accept_evaluated_step(const Model& m, State& s, double dt, SledMode mode, std::optional<double> work) {
   mb::check_state(m.tree, s.mb);
+  mb::check_acceleration(m.tree, s.mb.t, s.qdd);
   commit_step(m, s, dt, mode, work);
 }
 

@@ -221,7 +221,7 @@ std::string stopped_on_request(double t) {
   return s.str();
 }
 
-Recording simulate(const Model& m, const ProgressFn& progress) {
+Recording simulate(const Model& m, const ProgressFn& progress, RunDiagnostics* diagnostics) {
   if (m.seat && m.seat->static_collapse) return simulate_static_collapse(m, progress);
   const auto wall_start = std::chrono::steady_clock::now();
   Recording rec;
@@ -247,6 +247,7 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
   prepare_sample(m, s);
   recorder.sample(m, s);
   recorder.snapshot(m, s);
+  const long evaluations_before = s.evaluations;
   double energy_scale = std::abs(s.energy0);
   double worst_balance = 0.0;
   try {
@@ -267,6 +268,7 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
     rec.facts.interruption = stopped_on_request(s.mb.t);
   }
   if (progress) (void)progress(s.mb.t, m.solver.t_end);
+  if (diagnostics) *diagnostics = {stepper.steps(), s.evaluations - evaluations_before};
   rec.facts.steps = stepper.steps();
   rec.facts.rejected_steps = stepper.rejected();
   rec.facts.seat_lagged_solves = s.seat_lagged_solves;

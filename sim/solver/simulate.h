@@ -20,6 +20,13 @@ using ProgressFn = std::function<bool(double t, double t_end)>;
 // What RunFacts::interruption says of a run stopped at time t (s).
 std::string stopped_on_request(double t);
 
-Recording simulate(const Model& m, const ProgressFn& progress = {});
+// What the stepping from t = 0 cost, for tests and benchmarks; never written to an output.
+struct RunDiagnostics {
+  long steps = 0;        // accepted steps
+  long evaluations = 0;  // dynamics evaluations (one ABA each) while stepping: 4 per RK4 step
+};
+
+// diagnostics: filled when not null (a static collapse leaves it zero).
+Recording simulate(const Model& m, const ProgressFn& progress = {}, RunDiagnostics* diagnostics = nullptr);
 
 }  // namespace sim::solver

@@ -79,6 +79,8 @@ struct State {
   // ---- computed by evaluate() (dynamics.h) for the last (t, q, v) ----
   mb::TreeData data;                                // kinematics, ABA scratch
   pulse::SledKinematics sled;                       // sled pose and motion
+  double sled_time = std::numeric_limits<double>::quiet_NaN();  // s: the time and mode sled was formed
+  bool sled_frozen = false;                         // for (RK4's k2 and k3 share a time, k4 the accepted one's)
   std::vector<contact::FinitePlane> plane_W;        // (nsurface) planes in W (unused for meshes)
   std::vector<contact::Ellipsoid> ellipsoid_W;      // (nellipsoid)
   std::vector<ContactResult> contact_result;        // (ncontact)
@@ -94,6 +96,9 @@ struct State {
   mb::VecX qdd;                                     // (nv)
   double power = 0.0;                               // W, of contacts, belts and joints on the occupants
   std::vector<double> break_over_moment;            // (nbreak_over) N·m, the contacts' moment about each pivot
+
+  // ---- diagnostics: never an output ----
+  long evaluations = 0;                             // ABAs so far, one per dynamics evaluation (RunDiagnostics)
 
   // ---- set by the initial seating only ----
   mb::VecX seating_damping;                         // (nv) N·s/m or N·m·s/rad per DOF; empty: none
