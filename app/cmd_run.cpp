@@ -8,6 +8,7 @@
 #include "app/outputs.h"
 #include "app/progress.h"
 #include "app/set_option.h"
+#include "app/stage_timings.h"
 #include "seatsim/version.h"
 #include "sim/criteria/evaluate_criteria.h"
 #include "sim/criteria/judge_requirements.h"
@@ -27,25 +28,30 @@ struct RunArgs {
   bool no_frames = false;
   bool no_report = false;
   bool force = false;
+  bool timings = false;
   int threads = 0;
   ConfineArgs confine;
   std::vector<std::string> set;
 };
 
-int run(const RunArgs& a, const GlobalOptions& global) {
+// The run's stages, each timed into `timings`.
+int run_stages(const RunArgs& a, const GlobalOptions& global, StageTimings& timings) {
   // Everything that can reject the input happens before OUT is touched, and OUT is claimed
   // (checked, cleared of an earlier run's files, marked) before the solve.
   sim::LoadOptions options = load_options(a.confine);
   options.overrides = a.set;
-  const sim::DeckSpec deck = sim::load_deck(a.deck, options);
-  const sim::solver::Model model = sim::solver::build_model(deck);
+  const sim::DeckSpec deck = timings.time("read deck", [&] { return sim::load_deck(a.deck, options); });
+  const sim::solver::Model model = timings.time("read deck", [&] { return sim::solver::build_model(deck); });
   const OutputFolder out = OutputFolder::claim(a.out, a.force);
   install_interrupt_handlers();
   Progress progress(global.quiet);
-  sim::Recording rec = sim::solver::simulate(model, [&](double t, double t_end) {
-    progress.update(t, t_end);
-    return !interrupt_requested();
+  sim::Recording rec = timings.time("solve", [&] {
+    return sim::solver::simulate(model, [&](double t, double t_end) {
+      progress.update(t, t_end);
+      return !interrupt_requested();
+    });
   });
+  const auto channels_start = std::chrono::steady_clock::now();
   rec.facts.program_version = seatsim::kVersion;
   rec.facts.deck_path = deck.path.filename().string();  // not the absolute path: outputs do not depend on where the deck is
   if (rec.facts.interrupted) rec.facts.interruption = interrupt_signal_name() + ": " + rec.facts.interruption;
@@ -64,6 +70,7 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   print_ruptures(rec.structure);
   print_warnings(rec.warnings);
   sim::write_recording(rec, out.path());
+  timings.add("channels and criteria", seconds_since(channels_start));
   if (rec.facts.interrupted) {
     write_interrupted(rec, out);
     return interrupt_exit_code();
@@ -74,6 +81,7 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   o.report = deck.output.report && !a.no_report;
   o.threads = a.threads ? a.threads : deck.solver.threads;
   o.quiet = global.quiet;
+  o.timings = &timings;
   write_products(rec, out, o);
   if (interrupt_requested()) return interrupt_exit_code();
   if (rec.facts.diverged) {
@@ -83,6 +91,13 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   const int failed = failed_criteria(rec);
   if (failed && !global.quiet) std::cerr << "seatsim: " << failed << " criterion or requirement check(s) failed\n";
   return failed && a.fail_on_criteria ? kExitCriterionFailed : kExitOk;
+}
+
+int run(const RunArgs& a, const GlobalOptions& global) {
+  StageTimings timings;
+  const int code = run_stages(a, global, timings);
+  if (a.timings) timings.print(std::cerr);  // stderr, beside the progress lines: stdout stays the run's
+  return code;
 }
 
 }  // namespace
@@ -97,6 +112,9 @@ void add_run_command(CLI::App& root, const GlobalOptions& global, int& exit_code
   cmd->add_flag("--no-report", a->no_report, "Do not write the report");
   cmd->add_option("--threads", a->threads, "Render threads (0: the deck's setting, else one per core)");
   cmd->add_flag("--force", a->force, "Write into a folder that holds files seatsim did not write (they are kept and never read)");
+  cmd->add_flag("--timings", a->timings,
+                 "Print the wall time of each stage (read deck, solve, channels and criteria, animation.glb, frames, films, "
+                 "report) to stderr; the outputs are unchanged");
   add_confine_options(*cmd, a->confine);
   add_set_option(*cmd, a->set);
   cmd->callback([a, &global, &exit_code] { exit_code = guarded([&] { return run(*a, global); }); });

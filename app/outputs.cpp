@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 
+#include <chrono>
 #include <iostream>
 
 #include "app/interrupt.h"
@@ -52,6 +53,12 @@ void write_products(const sim::Recording& rec, const OutputFolder& out, const Ou
     return write_interrupted(stopped, out);
   }
   if (!o.quiet) std::cerr << "seatsim: " << render::describe(rr) << "\n";
+  if (o.timings) {
+    o.timings->add("animation.glb", rr.gltf_seconds);
+    o.timings->add("frames", rr.frames_seconds);
+    o.timings->add("films", rr.films_seconds);
+  }
+  const auto report_start = std::chrono::steady_clock::now();
   if (o.report) {
     report::ReportOptions po;
     po.frames = report::frames_from_files(out.path(), out.written_files());
@@ -63,6 +70,7 @@ void write_products(const sim::Recording& rec, const OutputFolder& out, const Ou
   } else {
     report::write_summary(rec, out.path());  // the verdicts are written with or without the report
   }
+  if (o.timings) o.timings->add("report", seconds_since(report_start));
   out.finish();
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/output_folder.h"
+#include "app/stage_timings.h"
 #include "render/render_recording.h"
 #include "sim/core/recording.h"
 #include "sim/core/view.h"
@@ -21,6 +22,7 @@ struct OutputOptions {
   std::vector<sim::ViewSpec> views;      // override the recorded views
   std::optional<int> width, height;      // override frame sizes
   bool quiet = false;
+  StageTimings* timings = nullptr;       // the products' wall times are added here when not null
 };
 
 // What render/ is asked for by these options.

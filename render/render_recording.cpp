@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -78,6 +79,10 @@ RenderContexts create_contexts(int n, int msaa_samples) {
 }
 
 // Each view's MP4 and WebM from its frame PNGs; without ffmpeg, a note (stderr and the report).
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 void encode_videos(RenderResult& result, double fps) {
   const auto ffmpeg = find_ffmpeg();
   if (!ffmpeg) {
@@ -183,7 +188,9 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
   const bool animated = !rec.snapshots.empty() && has_parts(rec.snapshots.front());
   if (options.gltf && animated) {
     result.gltf = out_dir / "animation.glb";
+    const auto start = std::chrono::steady_clock::now();
     write_gltf_animation(rec, result.gltf);
+    result.gltf_seconds = seconds_since(start);
   }
   result.skip_reason = frame_skip_reason(rec, options, gl_compiled_in());
   if (!result.skip_reason.empty()) {
@@ -191,6 +198,7 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
     return result;
   }
 
+  const auto frames_start = std::chrono::steady_clock::now();
   // Plans first (they throw on a bad view before any file is written).
   const std::vector<sim::ViewSpec> specs = resolve_views(rec, options);
   std::vector<ViewPlan> plans;
@@ -275,7 +283,10 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
     }
   }
 
+  result.frames_seconds = seconds_since(frames_start);
+  const auto films_start = std::chrono::steady_clock::now();
   if (options.video && options.frames) encode_videos(result, options.video_fps);
+  result.films_seconds = seconds_since(films_start);
   return result;
 }
 

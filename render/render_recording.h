@@ -54,6 +54,10 @@ struct RenderResult {
   std::vector<std::string> warnings;   // e.g. an ffmpeg failure; the frames are still good
   std::string video_note;              // why no video was written though frames were (no ffmpeg)
   bool stopped = false;                // RenderOptions::stop_requested stopped it: no strips, no video
+  // Wall time of each product (steady_clock), for `seatsim run --timings`; never written to a file.
+  double gltf_seconds = 0.0;           // animation.glb
+  double frames_seconds = 0.0;         // frame PNGs and contact sheets (GL contexts made here included)
+  double films_seconds = 0.0;          // the MP4 and WebM of each view
 };
 
 // The views to draw: options.views, else SceneInfo::views, else one orthographic "left" view;
