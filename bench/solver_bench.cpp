@@ -3,7 +3,8 @@
 // 16 g pulse with cushion, back and floor contacts (and once with a belt) (each step: 4 evaluations of kinematics,
 // contacts, belts, joint resistance and ABA, then the history commit of the accepted step); and
 // one whole simulate() of the seated SOM-TA occupant (initial seating, then 0.2 s at 1 g); the
-// whole CAMI A83-085 run.
+// solver loop per step (a whole simulate() of the free and the seated decks over its steps: k1
+// taken from the step before, as the step benchmarks do not); the whole CAMI A83-085 run.
 // Decks: tests/data/solver/*.yaml.
 #include <benchmark/benchmark.h>
 
@@ -69,6 +70,23 @@ void BM_Simulate_Somta12_Seated_0p2s(benchmark::State& st) {
   st.counters["steps"] = static_cast<double>(steps);
 }
 
+// The solver loop per step: one whole simulate() (RK4 at 1e-4 s, channels every 1 ms) of the
+// free-flying and of the placed-touching seated SOM-TA 50th, timed per accepted step: the
+// evaluations, the history commits and the sampling, as a run pays them (issue 23).
+void simulate_per_step(benchmark::State& st, const char* deck) {
+  const Model m = model_of(deck);
+  long steps = 0;
+  for (auto _ : st) {
+    const sim::Recording rec = simulate(m);
+    steps = rec.facts.steps;
+    benchmark::DoNotOptimize(rec.time.data());
+  }
+  st.counters["s/step"] = benchmark::Counter(static_cast<double>(steps),
+                                             benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+void BM_SolverLoop_Somta12_FreeFlight(benchmark::State& st) { simulate_per_step(st, "somta50_free.yaml"); }
+void BM_SolverLoop_Somta12_PulseContacts(benchmark::State& st) { simulate_per_step(st, "somta50_sled.yaml"); }
+
 // The SOM-TA validation case, CAMI A83-085 (samples/cami-a83-085): three 12-segment occupants
 // settled for 0.5 s on the coupled FE seat, then the 0.3 s pulse (bs3 capped at 0.1 ms), channels every 0.1 ms.
 // The issue's target is well under 1 s on one core.
@@ -90,6 +108,8 @@ BENCHMARK(BM_Rk4_Somta12_PulseContacts);
 BENCHMARK(BM_Rk4_Somta12_PulseContactsBelt)->MinTime(2.0);
 BENCHMARK(BM_Rk4_Hybrid3_15_FreeFlight);
 BENCHMARK(BM_Rk4_Hybrid3_15_PulseContacts);
+BENCHMARK(BM_SolverLoop_Somta12_FreeFlight)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_SolverLoop_Somta12_PulseContacts)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Simulate_Somta12_Seated_0p2s)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Simulate_CamiA83085)->Unit(benchmark::kMillisecond)->Iterations(1);
 

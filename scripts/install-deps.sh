@@ -21,6 +21,7 @@ packages=(
   fonts-dejavu-core         # fonts embedded in the PDF and drawn on frames
   libgtest-dev libgmock-dev # tests
   libbenchmark-dev          # benchmarks
+  libmujoco-dev             # MuJoCo 2.2.2: the side-by-side benchmarks and the multibody oracle tests
   poppler-utils             # pdftotext/pdftoppm: report tests
   libxml2-utils             # xmllint: report tests check the HTML is well formed
   calculix-ccx              # an independent FE code the beam tests compare with
