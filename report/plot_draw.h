@@ -12,6 +12,7 @@ namespace report {
 void draw_plot(Canvas& canvas, double x, double y, double width, double height, const PlotSpec& plot);
 void draw_shape(Canvas& canvas, double x, double y, double width, double height, const ShapeSpec& shape);
 void draw_path(Canvas& canvas, double x, double y, double width, double height, const PathSpec& path);
+void draw_bars(Canvas& canvas, double x, double y, double width, double height, const BarSpec& bars);
 void draw_figure(Canvas& canvas, double x, double y, const Figure& figure);
 
 // The polyline of a series as drawn: at most two points (the min and the max, in time order) per

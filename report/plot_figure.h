@@ -22,6 +22,7 @@ struct Series {
   Dash dash = Dash::Solid;
   double width = 1.3;   // pt
   bool filled = false;  // a closed area drawn lightly behind the curves (a minimum-pulse triangle)
+  bool markers = false; // each point a dot, none joined (a scatter of study points)
 };
 
 // A time-history (x-y) plot with a legend below the axes.
@@ -63,10 +64,19 @@ struct PathSpec {
   std::vector<Series> lines;
 };
 
+// Horizontal bars from zero, one per label, top to bottom (a study's main effects and
+// sensitivities): negative bars in one colour, positive in another, the value beside each.
+struct BarSpec {
+  std::string title;
+  std::string value_label;  // the value axis: "lumbar − mean [lbf]"
+  std::vector<std::string> labels;
+  std::vector<double> values;
+};
+
 struct Figure {
   std::string id;       // file stem of report_assets/<id>.svg; unique in a report
   std::string caption;  // under the figure
-  std::variant<PlotSpec, ShapeSpec, PathSpec> body;
+  std::variant<PlotSpec, ShapeSpec, PathSpec, BarSpec> body;
   double width = 495.0;   // pt (the A4 text width with 18 mm margins)
   double height = 215.0;  // pt (three figures fit one A4 page)
 };

@@ -1,6 +1,7 @@
 #include "report/plot_ticks.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "report/display_units.h"
 
@@ -37,11 +38,16 @@ Ticks nice_ticks(double data_min, double data_max, int target) {
     if (std::abs(scaled - std::round(scaled)) < 1e-6 * std::max(1.0, scaled)) break;
     ++decimals;
   }
+  // Steps below 1e-4 (a study's second moment of area, 6e-8 m^4) would need long runs of zeros:
+  // those ticks are written in exponent form instead.
+  const bool exponent = t.step < 1e-4;
   for (int i = 0; i <= n; ++i) {
     double v = t.lo + i * t.step;
     if (std::abs(v) < 0.5 * eps) v = 0.0;
     t.values.push_back(v);
-    t.labels.push_back(format_fixed(v, decimals));
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g", v);
+    t.labels.push_back(exponent ? std::string(buffer) : format_fixed(v, decimals));
   }
   return t;
 }

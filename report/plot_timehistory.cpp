@@ -2,6 +2,7 @@
 // below the axes (never over the data).
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -67,6 +68,26 @@ LegendLayout layout_legend(const Canvas& canvas, const PlotSpec& plot, double wi
   return l;
 }
 
+// One study point of a scatter: a dot with a white rim, so that points on top of each other and
+// on a curve stay visible.
+void draw_marker(cairo_t* cr, double px, double py) {
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, px, py, 2.6, 0.0, 2.0 * M_PI);
+  cairo_fill_preserve(cr);
+  cairo_save(cr);
+  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+  cairo_set_line_width(cr, 0.5);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+void draw_markers(Canvas& canvas, const Series& s, const std::function<double(double)>& X,
+                  const std::function<double(double)>& Y) {
+  canvas.set_color(s.color);
+  for (size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
+    if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) draw_marker(canvas.cr(), X(s.x[i]), Y(s.y[i]));
+}
+
 // Labels that do not fit their column are shortened with an ellipsis (Canvas::fit: linear in
 // the label, where dropping a character at a time and measuring the rest was quadratic).
 std::string fit_label(const Canvas& canvas, const std::string& label, double width) {
@@ -84,6 +105,9 @@ void draw_legend(Canvas& canvas, const PlotSpec& plot, const LegendLayout& l, do
       canvas.set_color(s.color, 0.25);
       cairo_rectangle(cr, cx, cy - 6.0, kLegendSample - 4.0, 7.0);
       cairo_fill(cr);
+    } else if (s.markers) {
+      canvas.set_color(s.color);
+      draw_marker(cr, cx + 0.5 * (kLegendSample - 4.0), cy - 3.0);
     } else {
       canvas.set_color(s.color);
       canvas.set_dash(s.dash, std::max(1.2, s.width));
@@ -148,6 +172,11 @@ void draw_plot(Canvas& canvas, double x, double y, double width, double height, 
   }
   if (xr.empty()) xr.lo = 0.0, xr.hi = 1.0;
   if (yr.empty()) yr.lo = 0.0, yr.hi = 1.0;
+  // Dots on the data range's edge would be cut in half by the frame: a scatter gets a margin.
+  if (std::any_of(plot.series.begin(), plot.series.end(), [](const Series& s) { return s.markers; })) {
+    const double dx = 0.04 * (xr.hi - xr.lo), dy = 0.04 * (yr.hi - yr.lo);
+    xr.lo -= dx, xr.hi += dx, yr.lo -= dy, yr.hi += dy;
+  }
   if (plot.include_zero) yr.add(0.0);
   const Ticks xt = nice_ticks(xr.lo, xr.hi, 8);
   std::vector<double> levels;
@@ -158,7 +187,8 @@ void draw_plot(Canvas& canvas, double x, double y, double width, double height, 
   double tick_w = 0.0;
   for (const std::string& label : yt.labels) tick_w = std::max(tick_w, canvas.text_width(label, kTickSize));
   const double left = x + 14.0 + tick_w + 6.0;
-  const double right = x + width - 8.0;
+  // The last x tick's label is centred on the frame's right edge: room for its half.
+  const double right = x + width - std::max(8.0, 0.5 * canvas.text_width(xt.labels.back(), kTickSize) + 2.0);
   const LegendLayout legend = layout_legend(canvas, plot, width - 16.0);
   const double top = y + 22.0;
   const double bottom = y + height - legend.height - 28.0;
@@ -206,6 +236,10 @@ void draw_plot(Canvas& canvas, double x, double y, double width, double height, 
   for (int pass = 0; pass < 2; ++pass) {
     for (const Series& s : plot.series) {
       if (s.filled != (pass == 0)) continue;
+      if (s.markers) {
+        draw_markers(canvas, s, X, Y);
+        continue;
+      }
       const auto pts = thin_series(s, xt.lo, xt.hi, columns);
       if (pts.size() < 2) continue;
       cairo_new_path(cr);
@@ -241,6 +275,7 @@ void draw_plot(Canvas& canvas, double x, double y, double width, double height, 
 void draw_figure(Canvas& canvas, double x, double y, const Figure& figure) {
   if (const auto* p = std::get_if<PlotSpec>(&figure.body)) draw_plot(canvas, x, y, figure.width, figure.height, *p);
   else if (const auto* sh = std::get_if<ShapeSpec>(&figure.body)) draw_shape(canvas, x, y, figure.width, figure.height, *sh);
+  else if (const auto* b = std::get_if<BarSpec>(&figure.body)) draw_bars(canvas, x, y, figure.width, figure.height, *b);
   else draw_path(canvas, x, y, figure.width, figure.height, std::get<PathSpec>(figure.body));
 }
 

@@ -69,6 +69,12 @@ std::vector<ViewFrames> find_frames(const std::filesystem::path& frames_dir);
 // that could not be written.
 void write_report(const sim::Recording& rec, const std::filesystem::path& out_dir, const ReportOptions& options);
 
+// Writes an already built document as OUT/<stem>.html, OUT/<stem>_assets/ and OUT/<stem>.pdf,
+// with the run report's templates (empty template_dir: SEATSIM_TEMPLATE_DIR) and so its look.
+struct Document;
+void write_document_files(const Document& doc, const std::filesystem::path& out_dir, const std::string& stem,
+                          const std::filesystem::path& template_dir = {});
+
 // Writes only summary.json and junit.xml (a run stopped before its report).
 void write_summary(const sim::Recording& rec, const std::filesystem::path& out_dir);
 

@@ -19,10 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kAssetsDir = "report_assets";
-
-fs::path template_dir(const ReportOptions& opt) { return opt.template_dir.empty() ? fs::path(SEATSIM_TEMPLATE_DIR) : opt.template_dir; }
-
 void copy_file_atomic(const fs::path& source, const fs::path& target) {
   std::ifstream in(source, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + source.string());
@@ -40,28 +36,6 @@ void remove_stale_assets(const fs::path& dir, const std::vector<HtmlAsset>& asse
   for (const fs::directory_entry& e : fs::directory_iterator(dir))
     if (e.is_regular_file() && !keep.count(e.path().filename().string())) stale.push_back(e.path());
   for (const fs::path& p : stale) fs::remove(p);
-}
-
-void write_document(const Document& doc, const fs::path& out_dir, const ReportOptions& opt) {
-  fs::create_directories(out_dir / kAssetsDir);
-  const HtmlOutput html = render_html(doc, template_dir(opt), kAssetsDir);
-  for (const HtmlAsset& a : html.assets) {
-    const fs::path target = out_dir / kAssetsDir / a.name;
-    if (a.source.empty()) sim::write_file_atomic(target, a.content);
-    else copy_file_atomic(a.source, target);
-  }
-  sim::write_file_atomic(out_dir / "report.html", html.html);
-  remove_stale_assets(out_dir / kAssetsDir, html.assets);
-  const fs::path pdf = out_dir / "report.pdf";
-  const fs::path tmp = sim::temporary_path_for(pdf);
-  try {
-    write_pdf(doc, tmp);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  }
-  sim::commit_file(tmp, pdf);
 }
 
 }  // namespace
@@ -101,9 +75,32 @@ std::vector<ViewFrames> find_frames(const fs::path& frames_dir) {
   return frames_from_files(frames_dir.parent_path(), files);
 }
 
+void write_document_files(const Document& doc, const fs::path& out_dir, const std::string& stem, const fs::path& templates) {
+  const std::string assets_dir = stem + "_assets";
+  fs::create_directories(out_dir / assets_dir);
+  const HtmlOutput html = render_html(doc, templates.empty() ? fs::path(SEATSIM_TEMPLATE_DIR) : templates, assets_dir);
+  for (const HtmlAsset& a : html.assets) {
+    const fs::path target = out_dir / assets_dir / a.name;
+    if (a.source.empty()) sim::write_file_atomic(target, a.content);
+    else copy_file_atomic(a.source, target);
+  }
+  sim::write_file_atomic(out_dir / (stem + ".html"), html.html);
+  remove_stale_assets(out_dir / assets_dir, html.assets);
+  const fs::path pdf = out_dir / (stem + ".pdf");
+  const fs::path tmp = sim::temporary_path_for(pdf);
+  try {
+    write_pdf(doc, tmp);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+  sim::commit_file(tmp, pdf);
+}
+
 void write_report(const sim::Recording& rec, const fs::path& out_dir, const ReportOptions& options) {
   const Document doc = build_document(rec, options);
-  write_document(doc, out_dir, options);
+  write_document_files(doc, out_dir, "report", options.template_dir);
   write_summary(rec, out_dir);
 }
 
@@ -115,7 +112,7 @@ void write_summary(const sim::Recording& rec, const fs::path& out_dir) {
 void write_comparison(const sim::Recording& a, const sim::Recording& b, const std::array<std::string, 2>& labels,
                       const fs::path& out_dir, const ReportOptions& options) {
   const Document doc = build_comparison_document(a, b, labels, options);
-  write_document(doc, out_dir, options);
+  write_document_files(doc, out_dir, "report", options.template_dir);
 }
 
 }  // namespace report
