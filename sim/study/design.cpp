@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <numeric>
 
+#include "sim/study/certification_matrix.h"
+
 namespace sim::study {
 namespace {
 
@@ -18,16 +20,22 @@ std::optional<double> leading_number(const std::string& text) {
   return x;
 }
 
-Point from_text(std::vector<std::optional<std::string>> values) {
+// The point of one level per factor (nullopt: the deck's own value).
+Point from_levels(const StudySpec& s, const std::vector<std::optional<size_t>>& index) {
   Point p;
-  for (const auto& v : values) p.numbers.push_back(v ? leading_number(*v) : std::nullopt);
-  p.values = std::move(values);
+  for (size_t j = 0; j < s.factors.size(); ++j) {
+    const Factor& f = s.factors[j];
+    const std::optional<std::string> v = index[j] ? std::optional(f.levels[*index[j]]) : std::nullopt;
+    p.values.push_back(v);
+    p.numbers.push_back(v ? leading_number(*v) : std::nullopt);
+    p.labels.push_back(!v ? "" : f.labels.empty() ? *v : f.labels[*index[j]]);
+  }
   return p;
 }
 
 Point from_numbers(const std::vector<double>& numbers) {
   Point p;
-  for (double x : numbers) p.values.push_back(format_number(x)), p.numbers.push_back(x);
+  for (double x : numbers) p.values.push_back(format_number(x)), p.numbers.push_back(x), p.labels.push_back(format_number(x));
   return p;
 }
 
@@ -49,6 +57,21 @@ std::vector<Point> in_ranges(const StudySpec& s, const std::vector<std::vector<d
     }
     points.push_back(from_numbers(x));
   }
+  return points;
+}
+
+// Each test the rule requires (its factors first), crossed with every combination of the study's
+// own factors' levels, test by test.
+std::vector<Point> matrix_points(const StudySpec& s) {
+  const std::vector<size_t> counts = level_counts(s);
+  const size_t r = s.design.rule_factors;
+  std::vector<Point> points;
+  for (const auto& test : rule_cases(s.design.rule))
+    for (const std::vector<size_t>& own : full_factorial(std::vector<size_t>(counts.begin() + r, counts.end()))) {
+      std::vector<std::optional<size_t>> index = test;
+      index.insert(index.end(), own.begin(), own.end());
+      points.push_back(from_levels(s, index));
+    }
   return points;
 }
 
@@ -127,20 +150,13 @@ std::vector<Point> design_points(const StudySpec& s) {
   const size_t k = s.factors.size(), n = static_cast<size_t>(s.design.points);
   switch (s.design.type) {
     case DesignType::FullFactorial:
-      for (const std::vector<size_t>& index : full_factorial(level_counts(s))) {
-        std::vector<std::optional<std::string>> values;
-        for (size_t j = 0; j < k; ++j) values.push_back(s.factors[j].levels[index[j]]);
-        points.push_back(from_text(values));
-      }
+      for (const std::vector<size_t>& index : full_factorial(level_counts(s)))
+        points.push_back(from_levels(s, std::vector<std::optional<size_t>>(index.begin(), index.end())));
       return points;
     case DesignType::OneAtATime:
-      for (const auto& index : one_at_a_time(level_counts(s))) {
-        std::vector<std::optional<std::string>> values;
-        for (size_t j = 0; j < k; ++j)
-          values.push_back(index[j] ? std::optional(s.factors[j].levels[*index[j]]) : std::nullopt);
-        points.push_back(from_text(values));
-      }
+      for (const auto& index : one_at_a_time(level_counts(s))) points.push_back(from_levels(s, index));
       return points;
+    case DesignType::CertificationMatrix: return matrix_points(s);
     case DesignType::LatinHypercube: return in_ranges(s, latin_hypercube(k, n, random), false);
     case DesignType::CentralComposite: return in_ranges(s, central_composite(k), true);
     case DesignType::MonteCarlo: {

@@ -24,10 +24,12 @@ std::vector<std::vector<double>> monte_carlo(const std::vector<Distribution>& di
                                              SeededRandom& random);
 
 // One point of a study: per factor the value given to `--set` (nullopt: the deck's own) and, when
-// it is a number (or a number with a unit), that number for statistics and fits.
+// it is a number (or a number with a unit), that number for statistics and fits, and the label
+// the tables show (the factor's label of the level, else the value; "" for the deck's own).
 struct Point {
   std::vector<std::optional<std::string>> values;
   std::vector<std::optional<double>> numbers;
+  std::vector<std::string> labels;
 };
 
 std::vector<Point> design_points(const StudySpec& study);

@@ -2,6 +2,7 @@
 
 #include "sim/core/error.h"
 #include "sim/deck/value.h"
+#include "sim/study/certification_matrix.h"
 #include "sim/study/study_schema.h"
 
 namespace sim::study {
@@ -14,6 +15,7 @@ DesignType design_type(const std::string& name) {
   if (name == "latin_hypercube") return DesignType::LatinHypercube;
   if (name == "central_composite") return DesignType::CentralComposite;
   if (name == "monte_carlo") return DesignType::MonteCarlo;
+  if (name == "certification_matrix") return DesignType::CertificationMatrix;
   return DesignType::FullFactorial;
 }
 
@@ -21,7 +23,8 @@ DesignType design_type(const std::string& name) {
 const char* needed_by(DesignType type) {
   switch (type) {
     case DesignType::FullFactorial:
-    case DesignType::OneAtATime: return "levels";
+    case DesignType::OneAtATime:
+    case DesignType::CertificationMatrix: return "levels";
     case DesignType::LatinHypercube:
     case DesignType::CentralComposite: return "range";
     case DesignType::MonteCarlo: return "normal or uniform";
@@ -33,6 +36,7 @@ Factor read_factor(const Value& v, DesignType type, const std::string& design_na
   Factor f;
   f.key = v["key"].text();
   f.name = v["name"].present() ? v["name"].text() : f.key;
+  f.unit = v["unit"].present() ? v["unit"].text() : "";
   int given = 0;
   for (const char* k : {"levels", "range", "normal", "uniform"}) given += v[k].present();
   const std::string needs = needed_by(type);
@@ -70,7 +74,24 @@ Response read_response(const Value& v) {
   r.measure = v["measure"].choice();
   r.field = v["field"].text();
   r.occupant = v["occupant"].present() ? v["occupant"].text() : "";
+  r.unit = v["unit"].present() ? v["unit"].text() : "";
   return r;
+}
+
+// certification_matrix: the rule, the keys its tests set, and the rule's factors put first.
+void read_matrix(const Value& design, StudySpec* spec) {
+  Design& d = spec->design;
+  if (!design["rule"].present()) design.fail("a certification_matrix design needs rule");
+  d.rule = design["rule"].text();
+  if (!known_rule(d.rule)) design["rule"].fail("expected a rule the certification matrix knows (25.562), found '" + d.rule + "'");
+  if (!design["floor_warp"].present()) design.fail("a certification_matrix design needs floor_warp");
+  const Value w = design["floor_warp"];
+  d.floor_warp = {w["key"].text(), w["level"].text(), w["left"].text(), w["right"].text()};
+  if (design["test_key"].present()) d.test_key = design["test_key"].text();
+  if (design["yaw_key"].present()) d.yaw_key = design["yaw_key"].text();
+  std::vector<Factor> rule = rule_factors(d);
+  d.rule_factors = rule.size();
+  spec->factors.insert(spec->factors.begin(), rule.begin(), rule.end());
 }
 
 }  // namespace
@@ -95,6 +116,7 @@ StudySpec load_study(const std::filesystem::path& path) {
   if (design["points"].present()) spec.design.points = design["points"].integer();
   spec.design.seed = static_cast<unsigned long>(design["seed"].integer());
   for (const Value& f : study["factors"].items()) spec.factors.push_back(read_factor(f, spec.design.type, design["type"].choice()));
+  if (spec.design.type == DesignType::CertificationMatrix) read_matrix(design, &spec);
   if (spec.factors.empty()) study["factors"].fail("expected at least one factor, found none");
   for (const Value& r : study["responses"].items()) spec.responses.push_back(read_response(r));
   return spec;

@@ -28,6 +28,8 @@ const Schema& factor_schema() {
       "as the design needs (docs/studies.md).",
       {str("key", "Deck key path, as `seatsim run --set` takes it (occupants.0.position.pelvis, seat.materials.1.E).").req(),
        str("name", "Column name in study.csv and study.json (default: the key path).").ident(),
+       str("unit", "The unit of the factor's numbers, for the study report's axes (default: the unit the levels "
+           "are written with)."),
        list_of("levels", Kind::String, Q::Dimensionless, "full_factorial, one_at_a_time: the values, each written as "
                "the deck would write it (a number in the deck's unit, or a string with a unit)."),
        list_of("range", Kind::Number, Q::Dimensionless, "latin_hypercube, central_composite: [lo, hi], plain numbers in "
@@ -37,16 +39,35 @@ const Schema& factor_schema() {
   return s;
 }
 
+const Schema& floor_warp_schema() {
+  static const Schema s{"floor_warp", "certification_matrix: the floor deformation of 25.562(b)(3), as one deck key "
+      "and its value for each state (a whole mapping may be given, as `--set` takes it).",
+      {str("key", "Deck key path set by the warp (seat.supports.0: a support's fixity and prescribed motion).").req(),
+       str("level", "The value for no deformation (Test 1).").req(),
+       str("left", "The value with the left side's rail deformed (Test 2).").req(),
+       str("right", "The value with the right side's rail deformed (Test 2).").req()}};
+  return s;
+}
+
 const Schema& design_schema() {
   static const Schema s{"design", "Where the points go.",
-      {enm("type", {"full_factorial", "one_at_a_time", "latin_hypercube", "central_composite", "monte_carlo"},
+      {enm("type", {"full_factorial", "one_at_a_time", "latin_hypercube", "central_composite", "monte_carlo",
+                   "certification_matrix"},
            "full_factorial: every combination of levels; one_at_a_time: the base deck, then each factor's levels with "
            "the others as the deck has them; latin_hypercube: `points` points, one in each of `points` equal strata "
            "of every range; central_composite: face-centred, 2^k corners, 2k axial points and the centre of the "
-           "ranges; monte_carlo: `points` draws from the distributions.").req(),
+           "ranges; monte_carlo: `points` draws from the distributions; certification_matrix: every test `rule` "
+           "requires (25.562: Test 1, and Test 2 with the floor warped left or right and the seat yawed left or "
+           "right) crossed with every combination of the factors' levels.").req(),
        integer("points", "latin_hypercube, monte_carlo: the number of points.").range(1, 100000),
        integer("seed", "latin_hypercube, monte_carlo: the random seed (std::mt19937_64); the same seed gives the "
-               "same points on every platform.").def("1").range(0, 9.0e15)}};
+               "same points on every platform.").def("1").range(0, 9.0e15),
+       str("rule", "certification_matrix: the rule whose tests are run (25.562)."),
+       str("test_key", "certification_matrix: the deck key naming the pulse standard (far25.562-test1 or -test2).")
+           .def("pulse.standard.name"),
+       str("yaw_key", "certification_matrix: the deck key of Test 2's yaw side (false: left, true: right).")
+           .def("pulse.standard.yaw_right"),
+       map("floor_warp", floor_warp_schema(), "certification_matrix: the floor deformation of each side.")}};
   return s;
 }
 
@@ -61,7 +82,9 @@ const Schema& response_schema() {
        str("occupant", "criterion: the occupant's name (default: the first that has the criterion)."),
        str("verdict", "A requirement id of summary.json verdicts."),
        str("field", "criterion, verdict: the key read from its summary.json entry (value, margin, limit, pass).").def("value"),
-       str("summary", "A JSON pointer into summary.json (/occupants/0/mass_kg, /run/steps).")}};
+       str("summary", "A JSON pointer into summary.json (/occupants/0/mass_kg, /run/steps)."),
+       str("unit", "The response's unit, for the study report's axes (default: the channel's or the summary "
+           "entry's SI unit).")}};
   return s;
 }
 

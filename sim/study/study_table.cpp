@@ -17,6 +17,7 @@ const char* design_name(DesignType t) {
     case DesignType::LatinHypercube: return "latin_hypercube";
     case DesignType::CentralComposite: return "central_composite";
     case DesignType::MonteCarlo: return "monte_carlo";
+    case DesignType::CertificationMatrix: return "certification_matrix";
   }
   return "";
 }
@@ -24,7 +25,7 @@ const char* design_name(DesignType t) {
 ordered_json point_json(const StudySpec& s, size_t index, const Point& p, const PointOutcome& o) {
   ordered_json factors = ordered_json::object();
   for (size_t j = 0; j < s.factors.size(); ++j)
-    factors[s.factors[j].name] = p.values[j] ? ordered_json(*p.values[j]) : ordered_json(nullptr);
+    factors[s.factors[j].name] = p.values[j] ? ordered_json(p.labels[j]) : ordered_json(nullptr);
   ordered_json responses = ordered_json::object();
   for (size_t r = 0; r < s.responses.size(); ++r)
     responses[s.responses[r].name] = o.ok() ? ordered_json(o.responses.values[r]) : ordered_json(nullptr);
@@ -104,6 +105,7 @@ std::string study_json(const StudySpec& s, const std::vector<Point>& points, con
   j["study"] = s.file.filename().string();
   j["base"] = s.base.filename().string();
   j["design"] = {{"type", design_name(s.design.type)}, {"points", points.size()}, {"seed", s.design.seed}};
+  if (!s.design.rule.empty()) j["design"]["rule"] = s.design.rule;
   j["factors"] = factors;
   j["responses"] = responses;
   j["counts"] = {{"points", points.size()}, {"ok", points.size() - failed}, {"failed", failed}};
@@ -121,7 +123,7 @@ std::string study_csv(const StudySpec& s, const std::vector<Point>& points, cons
   out << "\n";
   for (size_t i = 0; i < points.size(); ++i) {
     out << i;
-    for (const auto& v : points[i].values) out << "," << (v ? csv_field(*v) : "");
+    for (size_t j = 0; j < s.factors.size(); ++j) out << "," << (points[i].values[j] ? csv_field(points[i].labels[j]) : "");
     out << "," << outcomes[i].status();
     for (size_t r = 0; r < s.responses.size(); ++r)
       out << "," << (outcomes[i].ok() ? csv_value(outcomes[i].responses.values[r]) : "");
