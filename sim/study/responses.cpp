@@ -39,7 +39,8 @@ const json* find_criterion(const json& summary, const Response& r) {
 }
 
 // The response from summary.json, or nullopt with the reason.
-std::optional<json> from_summary(const json& summary, const Response& r, std::string* why) {
+// `unit`: the entry's unit, when it has one and the field is its value or limit.
+std::optional<json> from_summary(const json& summary, const Response& r, std::string* why, std::string* unit) {
   if (r.source == Response::Source::Summary) {
     const json::json_pointer pointer(r.what);
     if (summary.contains(pointer)) return summary.at(pointer);
@@ -57,6 +58,8 @@ std::optional<json> from_summary(const json& summary, const Response& r, std::st
     *why = "'" + r.what + "' has no field '" + r.field + "'";
     return std::nullopt;
   }
+  const bool measured = r.field == "value" || r.field == "limit";
+  if (measured && entry->contains("unit") && (*entry)["unit"].is_string()) *unit = (*entry)["unit"];
   return (*entry)[r.field];
 }
 
@@ -78,17 +81,19 @@ PointResponses read_responses(const std::filesystem::path& run_dir, const std::v
   const Recording recording = needs_channels ? read_recording(run_dir) : Recording{};
   PointResponses out;
   for (const Response& r : responses) {
-    std::string why;
+    std::string why, unit;
     std::optional<json> value;
     if (r.source != Response::Source::Channel) {
-      value = from_summary(summary, r, &why);
+      value = from_summary(summary, r, &why, &unit);
     } else if (const Channel* c = recording.find(r.what)) {
       value = reduce_channel(c->values, r.measure);
+      unit = c->unit;
     } else {
       why = "no channel '" + r.what + "' recorded";
     }
     out.values.push_back(value.value_or(json(nullptr)));
     if (!value) out.missing.push_back(r.name + ": " + why);
+    out.units.push_back(unit);
   }
   return out;
 }

@@ -15,6 +15,7 @@ namespace sim::study {
 struct PointResponses {
   std::vector<nlohmann::json> values;  // one per response, in the study's order
   std::vector<std::string> missing;    // "name: why", for those that are null
+  std::vector<std::string> units;      // one per response: the channel's or summary entry's unit ("" unknown)
 };
 
 PointResponses read_responses(const std::filesystem::path& run_dir, const std::vector<Response>& responses);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/study/design.h"
+#include "sim/study/point_verdict.h"
 #include "sim/study/responses.h"
 #include "sim/study/study_spec.h"
 
@@ -16,6 +17,7 @@ struct PointOutcome {
   int exit_code = 0;
   std::string message;
   PointResponses responses;  // read when exit_code is 0
+  PointVerdict verdict;      // read when exit_code is 0
 
   bool ok() const { return exit_code == 0; }
   // "ok", "invalid" (exit 2: the point's deck was refused), "diverged" (3), "failed" (else).
