@@ -33,6 +33,7 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/seatsim/versio
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(report)
+add_subdirectory(study_report)
 add_subdirectory(app)
 add_subdirectory(tools)
 

@@ -1,6 +1,7 @@
 // seatsim study STUDY.yaml -o DIR: run every point of a design study (docs/studies.md) as a child
 // `seatsim run` of the base deck with the point's --set overrides, a pool of worker processes at a
-// time, then write DIR/study.json and DIR/study.csv. Each point i leaves
+// time, then write DIR/study.json, DIR/study.csv and the study report DIR/study.html, DIR/study.pdf
+// (study_report/; --report-only rewrites these from the finished points). Each point i leaves
 //   DIR/points/NNNN/       the run's ordinary outputs (no frames, no report)
 //   DIR/points/NNNN.log    what the run printed on stderr
 //   DIR/points/NNNN.json   its exit code and last message, written once it ended: a point with
@@ -25,6 +26,7 @@
 #include "sim/study/design.h"
 #include "sim/study/load_study.h"
 #include "sim/study/study_table.h"
+#include "study_report/study_report.h"
 
 namespace app {
 namespace {
@@ -38,6 +40,7 @@ struct StudyArgs {
   std::string study;
   std::string out;
   int workers = 0;
+  bool report_only = false;
 };
 
 std::string point_name(size_t index) {
@@ -113,11 +116,46 @@ void claim_study_folder(const fs::path& out, const StudySpec& s, const std::vect
   sim::write_file_atomic(file, text);
 }
 
+// The table of every finished point: its record, and its responses and verdict when it ran.
+std::vector<PointOutcome> read_outcomes(const StudySpec& s, const std::vector<Point>& points, const fs::path& out) {
+  std::vector<PointOutcome> table;
+  for (size_t i = 0; i < points.size(); ++i) {
+    PointOutcome o = *recorded_point(out, i);
+    if (o.ok()) {
+      o.responses = sim::study::read_responses(point_path(out, i), s.responses);
+      o.verdict = sim::study::read_point_verdict(point_path(out, i));
+    }
+    table.push_back(std::move(o));
+  }
+  return table;
+}
+
+int write_results(const StudySpec& s, const std::vector<Point>& points, const fs::path& out) {
+  const std::vector<PointOutcome> table = read_outcomes(s, points, out);
+  sim::write_file_atomic(out / "study.json", sim::study::study_json(s, points, table));
+  sim::write_file_atomic(out / "study.csv", sim::study::study_csv(s, points, table));
+  study_report::write_study_report({s, points, table}, out);
+  return kExitOk;
+}
+
+// --report-only: the folder must hold this study with every point finished.
+int report_only(const StudySpec& s, const std::vector<Point>& points, const fs::path& out) {
+  size_t missing = 0;
+  for (size_t i = 0; i < points.size(); ++i) missing += !recorded_point(out, i).has_value();
+  if (missing)
+    throw sim::InputError({out.string(), 0, 0}, "", std::to_string(missing) + " of " + std::to_string(points.size()) +
+                                                        " points have not run; run the study without --report-only");
+  return write_results(s, points, out);
+}
+
 int study(const StudyArgs& a, const GlobalOptions& global) {
   const StudySpec s = sim::study::load_study(a.study);
   const std::vector<Point> points = sim::study::design_points(s);
   const fs::path out = a.out;
+  if (a.report_only && !fs::exists(out / "design.json"))
+    throw sim::InputError({out.string(), 0, 0}, "", "holds no study (no design.json); run the study first");
   claim_study_folder(out, s, points);  // also validates the base deck: a bad one is exit 2 before any point
+  if (a.report_only) return report_only(s, points, out);
 
   std::vector<std::optional<PointOutcome>> outcomes(points.size());
   std::vector<Job> jobs;
@@ -141,15 +179,7 @@ int study(const StudyArgs& a, const GlobalOptions& global) {
   progress.done();
   if (interrupt_requested()) return interrupt_exit_code();
 
-  std::vector<PointOutcome> table;
-  for (size_t i = 0; i < points.size(); ++i) {
-    PointOutcome o = outcomes[i] ? *outcomes[i] : *recorded_point(out, i);
-    if (o.ok()) o.responses = sim::study::read_responses(point_path(out, i), s.responses);
-    table.push_back(std::move(o));
-  }
-  sim::write_file_atomic(out / "study.json", sim::study::study_json(s, points, table));
-  sim::write_file_atomic(out / "study.csv", sim::study::study_csv(s, points, table));
-  return kExitOk;
+  return write_results(s, points, out);
 }
 
 }  // namespace
@@ -161,6 +191,8 @@ void add_study_command(CLI::App& root, const GlobalOptions& global, int& exit_co
   cmd->add_option("STUDY", a->study, "Study file (YAML)")->required();
   cmd->add_option("-o,--out", a->out, "Study folder (an interrupted study in it continues)")->required();
   cmd->add_option("--workers", a->workers, "Points run at once (0: one per core)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--report-only", a->report_only, "Run nothing: rewrite study.json, study.csv and the study report "
+                                                  "from the finished points in the folder");
   cmd->callback([a, &global, &exit_code] { exit_code = guarded([&] { return study(*a, global); }); });
 }
 

@@ -16,7 +16,7 @@ seatsim_test_suite(render     DEPS seatsim_render)
 seatsim_test_suite(report     DEPS seatsim_report)
 seatsim_test_suite(samples    DEPS seatsim_solver seatsim_deck seatsim_io seatsim_report TinyGLTF::TinyGLTF)
 seatsim_test_suite(app        DEPS seatsim_deck)
-seatsim_test_suite(study      DEPS seatsim_study)
+seatsim_test_suite(study      DEPS seatsim_study seatsim_study_report)
 seatsim_test_suite(validation DEPS seatsim_validation)
 # The committed tables of docs/validation.md against fresh runs (label validation_figures): about
 # 20 runs of the samples and seat-only decks, so scripts/sanitize.sh leaves them out (its
