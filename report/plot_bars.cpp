@@ -18,7 +18,7 @@ const Rgb kGrid{0.86, 0.86, 0.86};
 
 std::string value_text(double v) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
   return buffer;
 }
 

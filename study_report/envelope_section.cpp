@@ -22,20 +22,21 @@ std::string joined(const StudyResults& res, size_t i, size_t from, size_t to) {
 std::string test_name(const StudyResults& res, size_t i) {
   const auto& l = res.points[i].labels;
   std::string text = l[0];
-  if (!l[1].empty() && l[1] != "level") text += ", floor " + l[1];
+  if (!l[1].empty()) text += l[1] == "level" ? ", level floor" : ", floor " + l[1];
   if (!l[2].empty()) text += ", yaw " + l[2];
   return text;
 }
 
 bool passes(const StudyResults& res, size_t i) { return res.outcomes[i].ok() && res.outcomes[i].verdict.verdict == "pass"; }
 
-// What point i fails on: its failed requirements, else its verdict or how its run ended.
-std::string failed_on(const StudyResults& res, size_t i) {
+// Why point i does not pass: the requirements it failed, or how its run or its judging ended.
+std::string why_not(const StudyResults& res, size_t i) {
   const auto& o = res.outcomes[i];
   if (!o.ok()) return "the run " + o.status();
-  std::string text;
-  for (const std::string& f : o.verdict.failed) text += (text.empty() ? "" : ", ") + f;
-  return text.empty() ? o.verdict.verdict + " (not every requirement judged)" : text;
+  std::string failed;
+  for (const std::string& f : o.verdict.failed) failed += (failed.empty() ? "" : ", ") + f;
+  if (!failed.empty()) return "fails " + failed;
+  return o.verdict.verdict.empty() ? "has no verdict" : "is " + o.verdict.verdict + ": not every requirement was judged";
 }
 
 report::Table envelope_table(const StudyResults& res, size_t tests, size_t combos) {
@@ -53,7 +54,9 @@ report::Table envelope_table(const StudyResults& res, size_t tests, size_t combo
     for (size_t c = 0; c < tests; ++c) {
       const size_t i = c * combos + o;
       Cell cell = verdict_cell(res, i);
-      if (!passes(res, i)) cell.text += ": " + failed_on(res, i), any_fail = true;
+      for (size_t k = 0; k < res.outcomes[i].verdict.failed.size(); ++k)
+        cell.text += (k ? ", " : ": ") + res.outcomes[i].verdict.failed[k];
+      any_fail = any_fail || !passes(res, i);
       row.push_back(cell);
     }
     t.rows.push_back(row);
@@ -63,6 +66,15 @@ report::Table envelope_table(const StudyResults& res, size_t tests, size_t combo
 }
 
 }  // namespace
+
+std::string matrix_verdict(const StudyResults& res) {
+  bool all = true, failed = false;
+  for (size_t i = 0; i < res.points.size(); ++i) {
+    all = all && passes(res, i);
+    failed = failed || !res.outcomes[i].ok() || !res.outcomes[i].verdict.failed.empty();
+  }
+  return all ? "PASS" : failed ? "FAIL" : "INCOMPLETE";
+}
 
 report::Section envelope_section(const StudyResults& res) {
   report::Section s{"envelope", "Certification envelope (" + res.spec.design.rule + ")", {}, false};
@@ -74,13 +86,15 @@ report::Section envelope_section(const StudyResults& res) {
   std::string failing;
   for (size_t i = 0; i < res.points.size(); ++i) {
     if (passes(res, i)) ++pass;
-    else failing += "; point " + std::to_string(i) + " (" + test_name(res, i) + ") on " + failed_on(res, i);
+    else failing += "; point " + std::to_string(i) + " (" + test_name(res, i) + ") " + why_not(res, i);
   }
-  const bool all = pass == res.points.size();
-  s.blocks.push_back(report::Paragraph{(all ? "PASS: every one of the " : "FAIL: " + std::to_string(pass) + " of the ") +
-                                           std::to_string(res.points.size()) + " points passes every requirement" +
-                                           (all ? "." : "; the others fail" + failing + "."),
-                                       all ? Style::Pass : Style::Fail});
+  const std::string verdict = matrix_verdict(res), n = std::to_string(res.points.size());
+  const report::Style style = verdict == "PASS" ? Style::Pass : verdict == "FAIL" ? Style::Fail : Style::Strong;
+  s.blocks.push_back(report::Paragraph{verdict == "PASS" ? "PASS: all " + n + " points pass every requirement."
+                                                         : verdict + ": " + std::to_string(pass) + " of the " + n +
+                                                               " points pass every requirement; of the others, " +
+                                                               failing.substr(2) + ".",
+                                       style});
   s.blocks.push_back(envelope_table(res, tests, combos));
   return s;
 }

@@ -57,15 +57,14 @@ report::Section summary_section(const StudyResults& res) {
   return s;
 }
 
-// PASS or FAIL for a certification matrix; otherwise a study judges nothing of its own.
+// A certification matrix's verdict (envelope_section.h); any other study judges nothing of its
+// own: REPORTED, or INCOMPLETE when a point did not finish.
 void set_verdict(const StudyResults& res, report::Document* d) {
-  bool all_pass = true, any_failed_run = false;
-  for (const auto& o : res.outcomes) {
-    all_pass = all_pass && o.ok() && o.verdict.verdict == "pass";
-    any_failed_run = any_failed_run || !o.ok();
-  }
-  if (res.spec.design.type == DesignType::CertificationMatrix) d->verdict = all_pass ? "PASS" : "FAIL", d->pass = all_pass;
-  else d->verdict = any_failed_run ? "INCOMPLETE" : "REPORTED", d->pass = !any_failed_run;
+  bool any_failed_run = false;
+  for (const auto& o : res.outcomes) any_failed_run = any_failed_run || !o.ok();
+  if (res.spec.design.type == DesignType::CertificationMatrix) d->verdict = matrix_verdict(res);
+  else d->verdict = any_failed_run ? "INCOMPLETE" : "REPORTED";
+  d->pass = d->verdict == "PASS" || d->verdict == "REPORTED";
 }
 
 }  // namespace

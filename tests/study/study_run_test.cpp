@@ -96,6 +96,25 @@ TEST(StudyRun, FullFactorialRecoversTheCantileverClosedFormAndItsQuadraticSurfac
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10);
 }
 
+TEST(StudyRun, WritesTheStudyReportAndReportOnlyRewritesItWithoutRunning) {
+  const fs::path out = reference_run();
+  ASSERT_TRUE(fs::exists(out / "study.pdf"));
+  const std::string html = read_text(out / "study.html");
+  for (int i = 0; i < 9; ++i)
+    EXPECT_NE(html.find("<td class=\"\">" + std::to_string(i) + "</td>"), std::string::npos) << i;
+  EXPECT_NE(html.find("tip: R² = 0.99"), std::string::npos);
+  const auto before = written_at(out, "0004");
+  fs::remove(out / "study.pdf");
+  const auto r = cli_test::run({"study", kFullFactorial.string(), "-o", out.string(), "--report-only"}, 120);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "study.pdf"));
+  EXPECT_EQ(written_at(out, "0004"), before) << "--report-only ran a point";
+  const fs::path empty = cli_test::fresh_dir("study-report-only-empty") / "out";
+  const auto none = cli_test::run({"study", kFullFactorial.string(), "-o", empty.string(), "--report-only"}, 60);
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("holds no study (no design.json); run the study first"), std::string::npos) << none.err;
+}
+
 TEST(StudyRun, OneWorkerGivesTheSameTableAsTwo) {
   const fs::path out = cli_test::fresh_dir("study-one-worker") / "out";
   ASSERT_EQ(study(kFullFactorial, out, 1).exit_code, 0);
@@ -198,6 +217,10 @@ TEST(StudyRun, APointWhoseDeckIsRefusedIsRecordedAndTheStudyGoesOn) {
   EXPECT_TRUE(refused["responses"]["tip"].is_null());
   EXPECT_EQ(j["points"][2]["status"], "ok");
   EXPECT_NE(err.find("3/3 points, 1 failed"), std::string::npos) << err;
+  const std::string html = read_text(file.parent_path() / "out/study.html");
+  EXPECT_NE(html.find(R"(<tr class="fail-row"><td class="">1</td><td class="">-1 GPa</td><td class="fail">invalid</td>)"),
+            std::string::npos);
+  EXPECT_NE(html.find("Point 1 invalid (exit 2): "), std::string::npos);
 }
 
 TEST(StudyRun, ABadStudyFileIsExitTwoNamingTheKey) {
