@@ -1,5 +1,6 @@
 #include "report/plot_ticks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -38,9 +39,9 @@ Ticks nice_ticks(double data_min, double data_max, int target) {
     if (std::abs(scaled - std::round(scaled)) < 1e-6 * std::max(1.0, scaled)) break;
     ++decimals;
   }
-  // Steps below 1e-4 (a study's second moment of area, 6e-8 m^4) would need long runs of zeros:
-  // those ticks are written in exponent form instead.
-  const bool exponent = t.step < 1e-4;
+  // Steps below 1e-4 (a study's second moment of area, 6e-8 m^4) or values from a million up (a
+  // modulus in Pa) would need long runs of digits: those ticks are written in exponent form.
+  const bool exponent = t.step < 1e-4 || std::max(std::abs(t.lo), std::abs(t.hi)) >= 1e6;
   for (int i = 0; i <= n; ++i) {
     double v = t.lo + i * t.step;
     if (std::abs(v) < 0.5 * eps) v = 0.0;
