@@ -36,19 +36,9 @@ void level_figures(const StudyResults& res, size_t r, std::vector<report::Block>
 }
 
 void continuous_figures(const StudyResults& res, size_t r, std::vector<report::Block>* out) {
-  const std::vector<std::optional<double>> y = response_values(res, r);
-  std::vector<std::vector<double>> columns;
-  for (size_t j = 0; j < res.spec.factors.size(); ++j) columns.push_back(factor_coordinates(res, j));
-  std::vector<std::vector<double>> x;
-  std::vector<double> known;
-  for (size_t i = 0; i < y.size(); ++i) {
-    if (!y[i]) continue;
-    known.push_back(*y[i]);
-    x.emplace_back();
-    for (const auto& c : columns) x.back().push_back(c[i]);
-  }
+  const Samples samples = numeric_samples(res, r);
   const std::string name = res.spec.responses[r].name;
-  const auto src = sim::study::standardised_coefficients(x, known);
+  const auto src = sim::study::standardised_coefficients(samples.x, samples.y);
   if (!src) {
     out->push_back(report::Paragraph{name + ": too few points, or a constant response, for regression coefficients.",
                                      report::Style::Note});

@@ -73,6 +73,20 @@ std::vector<double> factor_coordinates(const StudyResults& res, size_t j) {
   return x;
 }
 
+Samples numeric_samples(const StudyResults& res, size_t r) {
+  std::vector<std::vector<double>> columns;
+  for (size_t j = 0; j < res.spec.factors.size(); ++j) columns.push_back(factor_coordinates(res, j));
+  const std::vector<std::optional<double>> y = response_values(res, r);
+  Samples s;
+  for (size_t i = 0; i < y.size(); ++i) {
+    if (!y[i]) continue;
+    s.y.push_back(*y[i]);
+    s.x.emplace_back();
+    for (const std::vector<double>& c : columns) s.x.back().push_back(c[i]);
+  }
+  return s;
+}
+
 std::string number_text(double x) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.4g", x);

@@ -25,6 +25,14 @@ std::string factor_axis(const StudyResults& results, size_t j);
 // Factor j of each point on an axis: its number, or for labels the level's number (1, 2, ...).
 std::vector<double> factor_coordinates(const StudyResults& results, size_t j);
 
+// The points where response r is a number: each one's factor coordinates (factor_coordinates)
+// and its value, for fits.
+struct Samples {
+  std::vector<std::vector<double>> x;
+  std::vector<double> y;
+};
+Samples numeric_samples(const StudyResults& results, size_t r);
+
 // The distinct labels of factor j in order of first appearance.
 std::vector<std::string> factor_levels(const StudyResults& results, size_t j);
 

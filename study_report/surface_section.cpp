@@ -40,13 +40,17 @@ std::string term_name(const StudyResults& res, std::string term) {
   return out;
 }
 
-report::Table coefficient_table(const StudyResults& res, size_t r, const ResponseSurface& fit) {
-  report::Table t;
+// The coding of the factors, as a paragraph: a caption does not wrap, and a list of them may be long.
+report::Paragraph coding_note(const StudyResults& res, const ResponseSurface& fit) {
   std::string coding;
   for (size_t j = 0; j < fit.mid.size(); ++j)
     coding += (j ? ", " : "") + res.spec.factors[j].name + " = " + number_text(fit.mid[j]) + " ± " + number_text(fit.half[j]);
-  t.caption = "Coefficients of " + res.spec.responses[r].name + " in coded factors, each −1 … 1 over the points (" +
-              coding + ")";
+  return {"Each factor is coded to span −1 … 1 over the points: " + coding + ".", report::Style::Note};
+}
+
+report::Table coefficient_table(const StudyResults& res, size_t r, const ResponseSurface& fit) {
+  report::Table t;
+  t.caption = "Coefficients of " + res.spec.responses[r].name + " in coded factors";
   t.header = {"Term", "Coefficient"};
   t.widths = {2.0, 1.0};
   t.numeric = {false, true};
@@ -106,20 +110,13 @@ report::Section surface_section(const StudyResults& res) {
     return true;
   }();
   for (size_t r = 0; numeric && r < res.spec.responses.size(); ++r) {
-    const std::vector<std::optional<double>> y = response_values(res, r);
-    std::vector<std::vector<double>> x;
-    std::vector<double> known;
-    for (size_t i = 0; i < y.size(); ++i) {
-      if (!y[i]) continue;
-      known.push_back(*y[i]);
-      x.emplace_back();
-      for (const auto& n : res.points[i].numbers) x.back().push_back(*n);
-    }
-    const auto fit = sim::study::fit_quadratic(x, known);
+    const Samples samples = numeric_samples(res, r);
+    const auto fit = sim::study::fit_quadratic(samples.x, samples.y);
     if (!fit) continue;
     s.blocks.push_back(report::Paragraph{res.spec.responses[r].name + ": R² = " + r2_text(fit->r2) + " over " +
-                                         std::to_string(known.size()) + " points.", report::Style::Strong});
+                                         std::to_string(samples.y.size()) + " points.", report::Style::Strong});
     s.blocks.push_back(surface_plot(res, r, *fit));
+    s.blocks.push_back(coding_note(res, *fit));
     s.blocks.push_back(coefficient_table(res, r, *fit));
   }
   if (s.blocks.empty())
