@@ -157,13 +157,11 @@ int study(const StudyArgs& a, const GlobalOptions& global) {
   claim_study_folder(out, s, points);  // also validates the base deck: a bad one is exit 2 before any point
   if (a.report_only) return report_only(s, points, out);
 
-  std::vector<std::optional<PointOutcome>> outcomes(points.size());
   std::vector<Job> jobs;
   std::vector<size_t> job_point;
   size_t failed_before = 0;
   for (size_t i = 0; i < points.size(); ++i) {
-    outcomes[i] = recorded_point(out, i);
-    if (outcomes[i]) failed_before += !outcomes[i]->ok();
+    if (const std::optional<PointOutcome> done = recorded_point(out, i)) failed_before += !done->ok();
     else jobs.push_back(point_job(s, points[i], out, i)), job_point.push_back(i);
   }
   install_interrupt_handlers();
