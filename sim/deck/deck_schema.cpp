@@ -949,6 +949,9 @@ const Schema& output_schema() {
           boolean("animation", "Write animation.glb.").def("true"),
           qty("animation_time_scale", Q::Dimensionless, "Seconds of animation.glb per second of crash (10: slow "
               "motion, 1 s of animation for 0.1 s of crash).").def("1").gt0(),
+          qty("film_interval", Q::Time, "Interval of the film frames, apart from the print interval (0.001 s: "
+              "high-speed-film spacing); a whole number of channel intervals, at most t_end. Absent: the films "
+              "use the print-interval frames.").gt0(),
           boolean("report", "Write report.html and report.pdf.").def("true"),
       }};
   return s;

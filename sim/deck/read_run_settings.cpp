@@ -101,6 +101,23 @@ ViewSpec read_view(const Value& v) {
   return view;
 }
 
+namespace {
+
+// output.film_interval: at most t_end, and a whole number of channel intervals, so that every
+// film frame is a channel sample's state (sim/solver/simulate.cpp) and the films neither move the
+// solver's steps nor need poses interpolated between them.
+double read_film_interval(const Value& v, double channel_interval, double t_end) {
+  const double film = v.quantity();
+  check_count(v, t_end / film, kMaxSnapshots, "film frames a view", t_end);
+  if (film > t_end) v.fail("expected at most t_end (" + seconds(t_end) + "), found " + seconds(film));
+  const double samples = film / channel_interval;
+  if (samples < 1.0 - 1e-9 || std::abs(samples - std::round(samples)) > 1e-6 * samples)
+    v.fail("expected a whole number of channel intervals (" + seconds(channel_interval) + "), found " + seconds(film));
+  return film;
+}
+
+}  // namespace
+
 OutputSpec read_output(const Value& v, double t_end) {
   OutputSpec o;
   o.print_interval = v["print_interval"].quantity();
@@ -135,6 +152,7 @@ OutputSpec read_output(const Value& v, double t_end) {
   o.frames = v["frames"].flag();
   o.animation = v["animation"].flag();
   o.animation_time_scale = v["animation_time_scale"].quantity();
+  if (v["film_interval"].present()) o.film_interval = read_film_interval(v["film_interval"], o.channel_interval, t_end);
   o.report = v["report"].flag();
   return o;
 }

@@ -504,6 +504,7 @@ struct OutputSpec {
   std::vector<double> strip_times;   // s
   bool frames = true, animation = true, report = true;
   double animation_time_scale = 1.0;  // s of animation.glb per s of crash
+  double film_interval = 0.0;        // s between film frames; 0: the films use the print snapshots
 };
 
 struct TestDataSpec {

@@ -61,6 +61,35 @@ output: {animation_time_scale: SCALE}
   EXPECT_THROW(load_deck(with("0")), InputError);
 }
 
+// output.film_interval: absent is 0 (the films use the print frames); else positive, at most
+// t_end and a whole number of channel intervals, each failure naming the key.
+TEST(LoadDeck, FilmIntervalIsReadAndChecked) {
+  const std::string deck = R"(
+title: film
+pulse:
+  acceleration: {x: [[0, 0], [0.1, -100], [0.2, 0]]}
+solver: {t_end: 0.2}
+output: {channel_interval: 0.0001FILM}
+)";
+  auto with = [&](const std::string& film) {
+    std::string text = deck;
+    text.replace(text.find("FILM"), 4, film);
+    return write_temp("film_interval.yaml", text);
+  };
+  EXPECT_DOUBLE_EQ(load_deck(with("")).output.film_interval, 0.0);
+  EXPECT_DOUBLE_EQ(load_deck(with(", film_interval: 0.001")).output.film_interval, 0.001);
+  EXPECT_DOUBLE_EQ(load_deck(with(", film_interval: 1 ms")).output.film_interval, 0.001);
+  for (const char* bad : {", film_interval: 0", ", film_interval: -0.001", ", film_interval: 0.3",
+                          ", film_interval: 0.00015", ", film_interval: 0.00005"}) {
+    try {
+      load_deck(with(bad));
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("film_interval"), std::string::npos) << bad << ": " << e.what();
+    }
+  }
+}
+
 TEST(LoadDeck, EnglishUnitsConvertAtTheBoundary) {
   const auto deck = write_temp("english.yaml", R"(
 title: english
