@@ -54,6 +54,7 @@ struct SceneInfo {
   std::vector<ViewSpec> views;
   std::vector<double> strip_times;  // times for the contact sheets, s
   double animation_time_scale = 1.0;  // s of animation.glb per s of crash (output.animation_time_scale)
+  double film_interval = 0.0;  // s between Recording::film_snapshots (output.film_interval); 0: none
 };
 
 // Facts of the run, for summary.json and the report manifest.
@@ -104,6 +105,9 @@ struct Recording {
   std::vector<double> time;        // channel sample times, s
   std::vector<Channel> channels;
   std::vector<Snapshot> snapshots;  // one per print interval
+  // One per film interval when the deck sets output.film_interval, else empty (the films then
+  // use `snapshots`). Taken at channel samples, as `snapshots` are.
+  std::vector<Snapshot> film_snapshots;
   SceneInfo scene;
   RunFacts facts;
   std::vector<CriterionResult> criteria;

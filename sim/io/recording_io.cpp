@@ -87,6 +87,10 @@ void write_recording(const Recording& r, const std::filesystem::path& out_dir) {
   }
   j["snapshots"] = nlohmann::json::array();
   for (const Snapshot& s : r.snapshots) j["snapshots"].push_back(to_json(s));
+  if (!r.film_snapshots.empty()) {  // absent without output.film_interval: such files are unchanged
+    j["film_snapshots"] = nlohmann::json::array();
+    for (const Snapshot& s : r.film_snapshots) j["film_snapshots"].push_back(to_json(s));
+  }
   j["criteria"] = nlohmann::json::array();
   for (const CriterionResult& c : r.criteria) j["criteria"].push_back(to_json(c));
   j["structure"] = to_json(r.structure);
@@ -111,6 +115,7 @@ Recording read_recording(const std::filesystem::path& out_dir, const RecordingPa
     r.scene = scene_from_json(j.at("scene"));
     r.facts = facts_from_json(j.at("facts"));
     for (const auto& s : j.at("snapshots")) r.snapshots.push_back(snapshot_from_json(s));
+    for (const auto& s : j.value("film_snapshots", nlohmann::json::array())) r.film_snapshots.push_back(snapshot_from_json(s));
     for (const auto& c : j.at("criteria")) r.criteria.push_back(criterion_from_json(c));
     // Recordings written before the structure checks have none of these three.
     if (j.contains("structure")) r.structure = structure_from_json(j.at("structure"));

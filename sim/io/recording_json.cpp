@@ -156,6 +156,7 @@ Snapshot snapshot_from_json(const json& j) {
 json to_json(const SceneInfo& s) {
   json j{{"title", s.title}, {"subtitle", s.subtitle}, {"seat", s.seat}, {"deck_units", unit_system_name(s.deck_units)},
          {"strip_times", s.strip_times}, {"animation_time_scale", s.animation_time_scale}};
+  if (s.film_interval > 0.0) j["film_interval"] = s.film_interval;  // absent without film snapshots
   j["occupants"] = json::array();
   for (const OccupantInfo& o : s.occupants) j["occupants"].push_back({{"name", o.name}, {"model", o.model}, {"mass", o.mass}});
   j["views"] = json::array();
@@ -178,6 +179,7 @@ SceneInfo scene_from_json(const json& j) {
   s.deck_units = j.at("deck_units") == "english" ? UnitSystem::English : UnitSystem::SI;
   s.strip_times = j.at("strip_times").get<std::vector<double>>();
   s.animation_time_scale = j.value("animation_time_scale", 1.0);  // absent from recordings made before it
+  s.film_interval = j.value("film_interval", 0.0);
   for (const json& o : j.at("occupants")) s.occupants.push_back({o.at("name"), o.at("model"), o.at("mass")});
   for (const json& v : j.at("views")) s.views.push_back(view_from(v));
   for (const json& m : j.at("meshes")) {

@@ -330,7 +330,8 @@ SnapAirbag snap_airbag(const Model& m, const State& s, size_t k) {
 
 }  // namespace
 
-void Recorder::snapshot(const Model& m, const State& s) {
+void Recorder::snapshot(const Model& m, const State& s, bool print, bool film) {
+  if (!print && !film) return;
   Snapshot snap;
   snap.time = s.mb.t;
   snap.R_WS = s.sled.R_WS;
@@ -414,7 +415,9 @@ void Recorder::snapshot(const Model& m, const State& s) {
                                r.p_W[i], r.f_W[i]});
   }
   for (size_t k = 0; k < m.airbags.size(); ++k) snap.airbags.push_back(snap_airbag(m, s, k));
-  recording_.snapshots.push_back(std::move(snap));
+  if (print && film) recording_.film_snapshots.push_back(snap);
+  else if (film) recording_.film_snapshots.push_back(std::move(snap));
+  if (print) recording_.snapshots.push_back(std::move(snap));
 }
 
 }  // namespace sim::solver

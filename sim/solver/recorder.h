@@ -33,8 +33,8 @@ class Recorder {
   // Appends one sample of every channel at s.mb.t (needs evaluate() for that state, with the
   // joint forces of rnea in s.data.f).
   void sample(const Model& m, const State& s);
-  // Appends a Snapshot of s.
-  void snapshot(const Model& m, const State& s);
+  // Appends a Snapshot of s to the print snapshots, the film snapshots or both.
+  void snapshot(const Model& m, const State& s, bool print = true, bool film = false);
 
  private:
   Recording& recording_;

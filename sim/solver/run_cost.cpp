@@ -26,6 +26,9 @@ RunCost estimate_run_cost(const Model& m) {
   c.channels = static_cast<long>(declared.channels.size());
   c.samples = std::lround(std::floor(m.solver.t_end / m.output.channel_interval + 1e-9)) + 1;
   c.snapshots = std::lround(std::floor(m.solver.t_end / m.output.print_interval + 1e-9)) + 1;
+  // Film snapshots (output.film_interval) are frames of every view besides the print ones.
+  const long films = m.output.film_interval > 0.0 ? std::lround(std::floor(m.solver.t_end / m.output.film_interval + 1e-9)) + 1 : 0;
+  c.snapshots += films;
   c.channel_bytes = kBytesPerValue * static_cast<double>(c.samples) * static_cast<double>(c.channels + 1);
   if (m.output.frames) {
     const std::vector<ViewSpec> views = m.output.views.empty() ? std::vector<ViewSpec>{ViewSpec{}} : m.output.views;

@@ -207,6 +207,15 @@ std::string integrator_text(const Model& m) {
 // between two samples, so the recording stays whole.
 struct StopRequested {};
 
+// Channel samples from one film snapshot to the next (output.film_interval), 0 for none. The deck
+// reader checked that the film interval is a whole number of channel intervals: a film snapshot
+// is then a channel sample's state, the very state a print snapshot at that time would show, and
+// neither the steps nor the channels change.
+long film_every(const Model& m) {
+  if (m.output.film_interval <= 0.0) return 0;
+  return std::max(1L, std::lround(m.output.film_interval / m.output.channel_interval));
+}
+
 // Channels need the accelerations and the joint forces of the sampled state.
 void prepare_sample(const Model& m, State& s, bool workspace_current = false) {
   if (!workspace_current) evaluate(m, s, s.mb.t, s.mb.q, s.mb.v);
@@ -242,18 +251,20 @@ Recording simulate(const Model& m, const ProgressFn& progress) {
   const double dt_sample = m.output.channel_interval;
   const long nsample = std::lround(std::floor(m.solver.t_end / dt_sample + 1e-9));
   const long print_every = std::max(1L, std::lround(m.output.print_interval / dt_sample));
+  const long film_step = film_every(m);
+  if (film_step > 0) rec.scene.film_interval = m.output.film_interval;
   update_envelope(m, s, 0.0, s.structure);  // the warped, seated seat at t = 0
   Stepper stepper(m, s);
   prepare_sample(m, s);
   recorder.sample(m, s);
-  recorder.snapshot(m, s);
+  recorder.snapshot(m, s, /*print=*/true, /*film=*/film_step > 0);
   double energy_scale = std::abs(s.energy0);
   double worst_balance = 0.0;
   try {
     stepper.run(nsample, dt_sample, [&](long k) {
       prepare_sample(m, s, stepper.workspace_current());
       recorder.sample(m, s);
-      if (k % print_every == 0) recorder.snapshot(m, s);
+      recorder.snapshot(m, s, k % print_every == 0, film_step > 0 && k % film_step == 0);
       const double e = mechanical_energy(m, s);
       energy_scale = std::max({energy_scale, std::abs(e), std::abs(s.work_external)});
       worst_balance = std::max(worst_balance, std::abs(e - s.energy0 - s.work_external));
