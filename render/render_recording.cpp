@@ -3,6 +3,7 @@
 #include "sim/core/file_name.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -60,7 +61,33 @@ void prefer_inline_rasteriser(int render_threads) {
 struct Task {
   size_t view;
   size_t frame;
+  bool film = false;  // a frame of Recording::film_snapshots, for the films only
 };
+
+// The recording the film frames are drawn from: the scene and structure of `rec`, its film
+// snapshots as the snapshots (so the traces follow the film's finer spacing). The views' plans
+// and the colour scales stay those of the print snapshots: a film frame at a print time is drawn
+// as the print frame is.
+sim::Recording film_recording(const sim::Recording& rec) {
+  sim::Recording film;
+  film.scene = rec.scene;
+  film.structure = rec.structure;
+  film.snapshots = rec.film_snapshots;
+  return film;
+}
+
+// Frames a second of the films: the print frames at options.video_fps (slow motion by their
+// spacing); film frames in real time times output.animation_time_scale, so that a film lasts
+// t_end x the time scale.
+double film_fps(const sim::Recording& rec, const RenderOptions& options) {
+  if (rec.film_snapshots.empty() || rec.scene.film_interval <= 0.0) return options.video_fps;
+  return 1.0 / (rec.scene.film_interval * rec.scene.animation_time_scale);
+}
+
+// Where a view's film is made from: frames/<view>/film with film snapshots, else frames/<view>.
+std::filesystem::path film_frames_folder(const std::filesystem::path& view_folder, bool film) {
+  return film ? view_folder / "film" : view_folder;
+}
 
 // n contexts, or none and why not.
 RenderContexts create_contexts(int n, int msaa_samples) {
@@ -78,19 +105,38 @@ RenderContexts create_contexts(int n, int msaa_samples) {
 }
 
 // Each view's MP4 and WebM from its frame PNGs; without ffmpeg, a note (stderr and the report).
-void encode_videos(RenderResult& result, double fps) {
+// The encodes run side by side, one a core: each ffmpeg is one thread (video.cpp), so its bytes
+// do not depend on how many run at once, and the results are gathered in a fixed order.
+void encode_videos(RenderResult& result, double fps, bool film, int threads) {
   const auto ffmpeg = find_ffmpeg();
   if (!ffmpeg) {
     result.video_note = no_ffmpeg_note();
     result.warnings.push_back(result.video_note);
     return;
   }
+  struct Encode {
+    ViewResult* view;
+    VideoCodec codec;
+    std::filesystem::path file;
+    std::string error;
+  };
+  std::vector<Encode> encodes;
   for (auto& vr : result.views)
-    for (const VideoCodec codec : {VideoCodec::H264Mp4, VideoCodec::Vp9Webm}) {
-      const auto file = vr.folder / (vr.name + "." + video_extension(codec));
-      if (const std::string err = encode_video(*ffmpeg, vr.folder, file, fps, codec); err.empty()) vr.videos.push_back(file);
-      else result.warnings.push_back(err);
-    }
+    for (const VideoCodec codec : {VideoCodec::H264Mp4, VideoCodec::Vp9Webm})
+      encodes.push_back({&vr, codec, vr.folder / (vr.name + "." + video_extension(codec)), {}});
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i; (i = next++) < encodes.size();)
+      encodes[i].error = encode_video(*ffmpeg, film_frames_folder(encodes[i].view->folder, film), encodes[i].file, fps,
+                                      encodes[i].codec);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<int>(threads, static_cast<int>(encodes.size())); ++t) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  for (const Encode& e : encodes)
+    if (e.error.empty()) e.view->videos.push_back(e.file);
+    else result.warnings.push_back(e.error);
 }
 
 }  // namespace
@@ -146,6 +192,8 @@ std::string describe(const RenderResult& r) {
     s = "rendered " + std::to_string(r.frames_written) + " frames in " + std::to_string(r.views.size()) + " view(s)";
     for (const auto& v : r.views) s += (&v == &r.views.front() ? ": " : ", ") + v.name;
     if (!r.renderer.empty()) s += " (" + r.renderer + ")";
+    if (!r.views.empty() && r.views.front().film_frames_written > 0)
+      s += ", and " + std::to_string(r.views.front().film_frames_written) + " film frames a view";
   }
   if (!r.gltf.empty()) s += "; wrote " + r.gltf.filename().string();
   for (const auto& w : r.warnings) s += "; warning: " + w;
@@ -199,9 +247,14 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
   const size_t n_frames = rec.snapshots.size();
   const std::vector<size_t> strip = strip_frames(rec);
 
+  const bool film = !rec.film_snapshots.empty();
+  const sim::Recording film_rec = film ? film_recording(rec) : sim::Recording{};
   std::vector<Task> tasks;
-  for (size_t v = 0; v < plans.size(); ++v)
+  for (size_t v = 0; v < plans.size(); ++v) {
     for (size_t f = 0; f < n_frames; ++f) tasks.push_back({v, f});
+    if (film && options.frames)
+      for (size_t f = 0; f < film_rec.snapshots.size(); ++f) tasks.push_back({v, f, true});
+  }
 
   // Contexts made here or by the caller, used on the workers (a context may move between threads).
   const bool given = ready && (!ready->gl.empty() || !ready->why_not.empty());
@@ -220,7 +273,8 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
   for (const auto& p : plans) {
     const auto folder = out_dir / "frames" / p.spec.name;
     std::filesystem::create_directories(folder);
-    if (options.frames) remove_old_frames(folder);
+    if (film && options.frames) std::filesystem::create_directories(film_frames_folder(folder, true));
+    if (options.frames) remove_old_frames(folder), remove_old_frames(film_frames_folder(folder, true));
     result.views.push_back({p.spec.name, 0, folder, {}, {}});
   }
 
@@ -237,6 +291,12 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
         if (options.stop_requested && options.stop_requested()) return;
         const Task& task = tasks[i];
         const ViewPlan& plan = plans[task.view];
+        if (task.film) {
+          const FramePixels px = render_frame(*contexts[t], plan, film_rec, task.frame, scales, options, false);
+          write_png(px.annotated, film_frames_folder(result.views[task.view].folder, true) / frame_file_name(task.frame),
+                    options.png_compression);
+          continue;
+        }
         if (!options.frames && !keep[task.frame]) continue;
         FramePixels px = render_frame(*contexts[t], plan, rec, task.frame, scales, options, keep[task.frame] != 0);
         if (options.frames)
@@ -262,6 +322,7 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
   for (size_t v = 0; v < plans.size(); ++v) {
     ViewResult& vr = result.views[v];
     if (options.frames) vr.frames_written = n_frames, result.frames_written += n_frames;
+    if (options.frames && film) vr.film_frames_written = film_rec.snapshots.size();
     if (options.strips && !strip.empty()) {
       std::vector<Image> cells;
       std::vector<double> times;
@@ -275,7 +336,7 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
     }
   }
 
-  if (options.video && options.frames) encode_videos(result, options.video_fps);
+  if (options.video && options.frames) encode_videos(result, film_fps(rec, options), film, requested_threads(options));
   return result;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The entry point the CLI calls: Recording -> frames/<view>/frame_NNNN.png per print interval,
-// frames/<view>/strip.png, frames/<view>/<view>.mp4 and .webm (ffmpeg), animation.glb.
+// frames/<view>/strip.png, frames/<view>/<view>.mp4 and .webm (ffmpeg), animation.glb. With film
+// snapshots (output.film_interval) the films are of frames/<view>/film/frame_NNNN.png instead.
 // A pure function of (Recording, options): same input, byte-identical files, any thread count.
 #include <filesystem>
 #include <functional>
@@ -28,7 +29,8 @@ struct RenderOptions {
   bool strips = true;                // contact sheets
   bool gltf = true;                  // animation.glb (needs no GL)
   bool video = true;                 // an MP4 and a WebM per view (ffmpeg on PATH; else a note)
-  double video_fps = 25.0;           // frames a second of the films (docs/rendering.md)
+  double video_fps = 25.0;           // frames a second of films of the print frames (docs/rendering.md);
+                                     // films of film snapshots play at 1 / (film_interval x time scale)
   bool use_gl = true;                // false: skip frames as a build without OSMesa would
   BeamColouring beam_colouring = BeamColouring::Auto;
   SceneStyle style;
@@ -42,6 +44,7 @@ struct ViewResult {
   std::filesystem::path folder;  // frames/<view>
   std::filesystem::path strip;   // empty when not written
   std::vector<std::filesystem::path> videos;  // <view>.mp4, <view>.webm as written
+  size_t film_frames_written = 0;  // frames/<view>/film/frame_NNNN.png (film snapshots only)
 };
 
 struct RenderResult {

@@ -98,6 +98,67 @@ TEST(Video, BytesAreTheSameForARerunAndAnyThreadCount) {
   }
 }
 
+// A 0.05 s event: print snapshots every 10 ms, film snapshots every 1 ms (output.film_interval).
+sim::Recording film_recording(double time_scale) {
+  sim::Recording rec = render_test::seated_recording(6);
+  for (size_t k = 0; k < rec.snapshots.size(); ++k) rec.snapshots[k] = render_test::seated_snapshot(0.01 * k, 0.0);
+  for (int k = 0; k <= 50; ++k) rec.film_snapshots.push_back(render_test::seated_snapshot(0.001 * k, 0.0));
+  rec.scene.film_interval = 0.001;
+  rec.scene.animation_time_scale = time_scale;
+  rec.scene.strip_times = {0.0, 0.02, 0.05};
+  return rec;
+}
+
+size_t pngs_in(const fs::path& folder) {
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(folder)) n += e.path().extension() == ".png";
+  return n;
+}
+
+// The films are of the 51 film frames, in real time times the animation's time scale; the print
+// frames and the contact sheet stay as they were.
+TEST(Video, FilmSnapshotsMakeTheFilmsAtTheirOwnSpacing) {
+  require_ffmpeg();
+  for (const double scale : {1.0, 10.0}) {
+    const fs::path out = output_dir("video_film_interval_" + std::to_string(static_cast<int>(scale)));
+    render::RenderOptions o = film_options(1);
+    o.strips = true;
+    const render::RenderResult r = render::render_recording(film_recording(scale), out, o);
+    ASSERT_TRUE(r.warnings.empty()) << render::describe(r);
+    ASSERT_EQ(r.views.size(), 1u);
+    const render::ViewResult& v = r.views[0];
+    EXPECT_EQ(v.frames_written, 6u);
+    EXPECT_EQ(v.film_frames_written, 51u);
+    EXPECT_EQ(pngs_in(v.folder / "film"), 51u);
+    EXPECT_EQ(pngs_in(v.folder), 7u) << "six print frames and the contact sheet";
+    ASSERT_EQ(v.videos.size(), 2u);
+    for (const fs::path& file : v.videos) {
+      const std::string p = probe(file);
+      EXPECT_EQ(value_of(p, "nb_read_frames"), "51") << file << "\n" << p;
+      // 51 frames 1 ms apart, played `scale` times slower: 51 ms x scale.
+      EXPECT_NEAR(std::atof(value_of(p, "duration").c_str()), 0.051 * scale, 0.002 * scale) << file << "\n" << p;
+    }
+  }
+}
+
+TEST(Video, FilmFramesAndFilmsAreTheSameForARerunAndAnyThreadCount) {
+  require_ffmpeg();
+  const sim::Recording rec = film_recording(1.0);
+  const fs::path a = output_dir("video_film_1"), b = output_dir("video_film_1_again"), c = output_dir("video_film_2");
+  const render::RenderResult ra = render::render_recording(rec, a, film_options(1));
+  render::render_recording(rec, b, film_options(1));
+  render::render_recording(rec, c, film_options(2));
+  ASSERT_EQ(ra.views.size(), 1u);
+  const fs::path view = fs::path("frames") / ra.views[0].name;
+  for (const fs::path rel : {view / "film" / "frame_0000.png", view / "film" / "frame_0050.png",
+                             view / (ra.views[0].name + ".mp4"), view / (ra.views[0].name + ".webm")}) {
+    const std::string bytes = file_bytes(a / rel);
+    ASSERT_GT(bytes.size(), 1000u) << rel;
+    EXPECT_TRUE(bytes == file_bytes(b / rel)) << rel << " differs between two runs";
+    EXPECT_TRUE(bytes == file_bytes(c / rel)) << rel << " differs between 1 and 2 threads";
+  }
+}
+
 TEST(Video, WithoutFfmpegTheResultSaysSo) {
   const char* saved = std::getenv("PATH");
   const std::string path = saved ? saved : "";
