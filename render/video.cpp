@@ -42,13 +42,16 @@ namespace {
 
 // The encoder's arguments. Both at one thread (libvpx's row threading off too): a multi-threaded
 // encode may split the picture differently from run to run, and the bytes must not change.
+// The presets are the fast ones (docs/performance.md, "Film"): a 300-frame high-speed film at
+// 800 x 600 took 12.6 s of CPU for the WebM at libvpx's "good" deadline and 3.4 s for the MP4 at
+// x264's "medium", against 2.2 s and 2.0 s here; the frames are flat line drawings, which the fast
+// modes still code cleanly (the WebM about 30 % larger, the MP4 no larger).
 std::vector<std::string> codec_args(VideoCodec codec) {
   if (codec == VideoCodec::Vp9Webm)
     // Constant quality (-b:v 0 -crf): line drawings on white stay sharp at a small size.
-    // -cpu-used 4: a few times faster than the default and still clean on these frames.
-    return {"-c:v", "libvpx-vp9", "-pix_fmt", "yuv420p", "-b:v", "0", "-crf", "32", "-deadline", "good",
-            "-cpu-used", "4", "-row-mt", "0", "-threads", "1", "-f", "webm"};
-  return {"-c:v", "libx264", "-pix_fmt", "yuv420p", "-threads", "1", "-f", "mp4"};
+    return {"-c:v", "libvpx-vp9", "-pix_fmt", "yuv420p", "-b:v", "0", "-crf", "32", "-deadline", "realtime",
+            "-cpu-used", "8", "-row-mt", "0", "-threads", "1", "-f", "webm"};
+  return {"-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p", "-threads", "1", "-f", "mp4"};
 }
 
 }  // namespace
