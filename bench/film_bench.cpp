@@ -41,14 +41,6 @@ FilmFixture& film() {
   return f;
 }
 
-sim::Recording film_frames_as_snapshots(const sim::Recording& rec) {
-  sim::Recording r;
-  r.scene = rec.scene;
-  r.structure = rec.structure;
-  r.snapshots = rec.film_snapshots;
-  return r;
-}
-
 // The bare draw: every film frame drawn (scene over the static layer, and the overlay) on one
 // context, nothing written.
 void BM_FilmDrawOnly(benchmark::State& state) {
@@ -56,7 +48,8 @@ void BM_FilmDrawOnly(benchmark::State& state) {
   std::string why;
   auto gl = render::GlRenderer::create(4, &why);
   if (!gl) return state.SkipWithError(why.c_str());
-  const sim::Recording frames = film_frames_as_snapshots(f.rec);
+  sim::Recording frames = f.rec;  // drawn as render_recording draws film frames: as the snapshots
+  frames.snapshots = f.rec.film_snapshots;
   for (auto _ : state)
     for (size_t k = 0; k < frames.snapshots.size(); ++k) {
       auto px = render::render_frame(*gl, f.plan, frames, k, f.scales, f.options, false);

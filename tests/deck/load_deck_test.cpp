@@ -25,6 +25,13 @@ std::filesystem::path write_temp(const std::string& name, const std::string& tex
   return dir / name;
 }
 
+// `deck` with its first `mark` replaced by `value`, written as `name`.
+std::filesystem::path write_with(std::string deck, const std::string& mark, const std::string& value,
+                                 const std::string& name) {
+  deck.replace(deck.find(mark), mark.size(), value);
+  return write_temp(name, deck);
+}
+
 TEST(LoadDeck, BaseDeckLoadsInSi) {
   const DeckSpec d = load_deck(kData / "base.yaml");
   EXPECT_EQ(d.title, "Deck loader base case");
@@ -52,11 +59,7 @@ pulse:
 solver: {t_end: 0.2}
 output: {animation_time_scale: SCALE}
 )";
-  auto with = [&](const std::string& scale) {
-    std::string text = deck;
-    text.replace(text.find("SCALE"), 5, scale);
-    return write_temp("time_scale.yaml", text);
-  };
+  auto with = [&](const std::string& scale) { return write_with(deck, "SCALE", scale, "time_scale.yaml"); };
   EXPECT_DOUBLE_EQ(load_deck(with("10")).output.animation_time_scale, 10.0);
   EXPECT_THROW(load_deck(with("0")), InputError);
 }
@@ -71,11 +74,7 @@ pulse:
 solver: {t_end: 0.2}
 output: {channel_interval: 0.0001FILM}
 )";
-  auto with = [&](const std::string& film) {
-    std::string text = deck;
-    text.replace(text.find("FILM"), 4, film);
-    return write_temp("film_interval.yaml", text);
-  };
+  auto with = [&](const std::string& film) { return write_with(deck, "FILM", film, "film_interval.yaml"); };
   EXPECT_DOUBLE_EQ(load_deck(with("")).output.film_interval, 0.0);
   EXPECT_DOUBLE_EQ(load_deck(with(", film_interval: 0.001")).output.film_interval, 0.001);
   EXPECT_DOUBLE_EQ(load_deck(with(", film_interval: 1 ms")).output.film_interval, 0.001);
