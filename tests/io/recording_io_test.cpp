@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "sim/core/error.h"
 #include "sim/io/recording_io.h"
@@ -128,6 +129,11 @@ std::filesystem::path fresh_dir(const std::string& name) {
   return dir;
 }
 
+std::string read_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 // Snapshots compared through their JSON form: every field, exactly (the JSON keeps doubles to
 // the last bit: nlohmann writes the shortest text that reads back the same value).
 void expect_same_snapshots(const std::vector<sim::Snapshot>& a, const std::vector<sim::Snapshot>& b) {
@@ -178,6 +184,26 @@ TEST(RecordingIo, StructureVerdictsAndWarningsRoundTrip) {
   EXPECT_EQ(read.structure.elements[0].stress.value, -1.379e9);
   EXPECT_FALSE(read.structure.elements[0].yield.has_value());
   EXPECT_EQ(read.structure.attachments[0].force_S, written.structure.attachments[0].force_S);
+}
+
+// Film snapshots (output.film_interval) and their interval come back for `seatsim render`; a
+// recording without them writes neither key, so its recording.json is as before.
+TEST(RecordingIo, FilmSnapshotsRoundTripAndAreAbsentWithoutThem) {
+  sim::Recording written = sample_recording();
+  const auto plain = fresh_dir("no_film");
+  sim::write_recording(written, plain);
+  EXPECT_EQ(read_file(plain / "recording.json").find("film_"), std::string::npos);
+  EXPECT_TRUE(sim::read_recording(plain, {.channels = false}).film_snapshots.empty());
+  written.film_snapshots = written.snapshots;
+  written.film_snapshots.push_back(written.snapshots.back());
+  written.film_snapshots.back().time = 0.015;
+  written.scene.film_interval = 0.005;
+  const auto film = fresh_dir("film");
+  sim::write_recording(written, film);
+  const sim::Recording read = sim::read_recording(film, {.channels = false});
+  expect_same_snapshots(read.film_snapshots, written.film_snapshots);
+  expect_same_snapshots(read.snapshots, written.snapshots);
+  EXPECT_EQ(read.scene.film_interval, 0.005);
 }
 
 TEST(RecordingIo, ReadingWithoutChannelsGivesTheSameSnapshotsSceneAndFacts) {
