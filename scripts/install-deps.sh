@@ -34,7 +34,8 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-# npm (and Node.js with it): the build runs `npm ci` in tools/js for the tests' glTF validator.
+# npm (and Node.js with it): the build runs `npm ci` in tools/js for three.js (the interactive
+# report's 3-D viewer, copied into every report) and the tests' glTF validator and puppeteer-core.
 # Debian's package only when no npm is on the PATH: a NodeSource nodejs bundles its own, and
 # Debian's npm would conflict with it.
 command -v npm >/dev/null || missing+=(npm)
