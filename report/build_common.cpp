@@ -246,6 +246,7 @@ std::vector<Figure> pulse_figures(const std::vector<const sim::Recording*>& runs
     if (minimum->velocity_change > 0.0) tri.label += " (Δv ≥ " + display_value(minimum->velocity_change, "m/s", units, 3) + ")";
     tri.color = {0.45, 0.45, 0.45};
     tri.filled = true;
+    tri.role = SeriesRole::Reference;
     tri.x = {minimum->t_start * ms, (minimum->t_start + minimum->rise_time) * ms, (minimum->t_start + minimum->duration) * ms};
     tri.y = {0.0, minimum->peak * g.scale, 0.0};
     accel.series.push_back(tri);

@@ -345,6 +345,7 @@ std::vector<Series> limit_lines(const sim::Recording& rec, const Curve& c, sim::
                             {0.45, 0.45, 0.45}, Dash::Dashed,
                             "limit: " + r.label + (r.regulation.empty() ? "" : " (" + r.regulation + ")"));
     line.width = 1.0;
+    line.role = SeriesRole::Reference;
     lines.push_back(std::move(line));
   }
   return lines;
@@ -379,6 +380,7 @@ Section time_history_section(const sim::Recording& rec, const ReportOptions& opt
         Series t = to_series({o->test_channel, o->unit, o->time, o->values}, units, rgb, Dash::Dashed,
                              "test " + o->test_channel + " (" + filter + "; " + rating_text(*o) + ")");
         t.width = 1.1;
+        t.role = SeriesRole::Test;
         plot.series.push_back(std::move(t));
       }
     }

@@ -15,6 +15,9 @@ struct Rgb {
 
 enum class Dash { Solid, Dashed, Dotted };
 
+// What a curve is: the interactive report's toggles show or hide the simulated and the test curves.
+enum class SeriesRole { Simulation, Test, Reference };  // Reference: a limit, a minimum pulse
+
 struct Series {
   std::string label;  // legend entry
   std::vector<double> x, y;
@@ -22,6 +25,7 @@ struct Series {
   Dash dash = Dash::Solid;
   double width = 1.3;   // pt
   bool filled = false;  // a closed area drawn lightly behind the curves (a minimum-pulse triangle)
+  SeriesRole role = SeriesRole::Simulation;
 };
 
 // A time-history (x-y) plot with a legend below the axes.
