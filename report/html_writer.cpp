@@ -55,7 +55,8 @@ mstch::node table_node(const Table& t) {
 
 }  // namespace
 
-HtmlOutput render_html(const Document& doc, const std::filesystem::path& template_dir, const std::string& assets_dir) {
+HtmlOutput render_html(const Document& doc, const std::filesystem::path& template_dir, const std::string& assets_dir,
+                       const InteractiveInputs& interactive) {
   HtmlOutput out;
   out.assets.push_back({"report.css", read_text(template_dir / "report.css"), {}});
   mstch::array sections;
@@ -87,6 +88,10 @@ HtmlOutput render_html(const Document& doc, const std::filesystem::path& templat
     }
     sections.push_back(mstch::map{{"id", s.id}, {"title", s.title}, {"number", std::to_string(++number)}, {"blocks", blocks}});
   }
+  InteractivePage page = interactive_page(doc, interactive, template_dir);
+  mstch::array scripts(page.scripts.begin(), page.scripts.end());
+  for (HtmlAsset& a : page.assets) out.assets.push_back(std::move(a));
+  const mstch::map interactive_node{{"data_json", page.data_json}, {"scripts", scripts}};
   const mstch::map context{{"title", doc.title},
                            {"subtitle", doc.subtitle},
                            {"program", doc.program},
@@ -94,7 +99,8 @@ HtmlOutput render_html(const Document& doc, const std::filesystem::path& templat
                            {"verdict", doc.verdict},
                            {"verdict_css", std::string(neutral_verdict(doc) ? "neutral" : doc.pass ? "pass" : "fail")},
                            {"assets", assets_dir},
-                           {"sections", sections}};
+                           {"sections", sections},
+                           {"interactive", interactive_node}};
   // mstch's default escape also writes '/' as "&#x2F;"; escaping the five XML specials is
   // enough for text and quoted attributes and keeps paths readable. (mstch::config is global:
   // do not render reports on several threads at once.)

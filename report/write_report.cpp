@@ -42,9 +42,21 @@ void remove_stale_assets(const fs::path& dir, const std::vector<HtmlAsset>& asse
   for (const fs::path& p : stale) fs::remove(p);
 }
 
-void write_document(const Document& doc, const fs::path& out_dir, const ReportOptions& opt) {
+// The interactive page's inputs: the run's snapshot times, and its animation.glb when the run
+// wrote one beside the report (seatsim run, or a finished run's folder for seatsim report).
+InteractiveInputs interactive_inputs(const sim::Recording* rec, const fs::path& out_dir) {
+  InteractiveInputs in;
+  in.js_modules = SEATSIM_JS_MODULES_DIR;
+  if (!rec) return in;
+  for (const sim::Snapshot& s : rec->snapshots) in.snapshot_times.push_back(s.time);
+  in.time_scale = rec->scene.animation_time_scale;
+  in.animation_glb = out_dir / "animation.glb";
+  return in;
+}
+
+void write_document(const Document& doc, const fs::path& out_dir, const ReportOptions& opt, const sim::Recording* rec) {
   fs::create_directories(out_dir / kAssetsDir);
-  const HtmlOutput html = render_html(doc, template_dir(opt), kAssetsDir);
+  const HtmlOutput html = render_html(doc, template_dir(opt), kAssetsDir, interactive_inputs(rec, out_dir));
   for (const HtmlAsset& a : html.assets) {
     const fs::path target = out_dir / kAssetsDir / a.name;
     if (a.source.empty()) sim::write_file_atomic(target, a.content);
@@ -103,7 +115,7 @@ std::vector<ViewFrames> find_frames(const fs::path& frames_dir) {
 
 void write_report(const sim::Recording& rec, const fs::path& out_dir, const ReportOptions& options) {
   const Document doc = build_document(rec, options);
-  write_document(doc, out_dir, options);
+  write_document(doc, out_dir, options, &rec);
   write_summary(rec, out_dir);
 }
 
@@ -115,7 +127,7 @@ void write_summary(const sim::Recording& rec, const fs::path& out_dir) {
 void write_comparison(const sim::Recording& a, const sim::Recording& b, const std::array<std::string, 2>& labels,
                       const fs::path& out_dir, const ReportOptions& options) {
   const Document doc = build_comparison_document(a, b, labels, options);
-  write_document(doc, out_dir, options);
+  write_document(doc, out_dir, options, nullptr);  // two runs: no one animation to show
 }
 
 }  // namespace report
