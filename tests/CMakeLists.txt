@@ -29,9 +29,11 @@ foreach(suite app study samples solver airbag validation_figures)
     target_compile_definitions(${suite}_tests PRIVATE SEATSIM_EXE="$<TARGET_FILE:seatsim>")
   endif()
 endforeach()
-# Suites that check animation.glb run the Khronos glTF validator (tools/js, installed by npm ci).
+# Suites that check animation.glb run the Khronos glTF validator, and the interactive report's test
+# puppeteer-core (tools/js, installed by npm ci).
 foreach(suite render samples)
   add_dependencies(${suite}_tests js_tools)
   target_compile_definitions(${suite}_tests PRIVATE SEATSIM_NODE="${NODE_EXECUTABLE}"
-                             SEATSIM_GLTF_VALIDATOR="${SEATSIM_GLTF_VALIDATOR_SCRIPT}")
+                             SEATSIM_GLTF_VALIDATOR="${SEATSIM_GLTF_VALIDATOR_SCRIPT}"
+                             SEATSIM_JS_MODULES="${CMAKE_BINARY_DIR}/tools/js/node_modules")
 endforeach()
