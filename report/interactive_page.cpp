@@ -51,6 +51,20 @@ void add_viewer(const InteractiveInputs& in, InteractivePage& page) {
   }
 }
 
+// JSON that can stand inside <script> and is still well-formed XML: '<', '>' and '&' (which occur
+// only inside strings) as \u escapes, so that "</script>" in a label cannot end the element.
+std::string script_safe(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (char c : json) {
+    if (c == '<') out += "\\u003c";
+    else if (c == '>') out += "\\u003e";
+    else if (c == '&') out += "\\u0026";
+    else out += c;
+  }
+  return out;
+}
+
 // The page's data: every time-history plot, the snapshot times and the cursor's range.
 std::string data_json(const Document& doc, const InteractiveInputs& in, bool animation) {
   nlohmann::json plots = nlohmann::json::array();
@@ -72,10 +86,7 @@ std::string data_json(const Document& doc, const InteractiveInputs& in, bool ani
         }
   const nlohmann::json data{{"plots", plots},       {"snapshot_times", in.snapshot_times}, {"t_start", lo},
                             {"t_end", hi},          {"time_scale", in.time_scale},         {"animation", animation}};
-  // Inside <script>, "</" could end the element early; "<\/" is the same JSON string.
-  std::string text = data.dump();
-  for (size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3)) text.insert(at + 1, "\\");
-  return text;
+  return script_safe(data.dump());
 }
 
 }  // namespace

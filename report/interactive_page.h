@@ -20,7 +20,7 @@ struct InteractiveInputs {
 };
 
 struct InteractivePage {
-  std::string data_json;                 // for <script type="application/json">, "</" escaped
+  std::string data_json;                 // for <script type="application/json">: no <, > or &
   std::vector<std::string> scripts;      // asset names, in load order
   std::vector<HtmlAsset> assets;         // the scripts, three.js, animation_glb.js
 };

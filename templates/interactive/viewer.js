@@ -17,7 +17,7 @@
     state.error = why;
     status.textContent = "3-D viewer unavailable: " + why + ". The frames below show the run.";
   }
-  if (!data.animation) return fail("the run wrote no animation.glb (output.animation: false)");
+  if (!data.animation) return fail("there is no animation.glb beside this report (output.animation: false, or a comparison of two runs)");
   if (!window.THREE || !THREE.GLTFLoader || !THREE.OrbitControls) return fail("three.js is missing from report_assets/");
   if (!window.SEATSIM_ANIMATION_GLB) return fail("report_assets/animation_glb.js is missing");
 
