@@ -42,40 +42,43 @@ double pixel_stddev(const report_samples::GrayImage& img) {
 class InteractiveReport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / ("seatsim_interactive_report_" + std::to_string(getpid())));
-    fs::remove_all(*dir_);
-    run_ = new CommandResult(run_seatsim("--quiet run " + quoted(sample_deck("test-comparison-ford-sled")) + " -o " + quoted(dir_->string())));
-    seen_ = new nlohmann::json;
-    if (!missing_tool().empty() || run_->exit_code > 1) return;
+    shared_ = new Shared;
+    Shared& s = *shared_;
+    s.dir = fs::temp_directory_path() / ("seatsim_interactive_report_" + std::to_string(getpid()));
+    fs::remove_all(s.dir);
+    s.run = run_seatsim("--quiet run " + quoted(sample_deck("test-comparison-ford-sled")) + " -o " + quoted(s.dir.string()));
+    if (!missing_tool().empty() || s.run.exit_code > 1) return;
     const std::string script = std::string(SEATSIM_SOURCE_DIR) + "/tests/samples/interactive_report_check.mjs";
     const CommandResult r = test_command::run_command(quoted(SEATSIM_NODE) + " " + quoted(script) + " " + quoted(SEATSIM_JS_MODULES) + " " +
-                                                      quoted((*dir_ / "report.html").string()) + " " +
-                                                      quoted((*dir_ / "screenshot.png").string()) + " " + kChromium + " 2>&1");
+                                                      quoted((s.dir / "report.html").string()) + " " +
+                                                      quoted((s.dir / "screenshot.png").string()) + " " + kChromium + " 2>&1");
     const size_t json_at = r.output.rfind("\n{");
-    *seen_ = nlohmann::json::parse(r.output.substr(json_at == std::string::npos ? 0 : json_at + 1), nullptr, false);
-    if (seen_->is_discarded()) ADD_FAILURE() << "the browser check printed no JSON:\n" << r.output;
+    s.seen = nlohmann::json::parse(r.output.substr(json_at == std::string::npos ? 0 : json_at + 1), nullptr, false);
+    if (s.seen.is_discarded()) ADD_FAILURE() << "the browser check printed no JSON:\n" << r.output;
   }
   static void TearDownTestSuite() {
-    if (!std::getenv("SEATSIM_KEEP_TEST_OUTPUT")) fs::remove_all(*dir_);
-    delete dir_, delete run_, delete seen_;
+    if (!std::getenv("SEATSIM_KEEP_TEST_OUTPUT")) fs::remove_all(shared_->dir);
+    delete shared_;
   }
   void SetUp() override {
     const std::string missing = missing_tool();
     if (!missing.empty()) GTEST_SKIP() << missing;
     // 0 pass, 1 fail (the sample's synthetic test may fail a criterion): both write the report.
-    ASSERT_LE(run_->exit_code, 1) << run_->output;
-    ASSERT_TRUE(seen_->is_object());
+    ASSERT_LE(shared_->run.exit_code, 1) << shared_->run.output;
+    ASSERT_TRUE(shared_->seen.is_object());
   }
-  static fs::path* dir_;
-  static CommandResult* run_;
-  static nlohmann::json* seen_;
+  // The run and what the browser saw, shared by the tests (one run, one browser session).
+  struct Shared {
+    fs::path dir;
+    CommandResult run;
+    nlohmann::json seen;
+  };
+  static Shared* shared_;
 };
-fs::path* InteractiveReport::dir_ = nullptr;
-CommandResult* InteractiveReport::run_ = nullptr;
-nlohmann::json* InteractiveReport::seen_ = nullptr;
+InteractiveReport::Shared* InteractiveReport::shared_ = nullptr;
 
 TEST_F(InteractiveReport, FindsThePlotsWithTheirLabelsAndTheViewer) {
-  const nlohmann::json& p = (*seen_)["page"];
+  const nlohmann::json& p = shared_->seen["page"];
   EXPECT_GE(p["plots"].get<int>(), 5);
   EXPECT_GT(p["test_curves"].get<int>(), 0) << "the test overlay's curves are drawn";
   EXPECT_TRUE(p["static_images_hidden"].get<bool>());
@@ -84,12 +87,12 @@ TEST_F(InteractiveReport, FindsThePlotsWithTheirLabelsAndTheViewer) {
   EXPECT_TRUE(time_axis) << p["axis_labels"].dump();
   EXPECT_TRUE(p["viewer_loaded"].get<bool>()) << p["viewer_error"];
   EXPECT_GT(p["snapshots"].get<int>(), 10);
-  EXPECT_GT((*seen_)["viewer_pixel_stddev"].get<double>(), 5.0) << "the 3-D viewer is blank";
+  EXPECT_GT(shared_->seen["viewer_pixel_stddev"].get<double>(), 5.0) << "the 3-D viewer is blank";
 }
 
 TEST_F(InteractiveReport, TheSliderMovesEveryCursorTheFrameAndThePose) {
-  const nlohmann::json& p = (*seen_)["page"];
-  const nlohmann::json& a = (*seen_)["after_slider"];
+  const nlohmann::json& p = shared_->seen["page"];
+  const nlohmann::json& a = shared_->seen["after_slider"];
   const double t0 = p["t_start"], t1 = p["t_end"];
   const double expected = t0 + 0.6 * (t1 - t0);
   EXPECT_NEAR(a["time"].get<double>(), expected, 1e-9);
@@ -102,16 +105,16 @@ TEST_F(InteractiveReport, TheSliderMovesEveryCursorTheFrameAndThePose) {
 }
 
 TEST_F(InteractiveReport, ClickingAPlotMovesTheSlider) {
-  const nlohmann::json& c = (*seen_)["after_click"];
+  const nlohmann::json& c = shared_->seen["after_click"];
   EXPECT_NEAR(c["slider"].get<double>(), 0.25, 0.02) << c.dump();
   // The pointer is still over the plot: the read-out shows the values there.
   EXPECT_NE(c["readout"].get<std::string>().find(" ms — "), std::string::npos) << c["readout"];
 }
 
 TEST_F(InteractiveReport, NoConsoleErrorsAndNoRequestsButItsOwnFiles) {
-  EXPECT_TRUE((*seen_)["console_errors"].empty()) << (*seen_)["console_errors"].dump(1);
-  const std::string own = "file://" + dir_->string() + "/";
-  for (const auto& u : (*seen_)["requests"]) {
+  EXPECT_TRUE(shared_->seen["console_errors"].empty()) << shared_->seen["console_errors"].dump(1);
+  const std::string own = "file://" + shared_->dir.string() + "/";
+  for (const auto& u : shared_->seen["requests"]) {
     const std::string url = u.get<std::string>();
     const bool in_page = url.rfind("data:", 0) == 0 || url.rfind("blob:", 0) == 0;
     EXPECT_TRUE(in_page || url.rfind(own, 0) == 0) << url;
@@ -119,7 +122,7 @@ TEST_F(InteractiveReport, NoConsoleErrorsAndNoRequestsButItsOwnFiles) {
 }
 
 TEST_F(InteractiveReport, TheScreenshotIsNotBlank) {
-  const report_samples::GrayImage img = report_samples::read_png_gray(*dir_ / "screenshot.png");
+  const report_samples::GrayImage img = report_samples::read_png_gray(shared_->dir / "screenshot.png");
   ASSERT_FALSE(img.pixels.empty());
   EXPECT_GT(pixel_stddev(img), 10.0);
 }
