@@ -81,6 +81,16 @@ try {
 
   await page.evaluate(() => window.scrollTo(0, 0));
   await page.screenshot({ path: shot });
+
+  // Without JavaScript the page is the static report: SVG images shown, no dead slider or viewer.
+  const plain = await browser.newPage();
+  await plain.setJavaScriptEnabled(false);
+  await plain.goto(pathToFileURL(html).href, { waitUntil: "load" });
+  seen.without_js = await plain.evaluate(() => ({
+    static_images_shown: [...document.querySelectorAll("figure.plot img")].filter((i) => getComputedStyle(i).display !== "none").length,
+    timebar_shown: getComputedStyle(document.getElementById("timebar")).display !== "none",
+    viewer_shown: getComputedStyle(document.getElementById("viewer")).display !== "none",
+  }));
 } finally {
   await browser.close();
 }

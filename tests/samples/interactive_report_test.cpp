@@ -3,8 +3,9 @@
 // (tests/samples/interactive_report_check.mjs): the plots and the 3-D viewer are there, moving
 // the time slider moves every plot's cursor, the frame read-out and the viewer's pose time,
 // clicking a plot moves the slider, the page and the viewer are not blank, nothing is logged as
-// an error and nothing is requested but the report's own files. Skipped when Chromium, Node.js
-// or puppeteer-core (installed into the build by npm ci) is missing.
+// an error, nothing is requested but the report's own files, and without JavaScript the page is
+// the static report. Skipped when Chromium, Node.js or puppeteer-core (installed into the build
+// by npm ci) is missing.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -119,6 +120,13 @@ TEST_F(InteractiveReport, NoConsoleErrorsAndNoRequestsButItsOwnFiles) {
     const bool in_page = url.rfind("data:", 0) == 0 || url.rfind("blob:", 0) == 0;
     EXPECT_TRUE(in_page || url.rfind(own, 0) == 0) << url;
   }
+}
+
+TEST_F(InteractiveReport, WithoutJavaScriptItIsTheStaticReport) {
+  const nlohmann::json& w = shared_->seen["without_js"];
+  EXPECT_GE(w["static_images_shown"].get<int>(), shared_->seen["page"]["plots"].get<int>());
+  EXPECT_FALSE(w["timebar_shown"].get<bool>());
+  EXPECT_FALSE(w["viewer_shown"].get<bool>());
 }
 
 TEST_F(InteractiveReport, TheScreenshotIsNotBlank) {
