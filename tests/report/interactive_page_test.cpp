@@ -44,7 +44,7 @@ TEST(PlotJson, TimeHistoryWithRolesRoundedValuesAndGaps) {
   EXPECT_EQ(s[0]["role"], "simulation");
   EXPECT_EQ(s[1]["role"], "test");
   EXPECT_EQ(s[1]["dash"], "dashed");
-  EXPECT_DOUBLE_EQ(s[0]["y"][0].get<double>(), 0.123457);
+  EXPECT_DOUBLE_EQ(s[0]["y"][0].get<double>(), 0.1235) << "on a grid of 1e-4 of the y span (3.12)";
   EXPECT_TRUE(s[0]["y"][1].is_null()) << "a NaN is a gap";
   EXPECT_EQ(s[0]["color"].get<std::string>().size(), 7u);
 }
