@@ -70,8 +70,13 @@ std::vector<ViewFrames> find_frames(const std::filesystem::path& frames_dir);
 void write_report(const sim::Recording& rec, const std::filesystem::path& out_dir, const ReportOptions& options);
 
 // Writes an already built document as OUT/<stem>.html, OUT/<stem>_assets/ and OUT/<stem>.pdf,
-// with the run report's templates (empty template_dir: SEATSIM_TEMPLATE_DIR) and so its look.
+// with the run report's templates (empty template_dir: SEATSIM_TEMPLATE_DIR) and so its look;
+// `interactive` as render_html takes it (default: the plots interactive, no 3-D viewer, and no
+// npm packages: no three.js copied).
 struct Document;
+struct InteractiveInputs;
+void write_document_files(const Document& doc, const std::filesystem::path& out_dir, const std::string& stem,
+                          const std::filesystem::path& template_dir, const InteractiveInputs& interactive);
 void write_document_files(const Document& doc, const std::filesystem::path& out_dir, const std::string& stem,
                           const std::filesystem::path& template_dir = {});
 

@@ -38,6 +38,18 @@ void remove_stale_assets(const fs::path& dir, const std::vector<HtmlAsset>& asse
   for (const fs::path& p : stale) fs::remove(p);
 }
 
+// The interactive page's inputs: the run's snapshot times, and its animation.glb when the run
+// wrote one beside the report (seatsim run, or a finished run's folder for seatsim report).
+InteractiveInputs interactive_inputs(const sim::Recording* rec, const fs::path& out_dir) {
+  InteractiveInputs in;
+  in.js_modules = SEATSIM_JS_MODULES_DIR;
+  if (!rec) return in;
+  for (const sim::Snapshot& s : rec->snapshots) in.snapshot_times.push_back(s.time);
+  in.time_scale = rec->scene.animation_time_scale;
+  in.animation_glb = out_dir / "animation.glb";
+  return in;
+}
+
 }  // namespace
 
 std::vector<ViewFrames> frames_from_files(const fs::path& out_dir, const std::vector<fs::path>& files) {
@@ -75,10 +87,12 @@ std::vector<ViewFrames> find_frames(const fs::path& frames_dir) {
   return frames_from_files(frames_dir.parent_path(), files);
 }
 
-void write_document_files(const Document& doc, const fs::path& out_dir, const std::string& stem, const fs::path& templates) {
+void write_document_files(const Document& doc, const fs::path& out_dir, const std::string& stem, const fs::path& templates,
+                          const InteractiveInputs& interactive) {
   const std::string assets_dir = stem + "_assets";
   fs::create_directories(out_dir / assets_dir);
-  const HtmlOutput html = render_html(doc, templates.empty() ? fs::path(SEATSIM_TEMPLATE_DIR) : templates, assets_dir);
+  const HtmlOutput html =
+      render_html(doc, templates.empty() ? fs::path(SEATSIM_TEMPLATE_DIR) : templates, assets_dir, interactive);
   for (const HtmlAsset& a : html.assets) {
     const fs::path target = out_dir / assets_dir / a.name;
     if (a.source.empty()) sim::write_file_atomic(target, a.content);
@@ -98,9 +112,13 @@ void write_document_files(const Document& doc, const fs::path& out_dir, const st
   sim::commit_file(tmp, pdf);
 }
 
+void write_document_files(const Document& doc, const fs::path& out_dir, const std::string& stem, const fs::path& templates) {
+  write_document_files(doc, out_dir, stem, templates, InteractiveInputs{});
+}
+
 void write_report(const sim::Recording& rec, const fs::path& out_dir, const ReportOptions& options) {
   const Document doc = build_document(rec, options);
-  write_document_files(doc, out_dir, "report", options.template_dir);
+  write_document_files(doc, out_dir, "report", options.template_dir, interactive_inputs(&rec, out_dir));
   write_summary(rec, out_dir);
 }
 
@@ -112,7 +130,8 @@ void write_summary(const sim::Recording& rec, const fs::path& out_dir) {
 void write_comparison(const sim::Recording& a, const sim::Recording& b, const std::array<std::string, 2>& labels,
                       const fs::path& out_dir, const ReportOptions& options) {
   const Document doc = build_comparison_document(a, b, labels, options);
-  write_document_files(doc, out_dir, "report", options.template_dir);
+  // Two runs: no one animation to show, but the plots and the cursor.
+  write_document_files(doc, out_dir, "report", options.template_dir, interactive_inputs(nullptr, out_dir));
 }
 
 }  // namespace report
