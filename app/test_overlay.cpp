@@ -15,10 +15,10 @@ std::vector<sim::TestChannelMap> mapping_of(const sim::Recording& rec, const std
   std::vector<sim::TestChannelMap> map;
   for (size_t i = 0; i < rec.test_data.size(); ++i) {
     const sim::TestOverlay& o = rec.test_data[i];
+    // The class the run's mapping named, if it named one.
+    const std::optional<int> cfc = o.cfc_source == "deck" ? std::optional<int>(o.cfc.value_or(0)) : std::nullopt;
     map.push_back({o.test_channel, o.sim_channel, "--test (the run's test channel " + std::to_string(i) + ")", {file}, {file},
-                   o.thresholds});
-    if (o.cfc_source == "deck") map.back().cfc = o.cfc.value_or(0);  // the class the run's mapping named
-    map.back().cross_plot = o.cross_plot;
+                   o.thresholds, cfc, o.cross_plot});
   }
   if (map.empty())
     throw sim::InputError({file}, "--map", "expected a mapping file: the run has no test overlay whose mapping could be reused");

@@ -5,7 +5,7 @@
 
 #include "report/build_common.h"
 #include "report/display_units.h"
-#include "sim/testdata/overlay.h"
+#include "sim/core/resample_linear.h"
 
 namespace report {
 namespace {

@@ -201,9 +201,8 @@ std::vector<TestChannelMap> read_test_channels(const Value& v) {
   const std::optional<int> entry_cfc = cfc_of(v["cfc"]);
   std::vector<TestChannelMap> channels;
   for (const Value& c : v["channels"].items()) {
-    channels.push_back({c["test"].text(), c["sim"].text(), c.path(), c["test"].where(), c["sim"].where(), thresholds});
-    channels.back().cfc = c["cfc"].present() ? cfc_of(c["cfc"]) : entry_cfc;
-    channels.back().cross_plot = c["cross_plot"].flag();
+    channels.push_back({c["test"].text(), c["sim"].text(), c.path(), c["test"].where(), c["sim"].where(), thresholds,
+                        c["cfc"].present() ? cfc_of(c["cfc"]) : entry_cfc, c["cross_plot"].flag()});
   }
   return channels;
 }

@@ -12,7 +12,7 @@ namespace sim::solver {
 namespace {
 
 // The torso's c.g. (the torso ellipsoid's centre) in S.
-Eigen::Vector3d torso_in_sled(const Model& m, const State& s, const WsuAirbagModel& a) {
+Eigen::Vector3d torso_in_sled(const State& s, const WsuAirbagModel& a) {
   return s.sled.R_WS.transpose() * (s.ellipsoid_W[a.torso].p_WE - s.sled.p_WSo_W);
 }
 
@@ -27,7 +27,7 @@ void locate_wsu_airbag(const Model& m, State& s, size_t i) {
   const WsuAirbagModel& a = m.wsu_airbags[i];
   const airbag::WsuBagState& bag = s.wsu_airbag[i];
   WsuAirbagResult& r = s.wsu_airbag_result[i];
-  r.bag_force = airbag::wsu_force_now(a.params, bag, torso_in_sled(m, s, a));
+  r.bag_force = airbag::wsu_force_now(a.params, bag, torso_in_sled(s, a));
   r.deflection.assign(a.ellipsoids.size(), 0.0);
   r.p_W.assign(a.ellipsoids.size(), Eigen::Vector3d::Zero());
   if (bag.t_contact < 0.0) return;
@@ -69,7 +69,7 @@ void commit_wsu_airbag(const Model& m, State& s, size_t i, double dt) {
       return airbag::bag_contact(sphere, s.sled.R_WS, p_WA, s.ellipsoid_W[e]).touching();
     });
   };
-  airbag::wsu_commit(a.params, s.wsu_airbag[i], s.mb.t, dt, torso_in_sled(m, s, a), touching);
+  airbag::wsu_commit(a.params, s.wsu_airbag[i], s.mb.t, dt, torso_in_sled(s, a), touching);
 }
 
 }  // namespace sim::solver

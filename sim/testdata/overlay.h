@@ -8,16 +8,12 @@
 #include <vector>
 
 #include "sim/core/correlation.h"
+#include "sim/core/resample_linear.h"
 #include "sim/criteria/cfc_filter.h"
 #include "sim/testdata/test_data.h"
 
 namespace sim {
 
-// (t, x) sampled, grid -> x at the grid times (linear; a grid time outside [t_front, t_back]
-// takes the end value). t non-decreasing (a repeated time is a jump: the later value is used
-// from it on). Throws std::invalid_argument for mismatched sizes or an empty record.
-std::vector<double> resample_linear(std::span<const double> time, std::span<const double> values,
-                                    std::span<const double> grid);
 
 // Onto a uniform grid t_0 + k·Δt covering [t_0, t_end] (the last point at or before t_end).
 std::vector<double> uniform_grid(double t_start, double t_end, double sample_interval);
