@@ -6,10 +6,6 @@
 
 namespace app {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 void StageTimings::add(const std::string& name, double seconds) {
   const auto it = std::find_if(stages_.begin(), stages_.end(), [&](const auto& s) { return s.first == name; });
   if (it == stages_.end()) stages_.emplace_back(name, seconds);

@@ -8,10 +8,11 @@
 #include <utility>
 #include <vector>
 
+#include "sim/core/seconds_since.h"
+
 namespace app {
 
-// Seconds of steady_clock from `start` to now.
-double seconds_since(std::chrono::steady_clock::time_point start);
+using sim::seconds_since;
 
 class StageTimings {
  public:

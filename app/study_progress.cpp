@@ -5,6 +5,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "sim/core/seconds_since.h"
+
 namespace app {
 
 StudyProgress::StudyProgress(bool quiet, size_t total, size_t done, size_t failed)
@@ -26,7 +28,7 @@ void StudyProgress::print() const {
   if (quiet_) return;
   std::cerr << (terminal_ ? "\r" : "") << "seatsim study: " << done_ << "/" << total_ << " points, " << failed_ << " failed";
   if (run_here_ > 0 && done_ < total_) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed = sim::seconds_since(start_);
     std::cerr << ", ETA " << std::lround(elapsed / static_cast<double>(run_here_) * static_cast<double>(total_ - done_)) << " s";
   }
   std::cerr << (terminal_ ? "   " : "\n") << std::flush;

@@ -1,6 +1,7 @@
 #include "render/render_recording.h"
 
 #include "sim/core/file_name.h"
+#include "sim/core/seconds_since.h"
 
 #include <algorithm>
 #include <atomic>
@@ -106,10 +107,6 @@ RenderContexts create_contexts(int n, int msaa_samples) {
 }
 
 // Each view's MP4 and WebM from its frame PNGs; without ffmpeg, a note (stderr and the report).
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // The encodes run side by side, one a core: each ffmpeg is one thread (video.cpp), so its bytes
 // do not depend on how many run at once, and the results are gathered in a fixed order.
 void encode_videos(RenderResult& result, double fps, bool film, int threads) {
@@ -238,7 +235,7 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
     result.gltf = out_dir / "animation.glb";
     const auto start = std::chrono::steady_clock::now();
     write_gltf_animation(rec, result.gltf);
-    result.gltf_seconds = seconds_since(start);
+    result.gltf_seconds = sim::seconds_since(start);
   }
   result.skip_reason = frame_skip_reason(rec, options, gl_compiled_in());
   if (!result.skip_reason.empty()) {
@@ -344,10 +341,10 @@ RenderResult render_recording(const sim::Recording& rec, const std::filesystem::
     }
   }
 
-  result.frames_seconds = seconds_since(frames_start);
+  result.frames_seconds = sim::seconds_since(frames_start);
   const auto films_start = std::chrono::steady_clock::now();
   if (options.video && options.frames) encode_videos(result, film_fps(rec, options), film, requested_threads(options));
-  result.films_seconds = seconds_since(films_start);
+  result.films_seconds = sim::seconds_since(films_start);
   return result;
 }
 

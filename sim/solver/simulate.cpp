@@ -1,13 +1,12 @@
 #include "sim/solver/simulate.h"
 
-#include <sstream>
-
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <sstream>
 
 #include "sim/core/number_text.h"
+#include "sim/core/seconds_since.h"
 #include "sim/multibody/integrator.h"
 #include "sim/multibody/rnea.h"
 #include "sim/solver/dynamics.h"
@@ -295,7 +294,7 @@ Recording simulate(const Model& m, const ProgressFn& progress, RunDiagnostics* d
   add_seat_pan_accelerations(m, rec);
   filter_output_points(m, rec);
   record_structure(m, s, rec);
-  rec.facts.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  rec.facts.wall_time = seconds_since(wall_start);
   return rec;
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "sim/core/seconds_since.h"
 #include "sim/fe/static_solver.h"
 #include "sim/solver/dynamics.h"
 #include "sim/solver/recorder.h"
@@ -91,7 +92,7 @@ Recording simulate_static_collapse(const Model& m, const ProgressFn& progress) {
   rec.facts.steps = static_cast<long>(rec.time.size()) - 1;
   rec.facts.t_end = s.mb.t;
   record_structure(m, s, rec);
-  rec.facts.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  rec.facts.wall_time = seconds_since(wall_start);
   return rec;
 }
 
