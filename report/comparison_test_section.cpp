@@ -7,6 +7,7 @@
 
 #include "report/build_common.h"
 #include "report/display_units.h"
+#include "report/test_comparison_section.h"
 
 namespace report {
 namespace {
@@ -34,15 +35,12 @@ std::optional<double> rating_of(const sim::TestOverlay* o) {
 Cell rating_cell(const sim::TestOverlay* o) {
   if (!o) return {"—"};
   if (!o->rating) return {"not rated", Style::Note};
-  const std::string& grade = o->rating->grade;
-  const Style style = grade == "poor" ? Style::Fail : grade == "excellent" || grade == "good" ? Style::Pass : Style::Normal;
-  return {format_fixed(o->rating->overall, 3) + " " + grade, style};
+  return {format_fixed(o->rating->overall, 3) + " " + o->rating->grade, grade_style(o->rating->grade)};
 }
 
 Cell verdict_of(const sim::TestOverlay* o) {
   if (!o) return {"—"};
-  const Style style = o->verdict == "fail" ? Style::Fail : o->verdict == "pass" ? Style::Pass : Style::Note;
-  return {o->verdict == "fail" ? "FAIL" : o->verdict, style};
+  return {o->verdict == "fail" ? "FAIL" : o->verdict, verdict_style(o->verdict)};
 }
 
 // Which run the test supports better on this channel, by R (higher is closer), ties within 0.005

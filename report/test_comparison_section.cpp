@@ -19,10 +19,6 @@ std::string upper_text(std::string text) {
 
 std::string fixed3(const std::optional<double>& v) { return v ? format_fixed(*v, 3) : "—"; }
 
-Style verdict_style(const std::string& verdict) {
-  return verdict == "fail" ? Style::Fail : verdict == "pass" ? Style::Pass : Style::Note;
-}
-
 // Where each compared curve came from and how its rating was formed.
 Table provenance_table(const sim::Recording& rec) {
   Table t;
@@ -53,7 +49,7 @@ Table iso_table(const sim::Recording& rec) {
       t.rows.push_back({{o.sim_channel}, {o.test_channel}, {"—"}, {"—"}, {"—"}, {"—"}, {"—"}, {"not rated", Style::Note}});
     } else {
       const sim::CorrelationRating& r = *o.rating;
-      const Style grade = r.grade == "poor" ? Style::Fail : r.grade == "excellent" || r.grade == "good" ? Style::Pass : Style::Normal;
+      const Style grade = grade_style(r.grade);
       t.rows.push_back({{o.sim_channel}, {o.test_channel}, {format_fixed(r.corridor, 3)}, {format_fixed(r.phase, 3)},
                         {format_fixed(r.magnitude, 3)}, {format_fixed(r.slope, 3)}, {format_fixed(r.overall, 3), Style::Strong},
                         {r.grade, grade}});
@@ -119,6 +115,14 @@ std::string test_comparison_summary(const sim::Recording& rec) {
   return std::to_string(rec.test_data.size()) + " test channels are compared (ISO/TS 18571, Sprague–Geers, peaks): "
          "validation verdict " + upper_text(sim::validation_verdict(rec.test_data)) +
          (failed ? " (" + std::to_string(failed) + " of " + std::to_string(rec.test_data.size()) + " channels failed)" : "") + ".";
+}
+
+Style grade_style(const std::string& grade) {
+  return grade == "poor" ? Style::Fail : grade == "excellent" || grade == "good" ? Style::Pass : Style::Normal;
+}
+
+Style verdict_style(const std::string& verdict) {
+  return verdict == "fail" ? Style::Fail : verdict == "pass" ? Style::Pass : Style::Note;
 }
 
 Section test_comparison_section(const sim::Recording& rec, sim::UnitSystem units) {

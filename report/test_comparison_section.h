@@ -11,6 +11,11 @@ namespace report {
 
 Section test_comparison_section(const sim::Recording& rec, sim::UnitSystem units);
 
+// The cell style of an ISO/TS 18571 grade (poor: fail, good or excellent: pass) and of a
+// channel's validation verdict (fail, pass, else a note), for every table that shows them.
+Style grade_style(const std::string& grade);
+Style verdict_style(const std::string& verdict);
+
 // The summary's sentence: "3 test channels are compared (ISO/TS 18571, Sprague–Geers): validation
 // verdict FAIL (1 of 3 channels failed)." or that there was no test.
 std::string test_comparison_summary(const sim::Recording& rec);
